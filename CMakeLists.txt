@@ -25,10 +25,10 @@ include(GoogleTest)
 
 # Dependency direction (see ../shared/DESIGN.md):
 #   reference/ and oracles/ never include or link each other;
-#   spec/ (parameter blocks, strict JSON/CSV input) is used by cases/, cli/ and reference/scene
-#   (the scene loader reads with spec's ObjectReader), never by oracles/. spec comes first so
+#   input/ (parameter blocks, strict JSON/CSV input) is used by cases/, cli/ and reference/scene
+#   (the scene loader reads with input's ObjectReader), never by oracles/. input comes first so
 #   that its target exists when reference/scene links it.
-foreach(dir spec reference oracles plugins verify cases cli bench tests examples)
+foreach(dir input reference oracles plugins verify cases cli bench tests examples)
   add_subdirectory(${dir})
 endforeach()
 include(cmake/package.cmake)

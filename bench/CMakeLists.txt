@@ -15,3 +15,6 @@ add_test(NAME bench:bed-vs-lammps
                  ${PROJECT_SOURCE_DIR}/../shared/scenes/settled-bed-4407.csv --steps 20000
                  --out ${PROJECT_BINARY_DIR}/bench-results)
 set_tests_properties(bench:contact bench:solver-specialisation bench:bed-vs-lammps PROPERTIES LABELS "bench")
+
+add_executable(bench_neighbor bench_neighbor.cpp)
+target_link_libraries(bench_neighbor PRIVATE demkit_reference benchmark::benchmark)

@@ -15,7 +15,7 @@
 #include "cli/commands.hpp"
 #include "reference/solver/builder.hpp"
 #include "reference/solver/solver.hpp"
-#include "spec/csv.hpp"
+#include "input/csv.hpp"
 
 namespace demkit::cli {
 namespace {
@@ -30,7 +30,7 @@ ref::EepaParams hooke() {
 }
 
 ref::DemSystem bed_scene(const std::string& csv, const std::string& law) {
-  const auto t = spec::read_csv(csv, {"id", "x", "y", "z", "diameter", "density"}, {});
+  const auto t = input::read_csv(csv, {"id", "x", "y", "z", "diameter", "density"}, {});
   ref::DemSystem s;
   if (law == "hooke") {
     ref::set_uniform_law(s, hooke());
@@ -48,7 +48,7 @@ ref::DemSystem bed_scene(const std::string& csv, const std::string& law) {
   const auto& R = t.columns[t.column("density")];
   for (std::size_t i = 0; i < t.rows(); ++i) {
     if (!(D[i] > 0) || !(R[i] > 0))
-      throw spec::InputError(csv + ":" + std::to_string(t.line[i]) + ": diameter and density must be > 0");
+      throw input::InputError(csv + ":" + std::to_string(t.line[i]) + ": diameter and density must be > 0");
     ref::add_sphere_body(s, Eigen::Vector3d(X[i], Y[i], Z[i]), 0.5 * D[i], R[i]);
   }
   const auto floor = ref::WallGeometry::plane(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1));
@@ -84,9 +84,9 @@ void add_bench_commands(CLI::App& app, Action& action) {
   bed->add_option("--law", law, "hooke | eepa");
   bed->callback([&action] {
     action = [] {
-      if (law != "hooke" && law != "eepa") throw spec::InputError("--law: must be hooke or eepa (got " + law + ")");
-      if (steps <= 0) throw spec::InputError("--steps: must be > 0");
-      if (threads < 1 || threads > 256) throw spec::InputError("--threads: must be in 1..256");
+      if (law != "hooke" && law != "eepa") throw input::InputError("--law: must be hooke or eepa (got " + law + ")");
+      if (steps <= 0) throw input::InputError("--steps: must be > 0");
+      if (threads < 1 || threads > 256) throw input::InputError("--threads: must be in 1..256");
       ref::SolverOptions opt;
       opt.threads = threads;
       ref::Solver solver(bed_scene(scene, law), opt);

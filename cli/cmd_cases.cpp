@@ -17,7 +17,7 @@
 #include "cli/commands.hpp"
 #include "demkit/oracles/collision.hpp"
 #include "reference/single/two_body.hpp"
-#include "spec/json_reader.hpp"
+#include "input/json_reader.hpp"
 
 namespace demkit::cli {
 namespace fs = std::filesystem;
@@ -47,7 +47,7 @@ json quantities_json(const cases::CaseResult& r) {
 // ("single" for the report); empty: every group (single, assembly, ...).
 std::vector<std::string> find_cases(const fs::path& root, const std::string& group = "single") {
   std::vector<std::string> files;
-  if (!fs::is_directory(root)) throw spec::InputError(root.string() + ": not a directory");
+  if (!fs::is_directory(root)) throw input::InputError(root.string() + ": not a directory");
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const auto name = e.path().filename().string();
     if (e.is_regular_file() && e.path().extension() == ".json" && name.find(".golden.") == std::string::npos &&
@@ -62,7 +62,7 @@ std::string resolve_case(const std::string& arg, const std::string& root) {
   if (fs::exists(arg) && fs::is_regular_file(arg)) return arg;
   const fs::path p = fs::path(root) / (arg + ".json");
   if (fs::exists(p)) return p.string();
-  throw spec::InputError(arg + ": no such case (looked for " + p.string() + ")");
+  throw input::InputError(arg + ": no such case (looked for " + p.string() + ")");
 }
 
 std::string loop_csv(const cases::CaseResult& r) {
@@ -84,8 +84,8 @@ int check(const std::vector<std::string>& files) {
   for (const auto& f : files) {
     const auto c = cases::load_case(f);
     if (!fs::exists(c.golden_file()))
-      throw spec::InputError(c.golden_file() + ": missing golden (create it with ./kit goldens --regenerate " + c.id + ")");
-    const auto g = spec::load_json_file(c.golden_file());
+      throw input::InputError(c.golden_file() + ": missing golden (create it with ./kit goldens --regenerate " + c.id + ")");
+    const auto g = input::load_json_file(c.golden_file());
     const auto r = cases::run_case(c);
     for (const auto& w : r.warnings) std::cerr << "demkit: warning: " << w << "\n";
     const auto rep = cases::compare_with_golden(c, r, g);
@@ -106,7 +106,7 @@ json restitution_sweep(std::string& csv) {
     for (int i = 1; i <= 20; ++i) {
       const double e = i / 20.0;
       for (bool lf : {false, true}) {
-        spec::LawBlock b;
+        input::LawBlock b;
         b.k1 = 1000;
         b.k2 = k2;
         b.e = e;
@@ -150,7 +150,7 @@ int report(const std::string& root, const std::string& out_dir) {
     entry["quantities"] = quantities_json(r);
     bool pass = false;
     if (fs::exists(c.golden_file())) {
-      const auto rep = cases::compare_with_golden(c, cases::run_case(c), spec::load_json_file(c.golden_file()));
+      const auto rep = cases::compare_with_golden(c, cases::run_case(c), input::load_json_file(c.golden_file()));
       pass = rep.pass;
       json lines = json::array();
       for (const auto& l : rep.lines) lines.push_back(l.text);
@@ -207,7 +207,7 @@ int report(const std::string& root, const std::string& out_dir) {
     entry["quantities"] = quantities_json(r);
     bool pass = false;
     if (fs::exists(c.golden_file())) {
-      const auto rep = cases::compare_with_golden(c, r, spec::load_json_file(c.golden_file()));
+      const auto rep = cases::compare_with_golden(c, r, input::load_json_file(c.golden_file()));
       pass = rep.pass;
       json lines = json::array();
       for (const auto& l : rep.lines) lines.push_back(l.text);
@@ -287,12 +287,12 @@ void add_case_commands(CLI::App& app, Action& action) {
       std::vector<std::string> list;
       if (all) list = find_cases(fs::path(cases_dir), "");
       for (const auto& a : files) list.push_back(resolve_case(a, cases_dir));
-      if (list.empty()) throw spec::InputError("goldens: name at least one case, or --all");
+      if (list.empty()) throw input::InputError("goldens: name at least one case, or --all");
       for (const auto& f : list) {
         const auto c = cases::load_case(f);
         const json g = cases::make_golden(c);
         json old;
-        if (fs::exists(c.golden_file())) old = spec::load_json_file(c.golden_file());
+        if (fs::exists(c.golden_file())) old = input::load_json_file(c.golden_file());
         std::cout << "== " << c.id << " -> " << c.golden_file() << "\n";
         for (auto it = g["quantities"].begin(); it != g["quantities"].end(); ++it) {
           const json* o = old.is_object() && old.contains("quantities") && old["quantities"].contains(it.key())

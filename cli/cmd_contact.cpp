@@ -9,7 +9,7 @@
 #include "cases/lib/adapters.hpp"
 #include "cli/commands.hpp"
 #include "reference/contact/eepa.hpp"
-#include "spec/csv.hpp"
+#include "input/csv.hpp"
 
 namespace demkit::cli {
 
@@ -22,8 +22,8 @@ void add_contact_commands(CLI::App& app, Action& action) {
   path->add_option("--path", csv, "CSV with columns t,delta[,delta_dot]")->required();
   path->callback([&action] {
     action = [] {
-      const auto block = spec::load_two_body_file(params);
-      const auto p = spec::read_path_csv(csv);
+      const auto block = input::load_two_body_file(params);
+      const auto p = input::read_path_csv(csv);
       const auto c = ref::make_eepa_coeffs(cases::to_reference(block.law));
       const double beta = c.damping_n * std::sqrt(block.mass_star);
       ref::NormalState s;

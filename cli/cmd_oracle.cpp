@@ -28,8 +28,8 @@ void add_oracle_commands(CLI::App& app, Action& action) {
   col->add_option("--v0", v0, "approach speed at first touch, m/s")->required();
   col->callback([&action] {
     action = [] {
-      const auto b = spec::load_two_body_file(params);
-      if (!(v0 > 0) || !std::isfinite(v0)) throw spec::InputError("--v0: must be a finite number > 0");
+      const auto b = input::load_two_body_file(params);
+      if (!(v0 > 0) || !std::isfinite(v0)) throw input::InputError("--v0: must be a finite number > 0");
       const auto r = oracles::collide(cases::to_oracle(b.law, b.mass_star), v0);
       nlohmann::json j;
       j["restitution"] = num(r.restitution, r.stuck);
@@ -45,7 +45,7 @@ void add_oracle_commands(CLI::App& app, Action& action) {
   cap->add_option("--params", params, "contact-law block (SPEC §9 + mass_star)")->required();
   cap->callback([&action] {
     action = [] {
-      const auto b = spec::load_two_body_file(params);
+      const auto b = input::load_two_body_file(params);
       nlohmann::json j;
       try {
         j["capture_velocity"] = oracles::capture_velocity(cases::to_oracle(b.law, b.mass_star));

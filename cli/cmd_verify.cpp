@@ -15,7 +15,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 #include "verify/collision_check.hpp"
 #include "verify/format.hpp"
 #include "verify/fuzz.hpp"
@@ -43,7 +43,7 @@ VerifyArgs& args() {
 }
 
 void require(bool ok, const std::string& what) {
-  if (!ok) throw spec::InputError(what);
+  if (!ok) throw input::InputError(what);
 }
 
 verify::Tolerance tolerance() {
@@ -63,13 +63,13 @@ void write_file(const std::string& path, const std::string& text, const char* op
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw spec::InputError(std::string(option) + ": cannot write " + path);
+    if (!out) throw input::InputError(std::string(option) + ": cannot write " + path);
     out << text;
-    if (!out.flush()) throw spec::InputError(std::string(option) + ": cannot write " + path);
+    if (!out.flush()) throw input::InputError(std::string(option) + ": cannot write " + path);
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw spec::InputError(std::string(option) + ": cannot write " + path + ": " + ec.message());
+  if (ec) throw input::InputError(std::string(option) + ": cannot write " + path + ": " + ec.message());
 }
 
 std::string trace_csv(const verify::Trace& tr) {

@@ -1,5 +1,5 @@
 // Sub-command registration of the single `demkit` binary. Each command is a function that
-// returns the process exit code; spec::InputError thrown from a command becomes one stderr
+// returns the process exit code; input::InputError thrown from a command becomes one stderr
 // line and exit code 2 (in main.cpp).
 #pragma once
 

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.hpp"
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"demkit: verification kit for the EEPA adhesive elasto-plastic contact law"};
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   }
   try {
     return action ? action() : 2;
-  } catch (const demkit::spec::InputError& e) {
+  } catch (const demkit::input::InputError& e) {
     std::cerr << "demkit: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -15,14 +15,14 @@ add_library(demkit_verify STATIC
   dt_study.cpp
   report_collision.cpp
   plugin.cpp
-  test_path.cpp
+  drive_path.cpp
   plugin_check.cpp
   shrink.cpp
   fuzz.cpp
   report_plugin.cpp
 )
 target_include_directories(demkit_verify PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(demkit_verify PUBLIC demkit_oracles demkit_spec PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(demkit_verify PUBLIC demkit_oracles demkit_input PRIVATE ${CMAKE_DL_LIBS})
 
 add_executable(demkit_verify_dt_study tools/dt_study.cpp)
 target_link_libraries(demkit_verify_dt_study PRIVATE demkit_verify)

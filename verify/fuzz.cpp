@@ -18,7 +18,7 @@ FuzzReport fuzz_plugin(const Plugin& plugin, const LawInput& in, const FuzzOptio
       r.failing_path = i;
       r.original = p;
       r.original_mismatch = *m;
-      const FailCheck fails = [&](const TestPath& c) { return check_path(plugin, in, c, opt.tol); };
+      const FailCheck fails = [&](const DrivePath& c) { return check_path(plugin, in, c, opt.tol); };
       r.minimal = shrink(p, *m, fails, r.scale.delta_c);
       break;
     }

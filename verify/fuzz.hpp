@@ -24,7 +24,7 @@ struct FuzzReport {
   PathScale scale;
   std::size_t paths_run = 0, steps_run = 0, ramps_run = 0;
   std::optional<std::size_t> failing_path;  // 0-based index of the first failing path
-  TestPath original;
+  DrivePath original;
   Mismatch original_mismatch;
   std::optional<ShrinkResult> minimal;
   TraceVerdict standard;  // the plug-in along standard_path(scale), judged as a trace

@@ -1,10 +1,10 @@
 #include "verify/law_input.hpp"
 
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 
 namespace demkit::verify {
 
-oracles::Law to_oracle_law(const spec::TwoBodyBlock& b) {
+oracles::Law to_oracle_law(const input::TwoBodyBlock& b) {
   oracles::Law l{};
   l.k1 = b.law.k1;
   l.k2 = b.law.k2;
@@ -20,9 +20,9 @@ oracles::Law to_oracle_law(const spec::TwoBodyBlock& b) {
 
 LawInput load_law(const std::string& path) {
   LawInput in;
-  in.block = spec::load_two_body_file(path, /*mass_required=*/false);
+  in.block = input::load_two_body_file(path, /*mass_required=*/false);
   if (in.block.law.e < 1.0 && !(in.block.mass_star > 0))
-    throw spec::InputError(path + ".mass_star: missing (required when e < 1: the dashpot needs m*)");
+    throw input::InputError(path + ".mass_star: missing (required when e < 1: the dashpot needs m*)");
   in.law = to_oracle_law(in.block);
   return in;
 }

@@ -5,19 +5,19 @@
 #include <string>
 
 #include "demkit/oracles/law.hpp"
-#include "spec/law_block.hpp"
+#include "input/law_block.hpp"
 
 namespace demkit::verify {
 
 struct LawInput {
-  spec::TwoBodyBlock block;
+  input::TwoBodyBlock block;
   oracles::Law law;
 };
 
-oracles::Law to_oracle_law(const spec::TwoBodyBlock& b);
+oracles::Law to_oracle_law(const input::TwoBodyBlock& b);
 
 // Reads P.json (one SPEC §9 block). mass_star (or m1, m2) is required only when e < 1, where the
-// dashpot needs it; otherwise it may be left out. Errors are spec::InputError.
+// dashpot needs it; otherwise it may be left out. Errors are input::InputError.
 LawInput load_law(const std::string& path);
 
 }  // namespace demkit::verify

@@ -2,11 +2,11 @@
 
 #include <dlfcn.h>
 
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 
 namespace demkit::verify {
 
-demkit_law_params to_plugin_params(const spec::TwoBodyBlock& b) {
+demkit_law_params to_plugin_params(const input::TwoBodyBlock& b) {
   demkit_law_params p{};
   p.k1 = b.law.k1;
   p.k2 = b.law.k2;
@@ -24,18 +24,18 @@ demkit_law_params to_plugin_params(const spec::TwoBodyBlock& b) {
   return p;
 }
 
-Plugin::Plugin(const std::string& path, const spec::TwoBodyBlock& params) : path_(path) {
+Plugin::Plugin(const std::string& path, const input::TwoBodyBlock& params) : path_(path) {
   // A path without '/' would make dlopen search the system library path; make it relative.
   const std::string open = path.find('/') == std::string::npos ? "./" + path : path;
   lib_ = dlopen(open.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!lib_) {
     const char* e = dlerror();
-    throw spec::InputError(path + ": cannot load plug-in: " + (e ? e : "dlopen failed"));
+    throw input::InputError(path + ": cannot load plug-in: " + (e ? e : "dlopen failed"));
   }
   auto fail = [&](const std::string& what) {
     dlclose(lib_);
     lib_ = nullptr;
-    throw spec::InputError(path + ": " + what);
+    throw input::InputError(path + ": " + what);
   };
   void* sym = dlsym(lib_, DEMKIT_PLUGIN_ENTRY_SYMBOL);
   if (!sym) fail("no symbol " DEMKIT_PLUGIN_ENTRY_SYMBOL " (not a demkit contact plug-in)");

@@ -1,5 +1,5 @@
 // Loading a contact plug-in (include/demkit/contact_plugin.h): dlopen, the entry symbol, the
-// ABI version check, and one handle per parameter set. Every failure is a spec::InputError
+// ABI version check, and one handle per parameter set. Every failure is a input::InputError
 // naming the library and the rule (bad input: exit 2).
 #pragma once
 
@@ -8,14 +8,14 @@
 
 #include "demkit/contact_plugin.h"
 #include "demkit/oracles/law.hpp"
-#include "spec/law_block.hpp"
+#include "input/law_block.hpp"
 
 namespace demkit::verify {
 
 class Plugin {
  public:
   // Opens LIB and checks the ABI; creates a handle for `params`.
-  Plugin(const std::string& path, const spec::TwoBodyBlock& params);
+  Plugin(const std::string& path, const input::TwoBodyBlock& params);
   ~Plugin();
   Plugin(const Plugin&) = delete;
   Plugin& operator=(const Plugin&) = delete;
@@ -36,6 +36,6 @@ class Plugin {
   void* handle_ = nullptr;
 };
 
-demkit_law_params to_plugin_params(const spec::TwoBodyBlock& b);
+demkit_law_params to_plugin_params(const input::TwoBodyBlock& b);
 
 }  // namespace demkit::verify

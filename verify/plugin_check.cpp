@@ -15,7 +15,7 @@ struct RampOracle {
   double scale = 0;
 };
 
-RampOracle ramp_oracle(const LawInput& in, LawModel& m, const TestPath& p) {
+RampOracle ramp_oracle(const LawInput& in, LawModel& m, const DrivePath& p) {
   RampOracle r;
   const double d = p.steps.empty() ? 0.0 : p.steps.back().delta;
   const auto& b = in.block.law;
@@ -38,7 +38,7 @@ RampOracle ramp_oracle(const LawInput& in, LawModel& m, const TestPath& p) {
 
 }  // namespace
 
-std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, const TestPath& p,
+std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, const DrivePath& p,
                                    const Tolerance& tol) {
   // the oracle first: the tolerance is scaled to the path's largest force
   LawModel m(in.law);
@@ -76,7 +76,7 @@ std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, con
   return std::nullopt;
 }
 
-Trace plugin_trace(const Plugin& plugin, const TestPath& p, const std::string& source) {
+Trace plugin_trace(const Plugin& plugin, const DrivePath& p, const std::string& source) {
   Trace tr;
   tr.source = source;
   demkit_contact_state st{};

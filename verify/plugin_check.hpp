@@ -10,7 +10,7 @@
 #include "verify/law_input.hpp"
 #include "verify/model.hpp"
 #include "verify/plugin.hpp"
-#include "verify/test_path.hpp"
+#include "verify/drive_path.hpp"
 #include "verify/tolerance.hpp"
 #include "verify/trace.hpp"
 
@@ -26,10 +26,10 @@ struct Mismatch {
 };
 
 // The first step where the plug-in leaves the tolerance, if any.
-std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, const TestPath& path,
+std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, const DrivePath& path,
                                    const Tolerance& tol);
 
 // The plug-in's normal force along the normal steps as a trace (for the trace judge).
-Trace plugin_trace(const Plugin& plugin, const TestPath& path, const std::string& source);
+Trace plugin_trace(const Plugin& plugin, const DrivePath& path, const std::string& source);
 
 }  // namespace demkit::verify

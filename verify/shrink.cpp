@@ -6,7 +6,7 @@ namespace demkit::verify {
 namespace {
 
 // Everything after the failing step is irrelevant.
-TestPath truncate(TestPath p, const Mismatch& m) {
+DrivePath truncate(DrivePath p, const Mismatch& m) {
   if (!m.tangential) {
     p.steps.resize(m.step + 1);
     p.ramp_steps = 0;
@@ -23,9 +23,9 @@ double round_to(double x, double unit, int decimals) {
 
 class Shrinker {
  public:
-  Shrinker(const TestPath& p, const Mismatch& m, const FailCheck& f) : cur_(truncate(p, m)), mm_(m), fails_(f) {}
+  Shrinker(const DrivePath& p, const Mismatch& m, const FailCheck& f) : cur_(truncate(p, m)), mm_(m), fails_(f) {}
 
-  bool attempt(const TestPath& cand) {
+  bool attempt(const DrivePath& cand) {
     ++evaluations_;
     if (auto m = fails_(cand)) {
       cur_ = truncate(cand, *m);
@@ -39,7 +39,7 @@ class Shrinker {
     bool changed = false;
     for (std::size_t chunk = std::max<std::size_t>(cur_.steps.size() / 2, 1); chunk >= 1; chunk /= 2) {
       for (std::size_t i = 0; i < cur_.steps.size();) {
-        TestPath c = cur_;
+        DrivePath c = cur_;
         c.steps.erase(c.steps.begin() + static_cast<long>(i),
                       c.steps.begin() + static_cast<long>(std::min(i + chunk, c.steps.size())));
         if (attempt(c)) changed = true;
@@ -53,10 +53,10 @@ class Shrinker {
   bool shorten_ramp() {
     bool changed = false;
     while (cur_.ramp_steps > 1) {
-      TestPath c = cur_;  // half the steps, twice the speed: the same final displacement
+      DrivePath c = cur_;  // half the steps, twice the speed: the same final displacement
       c.ramp_steps = cur_.ramp_steps / 2;
       c.ramp_v = cur_.ramp_v * static_cast<double>(cur_.ramp_steps) / static_cast<double>(c.ramp_steps);
-      TestPath d = cur_;
+      DrivePath d = cur_;
       d.ramp_steps = cur_.ramp_steps - 1;
       if (attempt(c) || attempt(d)) changed = true;
       else break;
@@ -67,7 +67,7 @@ class Shrinker {
   bool simplify_values(double dc) {
     bool changed = false;
     {
-      TestPath c = cur_;
+      DrivePath c = cur_;
       bool any = false;
       for (auto& s : c.steps) {
         any = any || s.delta_dot != 0;
@@ -77,7 +77,7 @@ class Shrinker {
     }
     for (std::size_t i = 0; i < cur_.steps.size(); ++i) {
       if (cur_.steps[i].delta_dot != 0) {
-        TestPath c = cur_;
+        DrivePath c = cur_;
         c.steps[i].delta_dot = 0;
         if (attempt(c)) changed = true;
       }
@@ -85,7 +85,7 @@ class Shrinker {
         const double d = cur_.steps[i].delta;
         const double r = d <= 0 ? 0.0 : round_to(d, dc, dec);
         if (r == d || (d > 0 && !(r > 0))) continue;
-        TestPath c = cur_;
+        DrivePath c = cur_;
         c.steps[i].delta = r;
         if (attempt(c)) {
           changed = true;
@@ -96,7 +96,7 @@ class Shrinker {
       for (int dec = 0; dec <= 2 && v != 0; ++dec) {
         const double r = round_to(v, vu, dec);
         if (r == v || r == 0) continue;
-        TestPath c = cur_;
+        DrivePath c = cur_;
         c.steps[i].delta_dot = r;
         if (attempt(c)) {
           changed = true;
@@ -109,7 +109,7 @@ class Shrinker {
       for (int dec = 0; dec <= 3; ++dec) {
         const double r = round_to(cur_.ramp_v, vu, dec);
         if (r == cur_.ramp_v || r == 0) continue;
-        TestPath c = cur_;
+        DrivePath c = cur_;
         c.ramp_v = r;
         if (attempt(c)) {
           changed = true;
@@ -123,7 +123,7 @@ class Shrinker {
   ShrinkResult result() const { return {cur_, mm_, evaluations_}; }
 
  private:
-  TestPath cur_;
+  DrivePath cur_;
   Mismatch mm_;
   const FailCheck& fails_;
   std::size_t evaluations_ = 0;
@@ -131,7 +131,7 @@ class Shrinker {
 
 }  // namespace
 
-ShrinkResult shrink(const TestPath& failing, const Mismatch& m, const FailCheck& fails, double dc) {
+ShrinkResult shrink(const DrivePath& failing, const Mismatch& m, const FailCheck& fails, double dc) {
   Shrinker s(failing, m, fails);
   for (int round = 0; round < 30; ++round) {
     bool changed = s.remove_chunks();

@@ -9,19 +9,19 @@
 #include <optional>
 
 #include "verify/plugin_check.hpp"
-#include "verify/test_path.hpp"
+#include "verify/drive_path.hpp"
 
 namespace demkit::verify {
 
-using FailCheck = std::function<std::optional<Mismatch>(const TestPath&)>;
+using FailCheck = std::function<std::optional<Mismatch>(const DrivePath&)>;
 
 struct ShrinkResult {
-  TestPath path;
+  DrivePath path;
   Mismatch mismatch;
   std::size_t evaluations = 0;
 };
 
-ShrinkResult shrink(const TestPath& failing, const Mismatch& m, const FailCheck& fails,
+ShrinkResult shrink(const DrivePath& failing, const Mismatch& m, const FailCheck& fails,
                     double delta_c);
 
 }  // namespace demkit::verify

@@ -1,11 +1,11 @@
 #include "verify/trace.hpp"
 
-#include "spec/csv.hpp"
+#include "input/csv.hpp"
 
 namespace demkit::verify {
 
 Trace load_trace(const std::string& path) {
-  const auto csv = spec::read_csv(path, {"t", "delta", "delta_dot", "f_n"}, {"f_hys", "delta_p"},
+  const auto csv = input::read_csv(path, {"t", "delta", "delta_dot", "f_n"}, {"f_hys", "delta_p"},
                                   /*allow_extra=*/true);
   Trace tr;
   tr.source = path;
@@ -18,7 +18,7 @@ Trace load_trace(const std::string& path) {
   tr.line = csv.line;
   for (std::size_t i = 1; i < tr.rows(); ++i)
     if (tr.t[i] < tr.t[i - 1])
-      throw spec::InputError(path + ":" + std::to_string(tr.line[i]) + ": column 't': must not decrease");
+      throw input::InputError(path + ":" + std::to_string(tr.line[i]) + ": column 't': must not decrease");
   return tr;
 }
 

@@ -1,6 +1,6 @@
 // A force trace of another implementation: one row per step, columns t, delta, delta_dot, f_n
 // (delta_dot > 0 approaching, f_n > 0 repulsive), optionally f_hys and delta_p; other extra
-// columns are allowed and ignored. Read with spec::read_csv (errors name file:line).
+// columns are allowed and ignored. Read with input::read_csv (errors name file:line).
 #pragma once
 
 #include <cstddef>

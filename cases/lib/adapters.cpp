@@ -5,9 +5,9 @@
 
 namespace demkit::cases {
 
-ref::EepaParams to_reference(const spec::LawBlock& b) { return ref::scene::eepa_params(b); }
+ref::EepaParams to_reference(const input::LawBlock& b) { return ref::scene::eepa_params(b); }
 
-ref::HertzMindlinParams to_reference(const spec::HertzMindlinBlock& b) {
+ref::HertzMindlinParams to_reference(const input::HertzMindlinBlock& b) {
   ref::HertzMindlinParams p;
   p.G = b.G;
   p.nu = b.nu;
@@ -18,8 +18,8 @@ ref::HertzMindlinParams to_reference(const spec::HertzMindlinBlock& b) {
   return p;
 }
 
-oracles::Law to_oracle(const spec::LawBlock& b, double mass_star) {
-  spec::TwoBodyBlock t;
+oracles::Law to_oracle(const input::LawBlock& b, double mass_star) {
+  input::TwoBodyBlock t;
   t.law = b;
   t.mass_star = mass_star;
   return verify::to_oracle_law(t);

@@ -4,12 +4,12 @@
 
 #include "demkit/oracles/law.hpp"
 #include "reference/contact/params.hpp"
-#include "spec/law_block.hpp"
+#include "input/law_block.hpp"
 
 namespace demkit::cases {
 
-ref::EepaParams to_reference(const spec::LawBlock& b);
-ref::HertzMindlinParams to_reference(const spec::HertzMindlinBlock& b);
-oracles::Law to_oracle(const spec::LawBlock& b, double mass_star);
+ref::EepaParams to_reference(const input::LawBlock& b);
+ref::HertzMindlinParams to_reference(const input::HertzMindlinBlock& b);
+oracles::Law to_oracle(const input::LawBlock& b, double mass_star);
 
 }  // namespace demkit::cases

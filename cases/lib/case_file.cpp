@@ -2,16 +2,16 @@
 
 #include <filesystem>
 
-#include "spec/json_reader.hpp"
+#include "input/json_reader.hpp"
 
 namespace demkit::cases {
 namespace {
 
-using spec::ObjectReader;
+using input::ObjectReader;
 
-spec::TwoBodyBlock law_block(ObjectReader& top, bool mass_required) {
+input::TwoBodyBlock law_block(ObjectReader& top, bool mass_required) {
   ObjectReader r(top.value("law"), top.field("law"));
-  auto b = spec::read_two_body(r, mass_required);
+  auto b = input::read_two_body(r, mass_required);
   r.finish();
   return b;
 }
@@ -85,7 +85,7 @@ KindSpec read_kind(const std::string& kind, ObjectReader& r, const std::string& 
   if (kind == "hertz_impact") {
     HertzImpactSpec s;
     ObjectReader h(r.value("hertz_mindlin"), r.field("hertz_mindlin"));
-    s.hm = spec::read_hertz_mindlin(h);
+    s.hm = input::read_hertz_mindlin(h);
     h.finish();
     s.mass = positive(r, "mass");
     s.radius = positive(r, "radius");
@@ -111,7 +111,7 @@ std::string Case::golden_file() const {
 }
 
 Case load_case(const std::string& file) {
-  const auto j = spec::load_json_file(file);
+  const auto j = input::load_json_file(file);
   ObjectReader r(j, file);
   Case c;
   c.file = file;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cases/lib/scene_case.hpp"
-#include "spec/law_block.hpp"
+#include "input/law_block.hpp"
 
 namespace demkit::cases {
 
@@ -22,7 +22,7 @@ namespace demkit::cases {
 // oracle's capture velocity). dt = dt_factor * sqrt(m* / k2_eff), k2_eff = n k2 delta_e^(n-1),
 // delta_e the undamped energy estimate of the peak overlap on the k1 curve.
 struct CollisionSpec {
-  spec::TwoBodyBlock body;
+  input::TwoBodyBlock body;
   std::optional<double> v0, v0_capture_factor;
   double dt_factor = 0.01;
 };
@@ -30,14 +30,14 @@ struct CollisionSpec {
 // Capture velocity by bisection on the reference driver against the oracle's (n = 1 only, or
 // give dt in seconds).
 struct CaptureSpec {
-  spec::TwoBodyBlock body;
+  input::TwoBodyBlock body;
   double dt_factor = 0.01;
 };
 
 // Prescribed overlap path: straight segments between waypoints (m), steps_per_segment samples
 // each; no dashpot (delta_dot = 0).
 struct PathSpec {
-  spec::TwoBodyBlock body;
+  input::TwoBodyBlock body;
   std::vector<double> waypoints;
   int steps_per_segment = 100;
 };
@@ -45,21 +45,21 @@ struct PathSpec {
 // Prescribed-displacement tangential ramp: load to load_to, hold the overlap at hold, slide at
 // v_t for steps steps of dt.
 struct TangentialSpec {
-  spec::TwoBodyBlock body;
+  input::TwoBodyBlock body;
   double load_to = 0, hold = 0, v_t = 0, dt = 0;
   int steps = 0;
 };
 
 // Rolling-friction spin-down of one sphere held at overlap delta on the loading branch.
 struct RollingSpec {
-  spec::TwoBodyBlock body;  // radius required
+  input::TwoBodyBlock body;  // radius required
   double delta = 0, omega0 = 0, inertia = 0, dt = 0;
   int steps = 0;
 };
 
 // Sphere against a Hertz–Mindlin wall (normal impact).
 struct HertzImpactSpec {
-  spec::HertzMindlinBlock hm;
+  input::HertzMindlinBlock hm;
   double mass = 0, radius = 0, v0 = 0, dt_factor = 0.01;
 };
 
@@ -76,7 +76,7 @@ struct Case {
   std::string golden_file() const;  // <file without .json>.golden.json
 };
 
-// Throws spec::InputError naming file and field.
+// Throws input::InputError naming file and field.
 Case load_case(const std::string& file);
 
 // Whether the case has a time step factor (and so the single-case dt convergence study; scene

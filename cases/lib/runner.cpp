@@ -19,11 +19,11 @@ using nlohmann::json;
 
 
 // Peak-overlap estimate on the k1 curve without damping or adhesion: 1/2 m v^2 = k1 d^(n+1)/(n+1).
-double energy_overlap(const spec::LawBlock& l, double m, double v0) {
+double energy_overlap(const input::LawBlock& l, double m, double v0) {
   return std::pow((l.n + 1) * m * v0 * v0 / (2 * l.k1), 1.0 / (l.n + 1));
 }
 
-double eepa_time_scale(const spec::LawBlock& l, double m, double v0) {
+double eepa_time_scale(const input::LawBlock& l, double m, double v0) {
   const double k2_eff = l.n == 1.0 ? l.k2 : l.n * l.k2 * std::pow(energy_overlap(l, m, v0), l.n - 1);
   return std::sqrt(m / k2_eff);
 }

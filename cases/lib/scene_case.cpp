@@ -17,14 +17,14 @@
 #include "demkit/oracles/collision.hpp"
 #include "reference/scene/scene.hpp"
 #include "reference/scene/scene_run.hpp"
-#include "spec/law_block.hpp"
+#include "input/law_block.hpp"
 
 namespace demkit::cases {
 namespace {
 
 using nlohmann::json;
-using spec::InputError;
-using spec::ObjectReader;
+using input::InputError;
+using input::ObjectReader;
 using V3 = Eigen::Vector3d;
 using ref::scene::Scene;
 using ref::scene::SceneRun;
@@ -381,7 +381,7 @@ class Probe {
 
 // The raw law blocks of the scene JSON (the truth side reads them itself, never the reference's
 // derived coefficients).
-spec::LawBlock pair_law_block(const json& scene, int ta, int tb, const std::string& where) {
+input::LawBlock pair_law_block(const json& scene, int ta, int tb, const std::string& where) {
   if (!scene.contains("materials")) throw InputError(where + ": the scene has no materials (no pair law)");
   const json& m = scene["materials"];
   if (m.contains("pairs"))
@@ -389,15 +389,15 @@ spec::LawBlock pair_law_block(const json& scene, int ta, int tb, const std::stri
       const int a = p["types"][0].get<int>(), b = p["types"][1].get<int>();
       if (((a == ta && b == tb) || (a == tb && b == ta)) && p.contains("law")) {
         ObjectReader r(p["law"], where + " (pair law)");
-        return spec::read_law(r);
+        return input::read_law(r);
       }
     }
   ObjectReader r(m["default"], where + " (default law)");
-  return spec::read_law(r);
+  return input::read_law(r);
 }
 
 // The Hertz–Mindlin pair block of types (ta, tb), if that pair has one.
-std::optional<spec::HertzMindlinPairBlock> pair_hm_block(const json& scene, int ta, int tb, const std::string& where) {
+std::optional<input::HertzMindlinPairBlock> pair_hm_block(const json& scene, int ta, int tb, const std::string& where) {
   if (!scene.contains("materials")) return std::nullopt;
   const json& m = scene["materials"];
   if (m.contains("pairs"))
@@ -405,22 +405,22 @@ std::optional<spec::HertzMindlinPairBlock> pair_hm_block(const json& scene, int 
       const int a = p["types"][0].get<int>(), b = p["types"][1].get<int>();
       if (((a == ta && b == tb) || (a == tb && b == ta)) && p.contains("hertz_mindlin")) {
         ObjectReader r(p["hertz_mindlin"], where + " (Hertz–Mindlin pair law)");
-        return spec::read_hertz_mindlin_pair(r);
+        return input::read_hertz_mindlin_pair(r);
       }
     }
   return std::nullopt;
 }
 
 // E* of two particles of one material (G, nu): 1/E* = 2 (1 - nu^2)/E.
-double e_star_of_pair(const spec::HertzMindlinPairBlock& h) {
+double e_star_of_pair(const input::HertzMindlinPairBlock& h) {
   const double E = oracles::youngs_modulus(h.G, h.nu);
   return oracles::effective_youngs_modulus(E, h.nu, E, h.nu);
 }
 
 struct WallBlock {
   bool hertz = false;
-  spec::HertzMindlinBlock hm;
-  spec::LawBlock linear;
+  input::HertzMindlinBlock hm;
+  input::LawBlock linear;
 };
 WallBlock wall_block(const json& scene, std::size_t w, const std::string& where) {
   const json& l = scene["walls"][w]["law"];
@@ -428,15 +428,15 @@ WallBlock wall_block(const json& scene, std::size_t w, const std::string& where)
   if (l.contains("hertz_mindlin")) {
     ObjectReader r(l["hertz_mindlin"], where + " (wall law)");
     b.hertz = true;
-    b.hm = spec::read_hertz_mindlin(r);
+    b.hm = input::read_hertz_mindlin(r);
   } else {
     ObjectReader r(l["linear"], where + " (wall law)");
-    b.linear = spec::read_law(r);
+    b.linear = input::read_law(r);
   }
   return b;
 }
 
-double e_star_of(const spec::HertzMindlinBlock& h) {
+double e_star_of(const input::HertzMindlinBlock& h) {
   return oracles::effective_youngs_modulus(oracles::youngs_modulus(h.G, h.nu), h.nu, oracles::youngs_modulus(h.G_wall, h.nu_wall),
                                            h.nu_wall);
 }
@@ -517,7 +517,7 @@ CollisionTruth collision_truth(const Scene& s, const json& scene, const Between&
                  " kg, e = " + num(hm->e);
     return c;
   }
-  const spec::LawBlock l = pair_law_block(scene, ta, tb, where);
+  const input::LawBlock l = pair_law_block(scene, ta, tb, where);
   oracles::Law law = to_oracle(l, c.mass_star / contacts);
   law.e = equivalent_e(l.e, contacts, where);
   c.result = oracles::collide(law, ap.v0, oo);

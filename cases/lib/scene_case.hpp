@@ -66,7 +66,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "spec/json_reader.hpp"
+#include "input/json_reader.hpp"
 
 namespace demkit::cases {
 
@@ -81,7 +81,7 @@ struct SceneSpec {
 };
 
 // Reads "scene" and "measure" from the case object and validates both (loads the scene once).
-SceneSpec read_scene_spec(spec::ObjectReader& top, const std::string& file);
+SceneSpec read_scene_spec(input::ObjectReader& top, const std::string& file);
 
 CaseResult run_scene_case(const Case& c, const SceneSpec& s, const RunOptions& opt);
 

@@ -1,5 +1,5 @@
 // EEPA and Hertz–Mindlin parameter sets of the reference solver (SPEC §1–4, names of §9).
-// Plain data plus the derived coefficients the kernels use; validation lives in the spec/ layer
+// Plain data plus the derived coefficients the kernels use; validation lives in the input/ layer
 // (user input) and in make_* below (programmer errors).
 #pragma once
 

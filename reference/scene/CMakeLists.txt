@@ -1,9 +1,9 @@
-# reference/scene: JSON scene -> DemSystem (strict reading through spec/'s ObjectReader) and the
+# reference/scene: JSON scene -> DemSystem (strict reading through input/ and its ObjectReader) and the
 # scene runner (fixed-body velocity programs, CSV/VTK outputs, observation helpers).
 target_sources(demkit_reference PRIVATE scene.cpp scene_run.cpp)
-target_link_libraries(demkit_reference PUBLIC demkit_spec)
+target_link_libraries(demkit_reference PUBLIC demkit_input)
 
-add_executable(test_ref_scene test_scene.cpp)
+add_executable(test_ref_scene tests/test_scene.cpp)
 target_link_libraries(test_ref_scene PRIVATE demkit_reference GTest::gtest_main)
 target_compile_definitions(test_ref_scene PRIVATE DEMKIT_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(test_ref_scene PROPERTIES LABELS unit)

@@ -12,15 +12,15 @@
 
 #include "reference/body/clump.hpp"
 #include "reference/solver/builder.hpp"
-#include "spec/json_reader.hpp"
-#include "spec/law_block.hpp"
+#include "input/json_reader.hpp"
+#include "input/law_block.hpp"
 
 namespace demkit::ref::scene {
 namespace {
 
 using nlohmann::json;
-using spec::InputError;
-using spec::ObjectReader;
+using input::InputError;
+using input::ObjectReader;
 using V3 = Eigen::Vector3d;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -70,7 +70,7 @@ std::uint64_t positive_int(ObjectReader& r, const char* key, std::uint64_t max =
 
 EepaParams read_law_object(const json& j, const std::string& where) {
   ObjectReader r(j, where);
-  const auto b = spec::read_law(r);
+  const auto b = input::read_law(r);
   r.finish();
   return eepa_params(b);
 }
@@ -516,7 +516,7 @@ void apply_time_step(ObjectReader& r, Scene& s, const std::vector<std::string>& 
 
 }  // namespace
 
-EepaParams eepa_params(const spec::LawBlock& b) {
+EepaParams eepa_params(const input::LawBlock& b) {
   EepaParams p;
   p.k1 = b.k1;
   p.k2 = b.k2;
@@ -696,7 +696,7 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
       std::string label = "walls[" + std::to_string(i) + "]" + (name.empty() ? "" : " (" + name + ")");
       if (hm) {
         ObjectReader h(law.value("hertz_mindlin"), law.field("hertz_mindlin"));
-        const auto b = spec::read_hertz_mindlin(h);
+        const auto b = input::read_hertz_mindlin(h);
         h.finish();
         HertzMindlinParams p;
         p.G = b.G;
@@ -840,7 +840,7 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
       T = static_cast<int>(t);
     }
     std::vector<std::optional<EepaParams>> laws(static_cast<std::size_t>(T * T));
-    std::vector<std::optional<spec::HertzMindlinPairBlock>> hms(static_cast<std::size_t>(T * T));
+    std::vector<std::optional<input::HertzMindlinPairBlock>> hms(static_cast<std::size_t>(T * T));
     pair_names.assign(static_cast<std::size_t>(T * T), "");
     if (const auto* pa = mr.find("pairs")) {
       if (!pa->is_array()) mr.fail("pairs", "must be an array of {types: [a, b], law: {..}} or {types: [a, b], hertz_mindlin: {..}}");
@@ -860,7 +860,7 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
           pair_names[ab] = pair_names[ba] = "materials.pairs[" + std::to_string(i) + "].law";
         } else {
           ObjectReader h(p.value("hertz_mindlin"), p.field("hertz_mindlin"));
-          hms[ab] = hms[ba] = spec::read_hertz_mindlin_pair(h);
+          hms[ab] = hms[ba] = input::read_hertz_mindlin_pair(h);
           h.finish();
           pair_names[ab] = pair_names[ba] = "materials.pairs[" + std::to_string(i) + "].hertz_mindlin";
         }
@@ -907,7 +907,7 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
 }
 
 Scene load_scene_file(const std::string& path, const LoadOptions& opt) {
-  return load_scene(spec::load_json_file(path), path, opt);
+  return load_scene(input::load_json_file(path), path, opt);
 }
 
 }  // namespace demkit::ref::scene

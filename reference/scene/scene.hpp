@@ -1,6 +1,6 @@
 // Scenes as data: a JSON object -> a DemSystem plus everything a run needs (step count, solver
 // options, velocity programs of fixed bodies, outputs). Strict input: every object is read with
-// spec::ObjectReader, unknown keys are errors, and every error is a spec::InputError whose
+// input::ObjectReader, unknown keys are errors, and every error is a input::InputError whose
 // message names the field ("case.json: scene.bodies[3].density: must be > 0 (got -1)").
 //
 // Format (all lengths m, times s, masses kg; see README "Scenes (multi-body cases)"):
@@ -77,15 +77,15 @@
 #include <vector>
 
 #include "reference/solver/solver.hpp"
-#include "spec/law_block.hpp"
+#include "input/law_block.hpp"
 #include "reference/solver/system.hpp"
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 
 namespace demkit::ref::scene {
 
 // SPEC §9 law block (read by spec/) -> the solver's EEPA parameters. The one conversion: the case
 // runner's adapters use it too.
-EepaParams eepa_params(const spec::LawBlock& b);
+EepaParams eepa_params(const input::LawBlock& b);
 
 
 struct BodySegment {
@@ -152,7 +152,7 @@ struct LoadOptions {
   std::optional<std::uint64_t> seed;   // replaces the scene's seed (seed ensembles)
 };
 
-// `where` prefixes every message. Throws spec::InputError.
+// `where` prefixes every message. Throws input::InputError.
 Scene load_scene(const nlohmann::json& j, const std::string& where, const LoadOptions& opt = {});
 Scene load_scene_file(const std::string& path, const LoadOptions& opt = {});
 

@@ -57,7 +57,7 @@ void SceneRun::step() {
   solver_.step();
   apply_programs();
   if (!meta_.has_pair_law && solver_.steps() % 64 == 0 && solver_.sphere_contacts() > 0)
-    throw spec::InputError(meta_.where + ".materials: bodies touch at t = " + std::to_string(solver_.time()) +
+    throw input::InputError(meta_.where + ".materials: bodies touch at t = " + std::to_string(solver_.time()) +
                            " s but the scene gives no pair law (add materials)");
   sample();
 }

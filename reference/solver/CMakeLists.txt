@@ -1,5 +1,5 @@
 target_sources(demkit_reference PRIVATE solver.cpp builder.cpp)
 
-add_executable(test_solver test_solver.cpp)
+add_executable(test_solver tests/test_solver.cpp)
 target_link_libraries(test_solver PRIVATE demkit_reference GTest::gtest_main)
 gtest_discover_tests(test_solver PROPERTIES LABELS unit)

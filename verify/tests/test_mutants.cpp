@@ -17,8 +17,8 @@ namespace {
 
 enum class Params { rich, clamp_adhesive, clamp };
 
-spec::TwoBodyBlock block(Params p) {
-  spec::TwoBodyBlock b;
+input::TwoBodyBlock block(Params p) {
+  input::TwoBodyBlock b;
   auto& l = b.law;
   l.mu = 0.5;
   l.e = 0.4;

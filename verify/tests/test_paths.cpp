@@ -8,10 +8,10 @@
 #include <string>
 #include <utility>
 
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 #include "verify/model.hpp"
 #include "verify/shrink.hpp"
-#include "verify/test_path.hpp"
+#include "verify/drive_path.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
@@ -85,7 +85,7 @@ TEST(VerifyPaths, StandardPathHasTheDocumentedStages) {
 
 TEST(VerifyPaths, PathCsvRoundTrips) {
   std::mt19937_64 g(3);
-  TestPath p;
+  DrivePath p;
   do p = random_path(g, {3e-5, 2.5e-6}, 1.0);
   while (p.ramp_steps == 0 || p.steps.empty() || !(p.steps.back().delta > 0));
   const auto q = read_path_file(write("rt.csv", path_csv(p)));
@@ -103,13 +103,13 @@ TEST(VerifyPaths, RampRowsMustBeTrailing) {
   try {
     read_path_file(write("ramp.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0.1\n2,2e-6,0,0\n"));
     FAIL() << "accepted";
-  } catch (const spec::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("ramp.csv:2: column 'v_t': a tangential ramp"), std::string::npos) << e.what();
   }
   try {
     read_path_file(write("ramp2.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0\n2,2e-6,0,0.1\n"));
     FAIL() << "accepted";
-  } catch (const spec::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("ramp2.csv:3: column 'delta'"), std::string::npos) << e.what();
   }
 }
@@ -118,7 +118,7 @@ TEST(VerifyPaths, RampRowsMustBeTrailing) {
 // The minimum is two steps; values are simplified to one decimal of delta_c.
 TEST(VerifyPaths, ShrinkFindsTheMinimum) {
   const double dc = 1e-5;
-  const FailCheck fails = [&](const TestPath& p) -> std::optional<Mismatch> {
+  const FailCheck fails = [&](const DrivePath& p) -> std::optional<Mismatch> {
     bool high = false;
     for (std::size_t i = 0; i < p.steps.size(); ++i) {
       if (high && p.steps[i].delta > 0 && p.steps[i].delta < 0.1 * dc) {

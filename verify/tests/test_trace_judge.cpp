@@ -12,10 +12,10 @@
 #include <string>
 
 #include "demkit/oracles/path.hpp"
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 #include "verify/judge.hpp"
 #include "verify/model.hpp"
-#include "verify/test_path.hpp"
+#include "verify/drive_path.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
@@ -37,7 +37,7 @@ oracles::Law law(double n, double chi, double f0, double kadh, double e, bool li
 }
 
 // The trace of the correct law along a path, from the oracle's path and eq. 7 in closed form.
-Trace oracle_trace(const oracles::Law& l, const TestPath& p) {
+Trace oracle_trace(const oracles::Law& l, const DrivePath& p) {
   std::vector<double> d;
   for (const auto& s : p.steps) d.push_back(s.delta);
   const auto o = oracles::path_oracle(l, d);
@@ -58,7 +58,7 @@ Trace oracle_trace(const oracles::Law& l, const TestPath& p) {
   return tr;
 }
 
-Trace fault_trace(const oracles::Law& l, const TestPath& p, FaultSet f) {
+Trace fault_trace(const oracles::Law& l, const DrivePath& p, FaultSet f) {
   Trace tr = oracle_trace(l, p);
   LawModel m(l, f);
   for (std::size_t i = 0; i < tr.rows(); ++i) tr.f_n[i] = m.step(tr.delta[i], tr.delta_dot[i]).f_n;
@@ -94,22 +94,22 @@ TEST(VerifyTrace, LoadErrorsNameFileLineAndRule) {
       {
         try {
           load_trace(write("nofn.csv", "t,delta,delta_dot\n0,0,0\n"));
-        } catch (const spec::InputError& e) {
+        } catch (const input::InputError& e) {
           EXPECT_NE(std::string(e.what()).find("nofn.csv:1: missing required column 'f_n'"), std::string::npos) << e.what();
           throw;
         }
       },
-      spec::InputError);
+      input::InputError);
   try {
     load_trace(write("tdec.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n2,1e-6,0,0\n1,1e-6,0,0\n"));
     FAIL() << "decreasing t accepted";
-  } catch (const spec::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("tdec.csv:4: column 't': must not decrease"), std::string::npos) << e.what();
   }
   try {
     load_trace(write("nan.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n1,x,0,0\n"));
     FAIL() << "non-number accepted";
-  } catch (const spec::InputError& e) {
+  } catch (const input::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("nan.csv:3: column 'delta'"), std::string::npos) << e.what();
   }
   const auto tr = load_trace(write("extra.csv", "t,delta,delta_dot,f_n,f_hys,delta_p,step\n0,1e-6,0,0.5,0.5,1e-7,3\n"));

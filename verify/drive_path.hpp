@@ -20,7 +20,7 @@ struct PathStep {
   double delta_dot = 0;  // m/s, > 0 approaching
 };
 
-struct TestPath {
+struct DrivePath {
   double dt = 0;  // s, every step
   std::vector<PathStep> steps;
   std::size_t ramp_steps = 0;  // tangential ramp after the normal steps (0: none)
@@ -44,19 +44,19 @@ PathScale path_scale(const oracles::Law& law, std::optional<double> given);
 // A random path: 2-7 segments (virgin load, partial or deep unload, reload past or short of the
 // old maximum, separation to delta <= 0 or exactly 0, a tiny touch), 1-6 steps each, delta_dot
 // the backward difference (or 0 on a fifth of the paths); a ramp on `ramp_probability` of them.
-TestPath random_path(std::mt19937_64& g, const PathScale& scale, double ramp_probability);
+DrivePath random_path(std::mt19937_64& g, const PathScale& scale, double ramp_probability);
 
 // The standard path in units of delta_c: -0.05 -> 1 (virgin) -> 0.8 (unload) -> 1.2 (reload
 // past the old maximum) -> 0.25 (deep unload through the adhesive branch) -> 1.5 (reload from
 // it past every maximum) -> -0.1 (separation) -> 0.5 (a fresh contact) -> -0.05; steps of
 // 0.01 delta_c, delta_dot the step difference over dt (the LIGGGHTS peer's path, scaled).
-TestPath standard_path(const PathScale& scale);
+DrivePath standard_path(const PathScale& scale);
 
-std::string path_csv(const TestPath& p);  // t,delta,delta_dot,v_t
+std::string path_csv(const DrivePath& p);  // t,delta,delta_dot,v_t
 
 // Reads a path CSV (t,delta[,delta_dot][,v_t]; other columns ignored, so a trace replays too).
 // dt = the mean step of t. Rows with v_t != 0 must be the trailing rows, at the last normal
-// row's delta > 0, with delta_dot = 0 and one common v_t. Errors are spec::InputError.
-TestPath read_path_file(const std::string& path);
+// row's delta > 0, with delta_dot = 0 and one common v_t. Errors are input::InputError.
+DrivePath read_path_file(const std::string& path);
 
 }  // namespace demkit::verify

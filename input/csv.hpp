@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 
-namespace demkit::spec {
+namespace demkit::input {
 
 struct CsvTable {
   std::vector<std::string> header;
@@ -29,4 +29,4 @@ struct PathCsv {
 };
 PathCsv read_path_csv(const std::string& path);
 
-}  // namespace demkit::spec
+}  // namespace demkit::input

@@ -1,10 +1,10 @@
-#include "verify/test_path.hpp"
+#include "verify/drive_path.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <charconv>
 
-#include "spec/csv.hpp"
+#include "input/csv.hpp"
 
 namespace demkit::verify {
 
@@ -20,12 +20,12 @@ PathScale path_scale(const oracles::Law& law, std::optional<double> given) {
   return s;
 }
 
-TestPath random_path(std::mt19937_64& g, const PathScale& sc, double ramp_probability) {
+DrivePath random_path(std::mt19937_64& g, const PathScale& sc, double ramp_probability) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   auto uni = [&](double a, double b) { return a + (b - a) * u(g); };
   auto pick = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(g); };
   const double dc = sc.delta_c;
-  TestPath p;
+  DrivePath p;
   p.dt = sc.dt;
   const bool quasi_static = u(g) < 0.2;
   double cur = u(g) < 0.5 ? 0.0 : -uni(0.0, 0.2) * dc, top = 0;
@@ -60,9 +60,9 @@ TestPath random_path(std::mt19937_64& g, const PathScale& sc, double ramp_probab
   return p;
 }
 
-TestPath standard_path(const PathScale& sc) {
+DrivePath standard_path(const PathScale& sc) {
   const double w[] = {-0.05, 1.0, 0.8, 1.2, 0.25, 1.5, -0.1, 0.5, -0.05};
-  TestPath p;
+  DrivePath p;
   p.dt = sc.dt;
   p.steps.push_back({w[0] * sc.delta_c, 0.0});
   for (std::size_t k = 1; k < std::size(w); ++k) {
@@ -84,7 +84,7 @@ std::string num(double x) {
 }
 }  // namespace
 
-std::string path_csv(const TestPath& p) {
+std::string path_csv(const DrivePath& p) {
   std::string out = "t,delta,delta_dot,v_t\n";
   std::size_t k = 0;
   for (const auto& s : p.steps)
@@ -99,35 +99,35 @@ std::string path_csv(const TestPath& p) {
 
 namespace demkit::verify {
 
-TestPath read_path_file(const std::string& file) {
-  const auto csv = spec::read_csv(file, {"t", "delta"}, {"delta_dot", "v_t"}, /*allow_extra=*/true);
+DrivePath read_path_file(const std::string& file) {
+  const auto csv = input::read_csv(file, {"t", "delta"}, {"delta_dot", "v_t"}, /*allow_extra=*/true);
   const auto& t = csv.columns[csv.column("t")];
   const auto& d = csv.columns[csv.column("delta")];
   const int cdd = csv.column("delta_dot"), cvt = csv.column("v_t");
   auto where = [&](std::size_t i, const char* col) {
     return file + ":" + std::to_string(csv.line[i]) + ": column '" + col + "': ";
   };
-  TestPath p;
+  DrivePath p;
   const std::size_t n = csv.rows();
   std::size_t normal = n;
   if (cvt >= 0)
     while (normal > 0 && csv.columns[cvt][normal - 1] != 0.0) --normal;
   for (std::size_t i = 0; i < n; ++i) {
-    if (i > 0 && t[i] < t[i - 1]) throw spec::InputError(where(i, "t") + "must not decrease");
+    if (i > 0 && t[i] < t[i - 1]) throw input::InputError(where(i, "t") + "must not decrease");
     const double dd = cdd >= 0 ? csv.columns[cdd][i] : 0.0;
     if (i < normal) {
       if (cvt >= 0 && csv.columns[cvt][i] != 0.0)
-        throw spec::InputError(where(i, "v_t") + "a tangential ramp (v_t != 0) must be the trailing rows");
+        throw input::InputError(where(i, "v_t") + "a tangential ramp (v_t != 0) must be the trailing rows");
       p.steps.push_back({d[i], dd});
       p.t.push_back(t[i]);
       p.line.push_back(csv.line[i]);
       continue;
     }
     if (normal == 0 || !(d[normal - 1] > 0) || d[i] != d[normal - 1])
-      throw spec::InputError(where(i, "delta") + "a tangential ramp must stay at the last normal row's delta > 0");
-    if (dd != 0.0) throw spec::InputError(where(i, "delta_dot") + "must be 0 on a tangential ramp");
+      throw input::InputError(where(i, "delta") + "a tangential ramp must stay at the last normal row's delta > 0");
+    if (dd != 0.0) throw input::InputError(where(i, "delta_dot") + "must be 0 on a tangential ramp");
     if (csv.columns[cvt][i] != csv.columns[cvt][normal])
-      throw spec::InputError(where(i, "v_t") + "must be constant on a tangential ramp");
+      throw input::InputError(where(i, "v_t") + "must be constant on a tangential ramp");
   }
   p.ramp_steps = n - normal;
   p.ramp_v = p.ramp_steps ? csv.columns[cvt][normal] : 0.0;

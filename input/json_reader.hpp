@@ -7,9 +7,9 @@
 #include <string>
 #include <string_view>
 
-#include "spec/input_error.hpp"
+#include "input/input_error.hpp"
 
-namespace demkit::spec {
+namespace demkit::input {
 
 // Parses a JSON file; a syntax error becomes "PATH: malformed JSON: <parser message>".
 nlohmann::json load_json_file(const std::string& path);
@@ -39,4 +39,4 @@ class ObjectReader {
   std::set<std::string, std::less<>> read_;
 };
 
-}  // namespace demkit::spec
+}  // namespace demkit::input

@@ -34,7 +34,7 @@ json two_spheres() {
 std::string error_of(const json& j) {
   try {
     load_scene(j, "t.json: scene");
-  } catch (const demkit::spec::InputError& e) {
+  } catch (const demkit::input::InputError& e) {
     return e.what();
   }
   return "";

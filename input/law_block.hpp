@@ -6,9 +6,9 @@
 #include <optional>
 #include <string>
 
-#include "spec/json_reader.hpp"
+#include "input/json_reader.hpp"
 
-namespace demkit::spec {
+namespace demkit::input {
 
 struct LawBlock {
   double k1 = 0, k2 = 0, f0 = 0, kadh = 0, n = 1, chi = 1, e = 1;
@@ -45,4 +45,4 @@ HertzMindlinPairBlock read_hertz_mindlin_pair(ObjectReader& r);
 // Whole-file forms used by the CLI: a file that is exactly one such block.
 TwoBodyBlock load_two_body_file(const std::string& path, bool mass_required = true);
 
-}  // namespace demkit::spec
+}  // namespace demkit::input

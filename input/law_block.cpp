@@ -1,8 +1,8 @@
-#include "spec/law_block.hpp"
+#include "input/law_block.hpp"
 
 #include <sstream>
 
-namespace demkit::spec {
+namespace demkit::input {
 namespace {
 std::string num(double x) {
   std::ostringstream o;
@@ -106,4 +106,4 @@ TwoBodyBlock load_two_body_file(const std::string& path, bool mass_required) {
   return t;
 }
 
-}  // namespace demkit::spec
+}  // namespace demkit::input

@@ -3,10 +3,10 @@
 
 #include <fstream>
 
-#include "spec/csv.hpp"
-#include "spec/law_block.hpp"
+#include "input/csv.hpp"
+#include "input/law_block.hpp"
 
-using namespace demkit::spec;
+using namespace demkit::input;
 using nlohmann::json;
 
 namespace {

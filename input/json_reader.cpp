@@ -1,10 +1,10 @@
-#include "spec/json_reader.hpp"
+#include "input/json_reader.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-namespace demkit::spec {
+namespace demkit::input {
 
 nlohmann::json load_json_file(const std::string& path) {
   std::ifstream in(path);
@@ -76,4 +76,4 @@ void ObjectReader::finish() const {
     if (!read_.contains(it.key())) fail(it.key(), "unknown key");
 }
 
-}  // namespace demkit::spec
+}  // namespace demkit::input

@@ -5,10 +5,10 @@
 #include <stdexcept>
 #include <string>
 
-namespace demkit::spec {
+namespace demkit::input {
 
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace demkit::spec
+}  // namespace demkit::input

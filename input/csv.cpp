@@ -1,11 +1,11 @@
-#include "spec/csv.hpp"
+#include "input/csv.hpp"
 
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-namespace demkit::spec {
+namespace demkit::input {
 namespace {
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
@@ -94,4 +94,4 @@ PathCsv read_path_csv(const std::string& path) {
   return p;
 }
 
-}  // namespace demkit::spec
+}  // namespace demkit::input

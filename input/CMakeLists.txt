@@ -1,0 +1,10 @@
+# demkit_input: strict user input (JSON blocks of SPEC §9, numeric CSV). Neutral: used by cases/
+# and cli/, never by reference/ or oracles/.
+add_library(demkit_input STATIC json_reader.cpp law_block.cpp csv.cpp)
+target_include_directories(demkit_input PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(demkit_input PUBLIC nlohmann_json::nlohmann_json)
+
+add_executable(test_input tests/test_input.cpp)
+target_link_libraries(test_input PRIVATE demkit_input GTest::gtest_main)
+target_compile_definitions(test_input PRIVATE DEMKIT_TMP="${CMAKE_CURRENT_BINARY_DIR}")
+gtest_discover_tests(test_input PROPERTIES LABELS unit)
