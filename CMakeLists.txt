@@ -10,6 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(cmake/sanitize.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -32,3 +33,6 @@ foreach(dir input reference oracles plugins verify cases cli bench tests example
   add_subdirectory(${dir})
 endforeach()
 include(cmake/package.cmake)
+if(DEMKIT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -199,8 +199,9 @@ void add_verify_commands(CLI::App& app, Action& action) {
   auto* plug = verify->add_subcommand("plugin", "Drive a contact plug-in (include/demkit/contact_plugin.h)");
   plug->add_option("lib", a.lib, "the plug-in shared library")->required();
   add_common(plug, true);
-  plug->add_option("--paths", a.paths, "number of random paths (default 2000)");
-  plug->add_option("--seed", a.seed, "random seed (default 1)");
+  // checked as text: CLI11 would wrap "-1" into a huge unsigned count
+  plug->add_option("--paths", a.paths, "number of random paths (default 2000)")->check(CLI::Range(1, 10000000));
+  plug->add_option("--seed", a.seed, "random seed (default 1)")->check(CLI::NonNegativeNumber);
   plug->add_option("--delta-scale", a.delta_scale, "overlap scale of the random paths, m");
   plug->add_option("--counterexample", a.counterexample, "write the minimal failing path here (CSV)");
   plug->add_option("--replay", a.replay, "instead: drive the plug-in along this path CSV (t,delta[,delta_dot][,v_t])");

@@ -1,6 +1,7 @@
 // demkit: one binary for the reference solver, the oracles and the cases. The command forms are
 // a stable interface (README "CLI"); bad input exits 2 with one line naming the field and rule.
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "cli/commands.hpp"
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
     return action ? action() : 2;
   } catch (const demkit::input::InputError& e) {
     std::cerr << "demkit: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // a path the user gave cannot be created or written (--out on a file, a read-only folder)
+    std::cerr << "demkit: " << e.path1().string() << ": cannot create or write: " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "demkit: internal error: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 // Strict numeric CSV: a header row, then rows of finite numbers. Errors name file:line.
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -8,9 +9,21 @@
 
 namespace demkit::input {
 
+// How finely a column was printed: the most significant digits of any cell, and whether it is
+// fixed-point (every cell without an exponent and with the same number of decimals).
+struct ColumnPrecision {
+  int digits = 0;  // most significant digits printed in one cell (0 when every cell is zero)
+  bool fixed = false;
+};
+
 struct CsvTable {
   std::vector<std::string> header;
   std::vector<std::vector<double>> columns;  // columns[c][row]
+  // half a unit in the last printed place of each cell (columns[c][row] is exact to +- this):
+  // fixed-point columns by the cell's decimals, others by the column's significant digits
+  // (a %g printer drops trailing zeros, so "0.1" in a 4-digit column is good to 5e-5)
+  std::vector<std::vector<double>> half_unit;
+  std::vector<ColumnPrecision> precision;
   std::vector<int> line;                     // source line of each row
   int column(const std::string& name) const; // -1 when absent
   std::size_t rows() const { return line.size(); }
@@ -20,6 +33,10 @@ struct CsvTable {
 // allow_extra. Every cell must parse as a finite number.
 CsvTable read_csv(const std::string& path, const std::vector<std::string>& required,
                   const std::vector<std::string>& optional, bool allow_extra = false);
+// The same from a stream; `where` names the source in messages.
+CsvTable read_csv(std::istream& in, const std::string& where,
+                  const std::vector<std::string>& required,
+                  const std::vector<std::string>& optional, bool allow_extra = false);
 
 // The prescribed path of `demkit contact path` (columns t, delta[, delta_dot]); t must not
 // decrease.
@@ -28,5 +45,6 @@ struct PathCsv {
   bool has_delta_dot = false;
 };
 PathCsv read_path_csv(const std::string& path);
+PathCsv read_path_csv(std::istream& in, const std::string& where);
 
 }  // namespace demkit::input

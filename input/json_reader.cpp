@@ -1,28 +1,163 @@
 #include "input/json_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace demkit::input {
+namespace {
+
+using nlohmann::json;
+
+// "file:line:column" of a byte offset into the text (1-based, as editors count).
+std::string position(const std::string& where, std::string_view text, std::size_t offset) {
+  offset = std::min(offset, text.size());
+  std::size_t line = 1, col = 1;
+  for (std::size_t i = 0; i < offset; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      col = 1;
+    } else {
+      ++col;
+    }
+  }
+  // nlohmann reports the offset just past the offending token
+  if (col > 1) --col;
+  return where + ":" + std::to_string(line) + ":" + std::to_string(col);
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] parse error at line 1,
+// column 5: " prefix (we print our own position).
+std::string rule_of(const std::string& what) {
+  std::string s = what;
+  if (const auto b = s.find("] "); s.rfind("[json.exception.", 0) == 0 && b != std::string::npos)
+    s = s.substr(b + 2);
+  if (s.rfind("parse error", 0) == 0)
+    if (const auto c = s.find(": "); c != std::string::npos) s = s.substr(c + 2);
+  return s;
+}
+
+// The DOM builder of nlohmann plus what it does not check: a key repeated in one object
+// (nlohmann silently keeps the last), nesting deeper than kMaxDepth (the copies and printers
+// recurse), and numbers outside the double range (nlohmann's out_of_range.406, which is not a
+// parse_error).
+class StrictSax : public nlohmann::detail::json_sax_dom_parser<json> {
+ public:
+  static constexpr std::size_t kMaxDepth = 64;
+  using Base = nlohmann::detail::json_sax_dom_parser<json>;
+  StrictSax(json& root, const std::string& where, std::string_view text)
+      : Base(root, false), where_(where), text_(text) {}
+
+  bool start_object(std::size_t n) {
+    enter();
+    frames_.push_back({true, {}, {}, 0});
+    return Base::start_object(n);
+  }
+  bool key(std::string& k) {
+    auto& f = frames_.back();
+    for (const auto& seen : f.keys)
+      if (seen == k) throw InputError(where_ + ": " + path(k) + ": duplicate key (a JSON object must not repeat a key)");
+    f.keys.push_back(k);
+    f.current = k;
+    return Base::key(k);
+  }
+  bool end_object() {
+    frames_.pop_back();
+    advance();
+    return Base::end_object();
+  }
+  bool start_array(std::size_t n) {
+    enter();
+    frames_.push_back({false, {}, {}, 0});
+    return Base::start_array(n);
+  }
+  bool end_array() {
+    frames_.pop_back();
+    advance();
+    return Base::end_array();
+  }
+  bool null() { return advance(), Base::null(); }
+  bool boolean(bool v) { return advance(), Base::boolean(v); }
+  bool number_integer(json::number_integer_t v) { return advance(), Base::number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return advance(), Base::number_unsigned(v); }
+  bool number_float(json::number_float_t v, const std::string& s) {
+    advance();
+    return Base::number_float(v, s);
+  }
+  bool string(std::string& v) { return advance(), Base::string(v); }
+  template <class Exception>
+  bool parse_error(std::size_t offset, const std::string& token, const Exception& ex) {
+    std::string rule = rule_of(ex.what());
+    if (ex.id == 406) rule = "number outside the range of a double: '" + token + "'";
+    throw InputError(position(where_, text_, offset) + ": malformed JSON: " + rule);
+  }
+
+ private:
+  struct Frame {
+    bool object;
+    std::vector<std::string> keys;
+    std::string current;
+    std::size_t index;
+  };
+  void enter() const {
+    if (frames_.size() >= kMaxDepth)
+      throw InputError(where_ + ": " + path("") + ": nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  }
+  void advance() {
+    if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+  }
+  std::string path(const std::string& last) const {
+    std::string p;
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const auto& f = frames_[i];
+      const bool is_last = i + 1 == frames_.size();
+      if (f.object) {
+        const std::string& k = is_last ? last : f.current;
+        if (k.empty() && is_last) break;
+        if (!p.empty()) p += '.';
+        p += k;
+      } else {
+        p += '[';
+        p += std::to_string(f.index);
+        p += ']';
+      }
+    }
+    return p.empty() ? "(top level)" : p;
+  }
+
+  std::string where_;
+  std::string_view text_;
+  std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+nlohmann::json parse_json(std::string_view text, const std::string& where) {
+  json root;
+  StrictSax sax(root, where, text);
+  // strict: trailing content after the value is an error; no comments
+  json::sax_parse(text.begin(), text.end(), &sax, json::input_format_t::json, true, false);
+  if (root.is_discarded()) throw InputError(where + ": malformed JSON");
+  return root;
+}
 
 nlohmann::json load_json_file(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::stringstream ss;
   ss << in.rdbuf();
-  try {
-    return nlohmann::json::parse(ss.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": malformed JSON: " + e.what());
-  }
+  if (in.bad()) throw InputError(path + ": cannot read file");
+  return parse_json(ss.str(), path);
 }
 
 ObjectReader::ObjectReader(const nlohmann::json& j, std::string where)
     : j_(j), where_(std::move(where)) {
   if (!j_.is_object()) throw InputError(where_ + ": must be a JSON object");
 }
-
 bool ObjectReader::has(std::string_view key) const { return j_.contains(std::string(key)); }
 
 void ObjectReader::fail(std::string_view key, std::string_view rule) const {

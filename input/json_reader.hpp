@@ -11,7 +11,11 @@
 
 namespace demkit::input {
 
-// Parses a JSON file; a syntax error becomes "PATH: malformed JSON: <parser message>".
+// Parses JSON text strictly: a syntax error, a number outside the double range, a key repeated
+// in one object or nesting deeper than 64 levels is an InputError naming `where`:line:column
+// (or the key's path) and the rule.
+nlohmann::json parse_json(std::string_view text, const std::string& where);
+// The same for a file; `path` is the `where` of the messages.
 nlohmann::json load_json_file(const std::string& path);
 
 class ObjectReader {

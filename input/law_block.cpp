@@ -1,9 +1,12 @@
 #include "input/law_block.hpp"
 
+#include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace demkit::input {
 namespace {
+constexpr double kMaxExponent = 10;
 std::string num(double x) {
   std::ostringstream o;
   o.precision(10);
@@ -23,10 +26,12 @@ LawBlock read_law(ObjectReader& r) {
   if (!(b.f0 <= 0)) r.fail("f0", "must be <= 0, negative = attractive (got " + num(b.f0) + ")");
   b.kadh = r.number("kadh");
   if (!(b.kadh >= 0)) r.fail("kadh", "must be >= 0 (got " + num(b.kadh) + ")");
+  // exponents above kMaxExponent are no DEM law: overlaps ~1e-6 m to such powers leave the
+  // double range, and the oracles' root finders then never converge
   b.n = r.number_or("n", 1.0);
-  if (!(b.n > 0)) r.fail("n", "must be > 0 (got " + num(b.n) + ")");
+  if (!(b.n > 0 && b.n <= kMaxExponent)) r.fail("n", "must be in (0, 10] (got " + num(b.n) + ")");
   b.chi = r.number_or("chi", b.n);
-  if (!(b.chi > 0)) r.fail("chi", "must be > 0 (got " + num(b.chi) + ")");
+  if (!(b.chi > 0 && b.chi <= kMaxExponent)) r.fail("chi", "must be in (0, 10] (got " + num(b.chi) + ")");
   b.e = r.number("e");
   if (!(b.e > 0 && b.e <= 1)) r.fail("e", "must be in (0, 1] (got " + num(b.e) + ")");
   b.kt = r.number_or("kt", 2.0 / 7.0 * b.k1);
@@ -56,10 +61,21 @@ TwoBodyBlock read_two_body(ObjectReader& r, bool mass_required) {
     t.m2 = r.number("m2");
     if (!(*t.m1 > 0)) r.fail("m1", "must be > 0 (got " + num(*t.m1) + ")");
     if (!(*t.m2 > 0)) r.fail("m2", "must be > 0 (got " + num(*t.m2) + ")");
-    t.mass_star = *t.m1 * *t.m2 / (*t.m1 + *t.m2);
+    t.mass_star = 1 / (1 / *t.m1 + 1 / *t.m2);  // m1 m2 / (m1 + m2) without overflowing m1 m2
+    if (!(t.mass_star > 0 && std::isfinite(t.mass_star)))
+      r.fail("m1", "m1 m2 / (m1 + m2) must be a finite number > 0 (got " + num(t.mass_star) + ")");
   } else if (mass_required) {
     r.fail("mass_star", "missing (required: mass_star, or m1 and m2)");
   }
+  // the contact's time scale sqrt(m*/k) must be a finite number > 0 for every stiffness (the
+  // oracles and the dt rules divide by it)
+  if (t.mass_star > 0)
+    for (const auto& [key, k] : {std::pair{"k1", t.law.k1}, {"k2", t.law.k2}, {"kt", t.law.kt}}) {
+      const double w2 = k / t.mass_star;
+      if (k > 0 && !(std::isfinite(w2) && w2 > 0 && std::isfinite(std::sqrt(t.mass_star / k))))
+        r.fail(key, "with mass_star = " + num(t.mass_star) + " kg gives a time scale sqrt(m*/" + key +
+                        ") outside the double range");
+    }
   if (r.has("radius")) {
     t.radius = r.number("radius");
     if (!(*t.radius > 0)) r.fail("radius", "must be > 0 (got " + num(*t.radius) + ")");

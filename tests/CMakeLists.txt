@@ -45,3 +45,11 @@ get_target_property(ref_links demkit_reference LINK_LIBRARIES)
 if(ref_links MATCHES "oracles")
   message(FATAL_ERROR "demkit_reference links the oracles: ${ref_links}")
 endif()
+
+# The bad-input catalogue (tests/bad_input/catalogue.txt): exit 2, one stderr line, no stdout,
+# no file left behind, for every parser and flag; fuzz crashes become entries once fixed.
+add_test(NAME cli:bad-input
+         COMMAND ${CMAKE_COMMAND} -DDEMKIT=$<TARGET_FILE:demkit> -DPLUGIN=$<TARGET_FILE:demkit_plugin_eepa_correct>
+                 -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/bad_input -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_catalogue.cmake)
+set_tests_properties(cli:bad-input PROPERTIES LABELS "unit")

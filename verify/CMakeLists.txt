@@ -10,6 +10,7 @@ add_library(demkit_verify STATIC
   judge.cpp
   format.cpp
   report_trace.cpp
+  precision.cpp
   plain_dem.cpp
   collision_check.cpp
   dt_study.cpp
@@ -34,6 +35,7 @@ add_executable(demkit_verify_tests
   tests/test_collision.cpp
   tests/test_paths.cpp
   tests/test_mutants.cpp
+  tests/test_trace_precision.cpp
 )
 target_link_libraries(demkit_verify_tests PRIVATE demkit_verify GTest::gtest GTest::gtest_main)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_tmp)

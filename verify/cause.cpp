@@ -8,7 +8,8 @@
 namespace demkit::verify {
 
 Candidate score_variant(const oracles::Law& law, const Trace& tr, FaultSet faults,
-                        const Tolerance& tol, double scale, std::size_t cutoff) {
+                        const Tolerance& tol, double scale, std::size_t cutoff,
+                        const std::vector<double>* extra) {
   LawModel m(law, faults);
   Candidate c;
   c.faults = faults;
@@ -16,7 +17,8 @@ Candidate score_variant(const oracles::Law& law, const Trace& tr, FaultSet fault
     const auto r = m.step(tr.delta[i], tr.delta_dot[i]);
     const double err = tr.f_n[i] - r.f_n;
     c.max_abs = std::max(c.max_abs, std::abs(err));
-    if (!tol.within(err, r.f_n, scale) && ++c.bad_rows > cutoff) break;
+    const double bound = tol.bound(r.f_n, scale) + (extra ? (*extra)[i] : 0.0);
+    if (!(std::abs(err) <= bound) && ++c.bad_rows > cutoff) break;
   }
   return c;
 }
@@ -29,10 +31,11 @@ bool better(const Candidate& a, const Candidate& b) {
 }  // namespace
 
 std::vector<Candidate> recognise(const oracles::Law& law, const Trace& tr, const Tolerance& tol,
-                                 double scale, std::size_t correct_bad_rows, std::size_t keep) {
+                                 double scale, std::size_t correct_bad_rows, std::size_t keep,
+                                 const std::vector<double>* extra) {
   std::vector<Candidate> found;
   for (std::size_t i = 0; i < fault_count; ++i) {
-    const auto c = score_variant(law, tr, bit(static_cast<Fault>(i)), tol, scale, correct_bad_rows);
+    const auto c = score_variant(law, tr, bit(static_cast<Fault>(i)), tol, scale, correct_bad_rows, extra);
     if (c.bad_rows < correct_bad_rows) found.push_back(c);
   }
   std::stable_sort(found.begin(), found.end(), better);
@@ -44,7 +47,7 @@ std::vector<Candidate> recognise(const oracles::Law& law, const Trace& tr, const
     for (std::size_t i = 0; i < fault_count; ++i)
       for (std::size_t j = i + 1; j < fault_count; ++j) {
         const FaultSet s = bit(static_cast<Fault>(i)) | bit(static_cast<Fault>(j));
-        const auto c = score_variant(law, tr, s, tol, scale, cutoff);
+        const auto c = score_variant(law, tr, s, tol, scale, cutoff, extra);
         if (c.bad_rows < cutoff) pairs.push_back(c);
       }
     found.insert(found.end(), pairs.begin(), pairs.end());

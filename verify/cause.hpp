@@ -21,12 +21,15 @@ struct Candidate {
 };
 
 // Compares the trace with the law carrying `faults`; stops counting once bad_rows > cutoff.
+// `extra` (N per row, optional) widens the tolerance of each row (the trace's printed precision).
 Candidate score_variant(const oracles::Law& law, const Trace& tr, FaultSet faults,
-                        const Tolerance& tol, double scale, std::size_t cutoff);
+                        const Tolerance& tol, double scale, std::size_t cutoff,
+                        const std::vector<double>* extra = nullptr);
 
 // Variants that leave fewer rows out of tolerance than the correct law does (correct_bad_rows),
 // best first; at most `keep`. Ties that explain every row are all kept (ambiguous causes).
 std::vector<Candidate> recognise(const oracles::Law& law, const Trace& tr, const Tolerance& tol,
-                                 double scale, std::size_t correct_bad_rows, std::size_t keep = 3);
+                                 double scale, std::size_t correct_bad_rows, std::size_t keep = 3,
+                                 const std::vector<double>* extra = nullptr);
 
 }  // namespace demkit::verify

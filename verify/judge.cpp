@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "verify/model.hpp"
+#include "verify/precision.hpp"
 
 namespace demkit::verify {
 namespace {
@@ -44,6 +45,20 @@ TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Toleran
   }
   if (v.force_scale == 0)  // never in contact per the oracle: judge on the trace's own scale
     for (double f : tr.f_n) v.force_scale = std::max(v.force_scale, std::abs(f));
+  // the printed precision: resolution per row, added to the tolerance when small enough
+  auto& pr = v.precision;
+  const auto res = force_resolution(law, tr);
+  pr.printed = tr.printed();
+  pr.digits_delta = tr.digits_delta;
+  pr.digits_delta_dot = tr.digits_delta_dot;
+  pr.digits_f_n = tr.digits_f_n;
+  for (std::size_t i = 0; i < tr.rows(); ++i) {
+    pr.max_abs = std::max(pr.max_abs, res[i]);
+    pr.rows_below += res[i] > tol.bound(oracle[i].f_n, v.force_scale);
+  }
+  pr.max_rel = v.force_scale > 0 ? pr.max_abs / v.force_scale : 0.0;
+  pr.widened = pr.printed && pr.max_abs > 0 && pr.max_rel <= kAutoWidenRel;
+  std::size_t bad_at_precision = 0;
   double fh = 0, dp = 0;
   for (std::size_t i = 0; i < tr.rows(); ++i) {
     const double err = tr.f_n[i] - oracle[i].f_n;
@@ -51,7 +66,9 @@ TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Toleran
       v.max_abs = std::abs(err);
       v.max_at = detail(tr, i, oracle[i]);
     }
-    if (!tol.within(err, oracle[i].f_n, v.force_scale)) {
+    const double bound = tol.bound(oracle[i].f_n, v.force_scale);
+    bad_at_precision += !(std::abs(err) <= bound + res[i]);
+    if (!(std::abs(err) <= bound + (pr.widened ? res[i] : 0.0))) {
       if (!v.first_bad) v.first_bad = detail(tr, i, oracle[i]);
       ++v.bad_rows;
     }
@@ -62,7 +79,13 @@ TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Toleran
   if (!tr.delta_p.empty()) v.delta_p_max_abs = dp;
   v.max_rel = v.force_scale > 0 ? v.max_abs / v.force_scale : (v.max_abs > 0 ? INFINITY : 0.0);
   v.pass = v.bad_rows == 0;
-  if (!v.pass && recognise_cause) v.causes = recognise(law, tr, tol, v.force_scale, v.bad_rows);
+  if (!v.pass && pr.printed && bad_at_precision == 0) {
+    pr.explains = true;
+    pr.atol_to_pass = round_up_1(tol.atol_rel + pr.max_rel);
+  }
+  // faults are scored at the trace's precision too (a rounded faulty trace is still recognised)
+  if (!v.pass && recognise_cause && !pr.explains)
+    v.causes = recognise(law, tr, tol, v.force_scale, bad_at_precision, 3, pr.printed ? &res : nullptr);
   return v;
 }
 

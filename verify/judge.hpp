@@ -24,6 +24,18 @@ struct RowDetail {
   std::optional<double> delta_p_trace;           // the trace's own column, when present
 };
 
+// How the trace's printed digits bear on the verdict (verify/precision.hpp).
+struct PrecisionInfo {
+  bool printed = false;          // read from text (an in-memory trace is exact)
+  int digits_delta = 0, digits_delta_dot = 0, digits_f_n = 0;
+  double max_abs = 0;            // N: largest force resolution r_i
+  double max_rel = 0;            // max_abs / F
+  std::size_t rows_below = 0;    // rows where the tolerance asked for is below r_i
+  bool widened = false;          // r_i added to each row's tolerance (max_rel <= kAutoWidenRel)
+  bool explains = false;         // failing, yet the correct law is within tolerance + r_i everywhere
+  double atol_to_pass = 0;       // when explains: an --atol under which the trace passes
+};
+
 struct TraceVerdict {
   bool pass = false;
   Tolerance tol;
@@ -34,6 +46,7 @@ struct TraceVerdict {
   RowDetail max_at;     // row of max_abs
   std::optional<RowDetail> first_bad;
   std::vector<Candidate> causes;  // recogniser ranking, best first (failing traces only)
+  PrecisionInfo precision;
   // Reported, not judged: implementations store history differently (e.g. LIGGGHTS keeps
   // delta_max, and keeps the old delta_p on the plastic plateau), and f_hys is derived.
   std::optional<double> f_hys_max_abs, delta_p_max_abs;

@@ -2,6 +2,7 @@
 
 #include "verify/faults.hpp"
 #include "verify/format.hpp"
+#include "verify/precision.hpp"
 
 namespace demkit::verify {
 namespace {
@@ -35,6 +36,25 @@ std::string explains(const Candidate& c, std::size_t rows) {
          " rows (partly)";
 }
 
+std::string digits(const PrecisionInfo& p) {
+  return "delta " + std::to_string(p.digits_delta) + ", delta_dot " + std::to_string(p.digits_delta_dot) +
+         ", f_n " + std::to_string(p.digits_f_n);
+}
+
+std::string precision_text(const TraceVerdict& v) {
+  const auto& p = v.precision;
+  std::string s = "  precision  printed to " + digits(p) + " significant digits: rounding moves f_n by <= " +
+                  fmt(p.max_rel, 2) + " F";
+  if (p.widened) return s + ", added to each row's tolerance (<= " + fmt(kAutoWidenRel, 1) +
+                        " F, 10x below the smallest catalogued fault)\n";
+  if (p.rows_below > 0)
+    s += "; the tolerance asked for is below that on " + std::to_string(p.rows_below) + " of " +
+         std::to_string(v.rows) + " rows (the trace cannot resolve it)";
+  return s + "\n";
+}
+
+std::string atol_flag(const PrecisionInfo& p) { return "--atol " + fmt(p.atol_to_pass, 1); }
+
 }  // namespace
 
 std::string trace_verdict_text(const std::string& title, const std::string& source,
@@ -45,12 +65,20 @@ std::string trace_verdict_text(const std::string& title, const std::string& sour
   s += "  law        " + law_summary(law) + "\n";
   s += "  tolerance  |f_n - f_oracle| <= " + fmt(v.tol.rtol, 3) + " |f_oracle| + " +
        fmt(v.tol.atol_rel, 3) + " F, F = max|f_oracle| = " + fmt(v.force_scale, 4) + " N\n";
+  if (v.precision.printed) s += precision_text(v);
   s += "  max error  " + fmt(v.max_abs, 3) + " N = " + fmt(v.max_rel, 3) + " F at line " +
        std::to_string(v.max_at.line) + " (t = " + fmt(v.max_at.t) + " s)\n";
   s += "  rows out of tolerance: " + std::to_string(v.bad_rows) + " of " + std::to_string(v.rows) + "\n";
   if (v.first_bad) s += "  first failure at " + row_text(*v.first_bad);
   if (!v.pass) {
-    if (v.causes.empty()) {
+    if (v.precision.explains) {
+      s += "  likely cause [trace-precision]: the trace's printed digits (" + digits(v.precision) +
+           "): the correct law is within the tolerance plus the rounding of the printed columns on "
+           "every row, and that rounding (up to " + fmt(v.precision.max_rel, 2) + " F) is more than the "
+           "tolerance asked for and too coarse to add unasked (> " + fmt(kAutoWidenRel, 1) + " F)\n"
+           "      to judge at the trace's precision pass " + atol_flag(v.precision) +
+           " (faults smaller than that go unseen), or print >= 9 significant digits (%.9g)\n";
+    } else if (v.causes.empty()) {
       s += "  likely cause: not recognised (no variant of the fault catalogue explains more rows "
            "than the correct law)\n";
     } else {
@@ -91,8 +119,19 @@ nlohmann::json trace_verdict_json(const std::string& source, const oracles::Law&
     causes.push_back({{"id", fault_set_name(c.faults)}, {"cause", fault_set_cause(c.faults)},
                       {"rows_out_of_tolerance", c.bad_rows}, {"max_abs_error", c.max_abs},
                       {"explains_all", c.explains_all()}});
+  const auto& p = v.precision;
+  if (p.explains)
+    causes.push_back({{"id", "trace-precision"}, {"cause", "the trace's printed digits"},
+                      {"rows_out_of_tolerance", 0}, {"explains_all", true}, {"flag", atol_flag(p)}});
   j["causes"] = causes;
-  j["cause"] = v.causes.empty() ? nlohmann::json(nullptr) : nlohmann::json(fault_set_name(v.causes.front().faults));
+  j["cause"] = p.explains ? nlohmann::json("trace-precision")
+               : v.causes.empty() ? nlohmann::json(nullptr) : nlohmann::json(fault_set_name(v.causes.front().faults));
+  j["precision"] = {{"printed", p.printed},
+                    {"digits", {{"delta", p.digits_delta}, {"delta_dot", p.digits_delta_dot}, {"f_n", p.digits_f_n}}},
+                    {"resolution_max_abs", number(p.max_abs)}, {"resolution_max_rel", number(p.max_rel)},
+                    {"rows_tolerance_below_resolution", p.rows_below}, {"widened", p.widened},
+                    {"auto_widen_limit_rel", kAutoWidenRel},
+                    {"atol_to_pass", p.explains ? nlohmann::json(p.atol_to_pass) : nlohmann::json(nullptr)}};
   j["not_judged"] = {{"f_hys_max_abs", v.f_hys_max_abs ? nlohmann::json(*v.f_hys_max_abs) : nlohmann::json(nullptr)},
                      {"delta_p_max_abs", v.delta_p_max_abs ? nlohmann::json(*v.delta_p_max_abs) : nlohmann::json(nullptr)}};
   return j;

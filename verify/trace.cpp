@@ -9,12 +9,19 @@ Trace load_trace(const std::string& path) {
                                   /*allow_extra=*/true);
   Trace tr;
   tr.source = path;
-  tr.t = csv.columns[csv.column("t")];
-  tr.delta = csv.columns[csv.column("delta")];
-  tr.delta_dot = csv.columns[csv.column("delta_dot")];
-  tr.f_n = csv.columns[csv.column("f_n")];
-  if (csv.column("f_hys") >= 0) tr.f_hys = csv.columns[csv.column("f_hys")];
-  if (csv.column("delta_p") >= 0) tr.delta_p = csv.columns[csv.column("delta_p")];
+  const auto col = [&](const char* name) { return static_cast<std::size_t>(csv.column(name)); };
+  tr.t = csv.columns[col("t")];
+  tr.delta = csv.columns[col("delta")];
+  tr.delta_dot = csv.columns[col("delta_dot")];
+  tr.f_n = csv.columns[col("f_n")];
+  if (csv.column("f_hys") >= 0) tr.f_hys = csv.columns[col("f_hys")];
+  if (csv.column("delta_p") >= 0) tr.delta_p = csv.columns[col("delta_p")];
+  tr.half_unit_delta = csv.half_unit[col("delta")];
+  tr.half_unit_delta_dot = csv.half_unit[col("delta_dot")];
+  tr.half_unit_f_n = csv.half_unit[col("f_n")];
+  tr.digits_delta = csv.precision[col("delta")].digits;
+  tr.digits_delta_dot = csv.precision[col("delta_dot")].digits;
+  tr.digits_f_n = csv.precision[col("f_n")].digits;
   tr.line = csv.line;
   for (std::size_t i = 1; i < tr.rows(); ++i)
     if (tr.t[i] < tr.t[i - 1])

@@ -1,6 +1,7 @@
 // A force trace of another implementation: one row per step, columns t, delta, delta_dot, f_n
 // (delta_dot > 0 approaching, f_n > 0 repulsive), optionally f_hys and delta_p; other extra
-// columns are allowed and ignored. Read with input::read_csv (errors name file:line).
+// columns are allowed and ignored. Read with input::read_csv (errors name file:line), which also
+// records how many digits each column was printed with.
 #pragma once
 
 #include <cstddef>
@@ -14,7 +15,13 @@ struct Trace {
   std::vector<double> t, delta, delta_dot, f_n;
   std::vector<double> f_hys, delta_p;  // empty when the trace has no such column
   std::vector<int> line;               // source line of each row
+  // Printed precision (read from the text; empty / 0 for a trace built in memory, which is
+  // exact): half a unit in the last printed place of each cell, and the most significant digits
+  // of any cell of the column.
+  std::vector<double> half_unit_delta, half_unit_delta_dot, half_unit_f_n;
+  int digits_delta = 0, digits_delta_dot = 0, digits_f_n = 0;
   std::size_t rows() const { return t.size(); }
+  bool printed() const { return !half_unit_f_n.empty(); }
 };
 
 Trace load_trace(const std::string& path);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "input/input_error.hpp"
+
 namespace demkit::cases {
 namespace {
 
@@ -45,6 +47,28 @@ json stepped_tolerance(const std::string& name, const Quantity& q, double err, d
   return t;
 }
 
+// A hand-edited or truncated golden is bad input (exit 2), not an internal error: the keys read
+// below must have the types they are read as.
+void check_golden_types(const Case& c, const json& golden) {
+  const std::string where = c.golden_file();
+  const auto fail = [&](const std::string& field, const char* rule) {
+    throw input::InputError(where + ": " + field + ": " + rule);
+  };
+  if (!golden.is_object()) fail("(top level)", "must be a JSON object");
+  if (golden.contains("oracle_rel_tol") && !golden["oracle_rel_tol"].is_number())
+    fail("oracle_rel_tol", "must be a number");
+  if (!golden.contains("quantities") || !golden["quantities"].is_object()) return;
+  for (auto it = golden["quantities"].begin(); it != golden["quantities"].end(); ++it) {
+    const std::string f = "quantities." + it.key();
+    const auto& g = it.value();
+    if (!g.is_object()) fail(f, "must be a JSON object");
+    if (!g.contains("value")) fail(f + ".value", "missing (required)");
+    if (g.contains("why") && !g["why"].is_string()) fail(f + ".why", "must be a string");
+    for (const char* k : {"abs_tol", "rel_tol"})
+      if (g.contains(k) && !(g[k].is_number() && g[k].get<double>() >= 0))
+        fail(f + "." + k, "must be a number >= 0");
+  }
+}
 }  // namespace
 
 CheckReport compare_with_golden(const Case& c, const CaseResult& r, const json& golden) {
@@ -53,6 +77,7 @@ CheckReport compare_with_golden(const Case& c, const CaseResult& r, const json& 
     rep.lines.push_back({pass, text});
     rep.pass = rep.pass && pass;
   };
+  check_golden_types(c, golden);
   if (!golden.is_object() || !golden.contains("quantities") || !golden["quantities"].is_object()) {
     add(false, c.id + ": golden has no \"quantities\" object");
     return rep;

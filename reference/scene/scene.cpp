@@ -504,14 +504,12 @@ void apply_time_step(ObjectReader& r, Scene& s, const std::vector<std::string>& 
                          " (accuracy, SPEC §5)");
   s.system.dt = d.dt;
   if (r.has("duration") == r.has("steps")) r.fail("duration", "give exactly one of duration (s) and steps");
-  if (r.has("duration")) {
-    const double T = positive(r, "duration");
-    s.steps = static_cast<std::uint64_t>(std::ceil(T / d.dt - 1e-9));
-  } else {
-    const double n = static_cast<double>(positive_int(r, "steps")) / opt.dt_scale;
-    s.steps = static_cast<std::uint64_t>(std::llround(n));
-  }
-  if (s.steps == 0 || s.steps > 2'000'000'000ull) r.fail(r.has("steps") ? "steps" : "duration", "gives " + std::to_string(s.steps) + " steps (must be 1 ... 2e9)");
+  // the step count as a double first: a cast of a value beyond the integer range is undefined
+  const double n = r.has("duration") ? std::ceil(positive(r, "duration") / d.dt - 1e-9)
+                                     : std::round(static_cast<double>(positive_int(r, "steps")) / opt.dt_scale);
+  if (!(n >= 1 && n <= 2e9))
+    r.fail(r.has("steps") ? "steps" : "duration", "gives " + num(n) + " steps (must be 1 ... 2e9)");
+  s.steps = static_cast<std::uint64_t>(n);
 }
 
 }  // namespace
@@ -540,7 +538,8 @@ double hertz_peak_overlap(double E_star, double R, double m, double v) {
 std::optional<std::uint32_t> Scene::find_body(std::string_view name) const {
   for (std::size_t b = 0; b < body_name.size(); ++b)
     if (!body_name[b].empty() && body_name[b] == name) return static_cast<std::uint32_t>(b);
-  if (!name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+  if (!name.empty() && name.size() <= 18 &&  // an index; more digits would overflow stoull
+      std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
     const auto i = std::stoull(std::string(name));
     if (i < body_name.size()) return static_cast<std::uint32_t>(i);
   }

@@ -1,0 +1,81 @@
+# The bad-input catalogue (issue 10 item 1): every entry of tests/bad_input/catalogue.txt is one
+# demkit command on one bad input, expected to give exit 2, nothing on stdout, exactly one
+# stderr line matching the entry's regex (never "internal error"), and no output file left.
+# Run as: cmake -DDEMKIT=... -DPLUGIN=<a correct plug-in .so> -DDIR=tests/bad_input -DWORK=... -P
+#
+# catalogue.txt: one entry per line, fields separated by " :: "
+#   <name> :: <regex of the stderr line> :: <demkit arguments>
+# where the arguments may use {dir} (tests/bad_input), {work} (a scratch folder emptied before
+# each entry; a file the command writes must go there), {plugin} (the correct example plug-in),
+# {plugins} (the folder of the built plug-ins), and the good inputs {law}
+# (a valid P.json), {path} (a valid path CSV) and {trace} (a valid trace CSV); {nothing} = no
+# arguments at all.
+cmake_minimum_required(VERSION 3.25)
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+set(good ${WORK}-good)
+file(MAKE_DIRECTORY ${good})
+file(WRITE ${good}/law.json [=[{"k1": 1000, "k2": 3500, "f0": -0.003, "kadh": 500, "e": 0.4, "mass_star": 2.618e-6}]=])
+file(WRITE ${good}/path.csv "t,delta\n0,0\n1,1e-5\n2,5e-6\n3,0\n")
+file(WRITE ${good}/trace.csv "t,delta,delta_dot,f_n\n0,0,0,0\n1,1e-6,0,1e-3\n")
+
+file(STRINGS ${DIR}/catalogue.txt lines ENCODING UTF-8)
+set(n 0)
+set(bad 0)
+foreach(line IN LISTS lines)
+  if(line MATCHES "^#" OR line STREQUAL "")
+    continue()
+  endif()
+  string(REPLACE " :: " "\n" fields "${line}")
+  string(REGEX MATCHALL "[^\n]+" fields "${fields}")
+  list(LENGTH fields nf)
+  if(NOT nf EQUAL 3)
+    message(SEND_ERROR "catalogue.txt: malformed entry (need 3 fields): ${line}")
+    math(EXPR bad "${bad} + 1")
+    continue()
+  endif()
+  list(GET fields 0 name)
+  list(GET fields 1 expect)
+  list(GET fields 2 args)
+  get_filename_component(plugins ${PLUGIN} DIRECTORY)
+  foreach(pair "dir;${DIR}" "work;${WORK}" "plugin;${PLUGIN}" "plugins;${plugins}" "law;${good}/law.json"
+          "path;${good}/path.csv" "trace;${good}/trace.csv")
+    list(GET pair 0 k)
+    list(GET pair 1 v)
+    string(REPLACE "{${k}}" "${v}" args "${args}")
+  endforeach()
+  string(REPLACE "{nothing}" "" args "${args}")
+  separate_arguments(argv UNIX_COMMAND "${args}")
+  file(REMOVE_RECURSE ${WORK})
+  file(MAKE_DIRECTORY ${WORK})
+  execute_process(COMMAND ${DEMKIT} ${argv} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 60)
+  string(STRIP "${err}" err)
+  file(GLOB left ${WORK}/*)
+  math(EXPR n "${n} + 1")
+  set(why "")
+  if(NOT rc EQUAL 2)
+    set(why "exit ${rc}, expected 2")
+  elseif(NOT "${out}" STREQUAL "")
+    set(why "wrote to stdout")
+  elseif(err MATCHES "\n")
+    set(why "more than one stderr line")
+  elseif(err MATCHES "internal error")
+    set(why "internal error")
+  elseif(NOT err MATCHES "${expect}")
+    set(why "stderr does not match '${expect}'")
+  elseif(left)
+    set(why "left files behind: ${left}")
+  endif()
+  if(why)
+    math(EXPR bad "${bad} + 1")
+    message(SEND_ERROR "FAIL ${name}: ${why}\n     demkit ${args}\n     stderr: ${err}")
+  else()
+    message(STATUS "ok  ${name}: ${err}")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK} ${good})
+message(STATUS "bad-input catalogue: ${n} entries, ${bad} failed")
+if(n LESS 1)
+  message(SEND_ERROR "empty catalogue")
+endif()
