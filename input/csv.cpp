@@ -144,14 +144,20 @@ CsvTable read_csv(std::istream& in, const std::string& path, const std::vector<s
   if (t.rows() == 0) throw InputError(path + ": no data rows");
   for (std::size_t c = 0; c < nc; ++c) {
     t.precision[c].fixed = fixed[c];
-    if (fixed[c]) continue;
-    const int p = std::max(1, t.precision[c].digits);
-    for (std::size_t r = 0; r < t.rows(); ++r) {
-      const double x = std::abs(t.columns[c][r]);
-      t.half_unit[c][r] = x > 0 ? 0.5 * std::pow(10.0, std::floor(std::log10(x)) - p + 1) : 0.0;
-    }
+    if (!fixed[c]) t.half_unit[c] = half_units(t, c, t.precision[c].digits);
   }
   return t;
+}
+
+std::vector<double> half_units(const CsvTable& t, std::size_t c, int digits) {
+  if (t.precision[c].fixed) return t.half_unit[c];
+  const int p = std::max(1, digits);
+  std::vector<double> h(t.rows());
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const double x = std::abs(t.columns[c][r]);
+    h[r] = x > 0 ? 0.5 * std::pow(10.0, std::floor(std::log10(x)) - p + 1) : 0.0;
+  }
+  return h;
 }
 
 namespace {

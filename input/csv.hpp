@@ -38,6 +38,12 @@ CsvTable read_csv(std::istream& in, const std::string& where,
                   const std::vector<std::string>& required,
                   const std::vector<std::string>& optional, bool allow_extra = false);
 
+// Half a unit in the last place of every cell of column c as if it were printed with `digits`
+// significant digits (%g style; the stored half_unit of a fixed-point column is kept). A file
+// printed with one %.<P>g format shows P digits only in some cells of a column whose values are
+// short (e.g. a prescribed overlap of 1.23e-6 m): its readers may know P better than the column.
+std::vector<double> half_units(const CsvTable& t, std::size_t c, int digits);
+
 // The prescribed path of `demkit contact path` (columns t, delta[, delta_dot]); t must not
 // decrease.
 struct PathCsv {

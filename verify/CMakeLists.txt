@@ -68,3 +68,10 @@ add_test(NAME peers:liggghts
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts/judge.py
           --demkit $<TARGET_FILE:demkit> --out ${PROJECT_BINARY_DIR}/peers/liggghts)
 set_tests_properties(peers:liggghts PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 600)
+
+# Real LIGGGHTS traces reprinted with %.6g and %.4g (verify/tests/liggghts_precision.py): the
+# verdicts that must survive how other codes print numbers (issue 10 item 10).
+add_test(NAME peers:liggghts-precision
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/liggghts_precision.py
+          --demkit $<TARGET_FILE:demkit> --out ${PROJECT_BINARY_DIR}/peers/liggghts-precision)
+set_tests_properties(peers:liggghts-precision PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -49,6 +49,7 @@ TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Toleran
   auto& pr = v.precision;
   const auto res = force_resolution(law, tr);
   pr.printed = tr.printed();
+  pr.digits = tr.digits;
   pr.digits_delta = tr.digits_delta;
   pr.digits_delta_dot = tr.digits_delta_dot;
   pr.digits_f_n = tr.digits_f_n;

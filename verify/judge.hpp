@@ -27,6 +27,7 @@ struct RowDetail {
 // How the trace's printed digits bear on the verdict (verify/precision.hpp).
 struct PrecisionInfo {
   bool printed = false;          // read from text (an in-memory trace is exact)
+  int digits = 0;                // the trace's significant digits (Trace::digits)
   int digits_delta = 0, digits_delta_dot = 0, digits_f_n = 0;
   double max_abs = 0;            // N: largest force resolution r_i
   double max_rel = 0;            // max_abs / F

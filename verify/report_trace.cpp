@@ -37,16 +37,17 @@ std::string explains(const Candidate& c, std::size_t rows) {
 }
 
 std::string digits(const PrecisionInfo& p) {
-  return "delta " + std::to_string(p.digits_delta) + ", delta_dot " + std::to_string(p.digits_delta_dot) +
-         ", f_n " + std::to_string(p.digits_f_n);
+  return std::to_string(p.digits) + " significant digits (most in one cell: delta " +
+         std::to_string(p.digits_delta) + ", delta_dot " + std::to_string(p.digits_delta_dot) + ", f_n " +
+         std::to_string(p.digits_f_n) + ")";
 }
 
 std::string precision_text(const TraceVerdict& v) {
   const auto& p = v.precision;
-  std::string s = "  precision  printed to " + digits(p) + " significant digits: rounding moves f_n by <= " +
+  std::string s = "  precision  printed to " + digits(p) + ": rounding moves f_n by <= " +
                   fmt(p.max_rel, 2) + " F";
   if (p.widened) return s + ", added to each row's tolerance (<= " + fmt(kAutoWidenRel, 1) +
-                        " F, 10x below the smallest catalogued fault)\n";
+                        " F, 4x below the smallest effect of a catalogued fault)\n";
   if (p.rows_below > 0)
     s += "; the tolerance asked for is below that on " + std::to_string(p.rows_below) + " of " +
          std::to_string(v.rows) + " rows (the trace cannot resolve it)";
@@ -72,8 +73,8 @@ std::string trace_verdict_text(const std::string& title, const std::string& sour
   if (v.first_bad) s += "  first failure at " + row_text(*v.first_bad);
   if (!v.pass) {
     if (v.precision.explains) {
-      s += "  likely cause [trace-precision]: the trace's printed digits (" + digits(v.precision) +
-           "): the correct law is within the tolerance plus the rounding of the printed columns on "
+      s += "  likely cause [trace-precision]: the trace is printed to " + digits(v.precision) +
+           ": the correct law is within the tolerance plus the rounding of the printed columns on "
            "every row, and that rounding (up to " + fmt(v.precision.max_rel, 2) + " F) is more than the "
            "tolerance asked for and too coarse to add unasked (> " + fmt(kAutoWidenRel, 1) + " F)\n"
            "      to judge at the trace's precision pass " + atol_flag(v.precision) +
@@ -127,7 +128,8 @@ nlohmann::json trace_verdict_json(const std::string& source, const oracles::Law&
   j["cause"] = p.explains ? nlohmann::json("trace-precision")
                : v.causes.empty() ? nlohmann::json(nullptr) : nlohmann::json(fault_set_name(v.causes.front().faults));
   j["precision"] = {{"printed", p.printed},
-                    {"digits", {{"delta", p.digits_delta}, {"delta_dot", p.digits_delta_dot}, {"f_n", p.digits_f_n}}},
+                    {"digits", p.digits},
+                    {"digits_per_column", {{"delta", p.digits_delta}, {"delta_dot", p.digits_delta_dot}, {"f_n", p.digits_f_n}}},
                     {"resolution_max_abs", number(p.max_abs)}, {"resolution_max_rel", number(p.max_rel)},
                     {"rows_tolerance_below_resolution", p.rows_below}, {"widened", p.widened},
                     {"auto_widen_limit_rel", kAutoWidenRel},

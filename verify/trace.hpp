@@ -16,10 +16,12 @@ struct Trace {
   std::vector<double> f_hys, delta_p;  // empty when the trace has no such column
   std::vector<int> line;               // source line of each row
   // Printed precision (read from the text; empty / 0 for a trace built in memory, which is
-  // exact): half a unit in the last printed place of each cell, and the most significant digits
-  // of any cell of the column.
+  // exact): the most significant digits of any cell of each judged column, the trace's digits P
+  // (the most of the three: a code prints its dump with one format, and prescribed overlaps or
+  // rates are often short numbers), and half a unit in the P-th digit of each cell (in the last
+  // decimal for a fixed-point column).
   std::vector<double> half_unit_delta, half_unit_delta_dot, half_unit_f_n;
-  int digits_delta = 0, digits_delta_dot = 0, digits_f_n = 0;
+  int digits_delta = 0, digits_delta_dot = 0, digits_f_n = 0, digits = 0;
   std::size_t rows() const { return t.size(); }
   bool printed() const { return !half_unit_f_n.empty(); }
 };

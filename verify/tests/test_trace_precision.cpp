@@ -87,6 +87,7 @@ TEST(VerifyTracePrecision, ReadsThePrintedDigitsOfEachColumn) {
   EXPECT_EQ(t6.digits_delta, 6);
   EXPECT_EQ(t6.digits_delta_dot, 6);
   EXPECT_EQ(t6.digits_f_n, 6);
+  EXPECT_EQ(t6.digits, 6);
   for (std::size_t i = 0; i < t6.rows(); ++i) {
     // half a unit in the 6th digit: the printed value is within it of the exact one
     EXPECT_LE(std::abs(t6.delta[i] - r.d[i]), t6.half_unit_delta[i] * (1 + 1e-9)) << i;
