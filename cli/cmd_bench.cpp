@@ -1,10 +1,14 @@
-// demkit bench bed --scene FILE.csv --steps N [--threads T] [--law hooke|eepa]
+// demkit bench bed --scene FILE.csv --steps N [--threads T] [--law hooke|eepa|eskal] [--radius R]
 // The throughput scene of ../shared/scenes/README.md: spheres at rest from the CSV, a floor at
 // z = 0 and a cylinder of radius 7.5 mm around the z axis, g = 9.81 m/s^2 along -z, dt = 1e-6 s.
 //   hooke: linear spring k = 1000 N/m, kt = 2/7 k, damping for e = 0.4, mu = 0.5, the same law on
 //          the floor and the cylinder (what LAMMPS gran/hooke/history + fix wall/gran run);
 //   eepa:  the calibrated ESKAL set (k2 = 3.5 kN/m, f0 = -3 mN, mu_r = 0.001) between spheres,
-//          Hertz–Mindlin walls with the paper's values.
+//          Hertz–Mindlin walls with the paper's values;
+//   eskal: EEPA n = 1, k1 = 1 kN/m, k2 = 3.5 kN/m, f0 = -3 mN, kadh = 0, e = 0.4, mu = 0.5 with
+//          kt = k1 and |ft| <= mu |fn| (what LIGGGHTS edinburgh/stiffness does), linear walls
+//          k = 1000 N/m, kt = k1 (the peer comparison of bench/peers.py).
+// --radius: the cylinder's radius (default 7.5 mm; the scaling beds of bench/scaling.py are wider).
 // Prints one JSON object (sphere_steps_per_second, steps, threads, contacts_per_sphere, ...).
 #include <chrono>
 #include <cmath>
@@ -29,11 +33,24 @@ ref::EepaParams hooke() {
   return p;
 }
 
-ref::DemSystem bed_scene(const std::string& csv, const std::string& law) {
+ref::EepaParams eskal(bool wall) {
+  auto p = hooke();
+  p.kt = 1000;
+  p.friction_limit = ref::FrictionLimit::total_normal;
+  if (!wall) {
+    p.k2 = 3500;
+    p.f0 = -0.003;
+  }
+  return p;
+}
+
+ref::DemSystem bed_scene(const std::string& csv, const std::string& law, double radius) {
   const auto t = input::read_csv(csv, {"id", "x", "y", "z", "diameter", "density"}, {});
   ref::DemSystem s;
   if (law == "hooke") {
     ref::set_uniform_law(s, hooke());
+  } else if (law == "eskal") {
+    ref::set_uniform_law(s, eskal(false));
   } else {
     auto p = hooke();
     p.k2 = 3500;
@@ -52,10 +69,10 @@ ref::DemSystem bed_scene(const std::string& csv, const std::string& law) {
     ref::add_sphere_body(s, Eigen::Vector3d(X[i], Y[i], Z[i]), 0.5 * D[i], R[i]);
   }
   const auto floor = ref::WallGeometry::plane(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1));
-  const auto side = ref::WallGeometry::cylinder_inside(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), 7.5e-3);
-  if (law == "hooke") {
-    ref::add_linear_wall(s, floor, hooke(), "floor");
-    ref::add_linear_wall(s, side, hooke(), "side");
+  const auto side = ref::WallGeometry::cylinder_inside(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), radius);
+  if (law == "hooke" || law == "eskal") {
+    ref::add_linear_wall(s, floor, law == "hooke" ? hooke() : eskal(true), "floor");
+    ref::add_linear_wall(s, side, law == "hooke" ? hooke() : eskal(true), "side");
   } else {
     ref::HertzMindlinParams hm;
     hm.e = 0.4;
@@ -77,19 +94,23 @@ void add_bench_commands(CLI::App& app, Action& action) {
   auto* bed = bench->add_subcommand("bed", "The shared settled-bed scene (../shared/scenes/README.md)");
   static std::string scene, law = "hooke";
   static long long steps = 20000;
+  static double radius = 7.5e-3;
   static int threads = 1;
   bed->add_option("--scene", scene, "CSV: id,x,y,z,diameter,density")->required();
   bed->add_option("--steps", steps, "time steps (dt = 1e-6 s)");
   bed->add_option("--threads", threads, "OpenMP threads");
-  bed->add_option("--law", law, "hooke | eepa");
+  bed->add_option("--law", law, "hooke | eepa | eskal");
+  bed->add_option("--radius", radius, "radius of the cylinder wall, m (default 7.5e-3)");
   bed->callback([&action] {
     action = [] {
-      if (law != "hooke" && law != "eepa") throw input::InputError("--law: must be hooke or eepa (got " + law + ")");
+      if (law != "hooke" && law != "eepa" && law != "eskal")
+        throw input::InputError("--law: must be hooke, eepa or eskal (got " + law + ")");
+      if (!(radius > 0)) throw input::InputError("--radius: must be > 0");
       if (steps <= 0) throw input::InputError("--steps: must be > 0");
       if (threads < 1 || threads > 256) throw input::InputError("--threads: must be in 1..256");
       ref::SolverOptions opt;
       opt.threads = threads;
-      ref::Solver solver(bed_scene(scene, law), opt);
+      ref::Solver solver(bed_scene(scene, law, radius), opt);
       const std::size_t n = solver.system().spheres.size();
       const auto t0 = std::chrono::steady_clock::now();
       double contacts = 0;
