@@ -5,6 +5,7 @@
 //
 //   perf_counts WORKLOAD          run one workload, print "WORKLOAD checksum"
 //   perf_counts --list            the workload names
+//   perf_counts bed:LAW:STEPS     the bed with any law (hooke|eskal) and step count
 //
 // DEMKIT_PERF_SLOWDOWN=1 in the environment adds deliberate extra work inside the measured
 // region, +4 % ... +20 % of a workload's instructions (a padded call every `stride` kernel calls;
@@ -149,6 +150,15 @@ const std::map<std::string, std::function<double()>>& workloads() {
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--list") {
     for (const auto& [name, f] : workloads()) std::printf("%s\n", name.c_str());
+    return 0;
+  }
+  // bed:LAW:STEPS (hooke|eskal, any step count): for bench/limit.py's cachegrind / lackey runs,
+  // which count the whole process and take the difference of two step counts.
+  if (argc == 2 && std::strncmp(argv[1], "bed:", 4) == 0) {
+    const std::string a = argv[1] + 4;
+    const auto colon = a.find(':');
+    if (colon == std::string::npos) return 2;
+    std::printf("%s %.17g\n", argv[1], bed(a.substr(0, colon), std::atoi(a.c_str() + colon + 1)));
     return 0;
   }
   if (argc != 2 || !workloads().count(argv[1])) {

@@ -1,0 +1,285 @@
+#!/usr/bin/python3
+"""Writes reports/performance.md and its plots from the JSON that bench/performance.py's sections
+left in DATA (peers.json, scaling.json, fronts.json, callgrind_counts.json, limit.json, run.json).
+
+usage: report_performance.py DATA OUT.md"""
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def load(data, name):
+    p = os.path.join(data, name)
+    return json.load(open(p)) if os.path.exists(p) else None
+
+
+def fx(v, fmt="%.2f"):
+    return fmt % v if v is not None else "n/a"
+
+
+def verdict(v, target, higher=True):
+    if v is None:
+        return "not measured"
+    ok = v >= target if higher else v <= target
+    return ("met" if ok else "**not met**")
+
+
+def peers_section(d, rel, out):
+    if not d:
+        return ["Not run.", ""]
+    L = []
+    L.append(f"Shared settled bed ({d['spheres']} spheres, `{os.path.basename(d['scene'])}`), {d['steps']} steps, "
+             f"Δt = {d['dt']} s, median of {d['repeat']} interleaved runs per row ({d['when']}).")
+    L.append("")
+    L.append("| code | law | cores | sphere-steps/s | per core | time (s) |")
+    L.append("|---|---|---|---|---|---|")
+    names = {"demkit": "demkit", "lammps": "LAMMPS gran/hooke/history", "liggghts": "LIGGGHTS 3.8"}
+    lawn = {"hooke": "Hooke", "eskal": "EEPA ESKAL n = 1"}
+    for r in d["rows"]:
+        code = names[r["code"]]
+        if r["code"] == "liggghts":
+            code += " hooke/stiffness" if r["law"] == "hooke" else " edinburgh/stiffness"
+        cores = "%d %s" % (r["cores"], "thread" + ("s" if r["cores"] > 1 else "") if r["code"] == "demkit" else "MPI rank" + ("s" if r["cores"] > 1 else ""))
+        L.append(f"| {code} | {lawn[r['law']]} | {cores} | {r['sphere_steps_per_s']:.3g} | {r['per_core']:.3g} | {r['time_s']:.2f} |")
+    for k, v in d.get("missing", {}).items():
+        L.append(f"| {k} | — | — | missing: {v} | | |")
+    L.append("")
+    R = d["ratios"]
+    L.append("| ratio (per core) | measured | target (issue 9) | |")
+    L.append("|---|---|---|---|")
+    rows = [("demkit / LAMMPS, Hooke, 1 core", R.get("demkit_over_lammps_hooke_1core"), 2.0, True),
+            ("demkit / LAMMPS, Hooke, 2 cores", R.get("demkit_over_lammps_hooke_2core"), 2.0, True),
+            ("demkit / LIGGGHTS, Hooke, 1 core", R.get("demkit_over_liggghts_hooke_1core"), None, True),
+            ("demkit / LIGGGHTS, Hooke, 2 cores", R.get("demkit_over_liggghts_hooke_2core"), None, True),
+            ("demkit / LIGGGHTS, EEPA, 1 core", R.get("demkit_over_liggghts_eskal_1core"), None, True),
+            ("demkit / LIGGGHTS, EEPA, 2 cores", R.get("demkit_over_liggghts_eskal_2core"), None, True),
+            ("demkit 2 threads / 1 thread, Hooke", R.get("demkit_hooke_2threads_over_1"), 1.8, True),
+            ("demkit EEPA cost / Hooke cost, 1 thread", R.get("demkit_eskal_cost_over_hooke_1thread"), 1.2, False)]
+    for name, v, t, hi in rows:
+        L.append(f"| {name} | {fx(v)}× | {('≥ %g×' if hi else '≤ %g×') % t if t else '—'} | {verdict(v, t, hi) if t else ''} |")
+    L.append("")
+    # plot
+    fig, ax = plt.subplots(figsize=(8, 3.6))
+    labels = [("%s\n%s %dc" % (r["code"], r["law"], r["cores"])) for r in d["rows"]]
+    colors = ["tab:blue" if r["code"] == "demkit" else "tab:orange" if r["code"] == "lammps" else "tab:green" for r in d["rows"]]
+    ax.bar(range(len(labels)), [r["per_core"] for r in d["rows"]], color=colors)
+    ax.set_xticks(range(len(labels)), labels, fontsize=7)
+    ax.set_ylabel("sphere-steps / s per core")
+    ax.set_title("shared bed, same run: demkit (blue), LAMMPS (orange), LIGGGHTS (green)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "peers.png"), dpi=110)
+    plt.close(fig)
+    L.append(f"![peers]({rel}/peers.png)")
+    L.append("")
+    return L
+
+
+def scaling_section(d, rel, out):
+    if not d:
+        return ["Not run.", ""]
+    L = ["| spheres | threads | steps | ns / sphere-step | 2 threads / 1 | peak RSS (MB) | RSS / sphere (B) | contacts / sphere | neighbour builds |",
+         "|---|---|---|---|---|---|---|---|---|"]
+    sp = d.get("speedup_2_over_1", {})
+    for r in d["rows"]:
+        s2 = fx(sp.get(str(r["spheres"]))) + "×" if r["threads"] == 2 else ""
+        L.append(f"| {r['spheres']} | {r['threads']} | {r['steps']} | {r['ns_per_sphere_step']:.1f} | {s2} | "
+                 f"{r['peak_rss_bytes'] / 1e6:.1f} | {r['rss_per_sphere']:.0f} | {r['contacts_per_sphere']:.2f} | {r['neighbor_builds']} |")
+    L.append("")
+    if "rss_slope_bytes_per_sphere" in d:
+        L.append(f"Memory per sphere (slope of peak RSS between the two largest beds, 1 thread): "
+                 f"**{d['rss_slope_bytes_per_sphere']:.0f} B**. Time per sphere-step, largest bed over smallest: "
+                 f"{d['time_ratio_largest_over_smallest_per_sphere_step']:.2f} (1.0 = exactly O(N)).")
+        L.append("")
+    fills = {r["spheres"]: r["fill"] for r in d["rows"]}
+    L.append("Beds (made once by `build/bench/bench_fill bench/scenes/rain-<N>.json`, cached in "
+             "`build/bench-beds/`): " + "; ".join(
+                 f"{n}: {f['steps']} steps of Δt = {f['dt']:.3g} s, {f['seconds']:.0f} s wall, top at z = {1e3 * f['max_z']:.1f} mm, "
+                 f"KE left {f['kinetic_energy']:.2g} J" for n, f in sorted(fills.items())) + ".")
+    L.append("")
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4))
+    for t, m in ((1, "o-"), (2, "s--")):
+        rs = sorted((r for r in d["rows"] if r["threads"] == t), key=lambda r: r["spheres"])
+        a1.plot([r["spheres"] for r in rs], [r["ns_per_sphere_step"] for r in rs], m, label=f"{t} thread(s)")
+        a2.plot([r["spheres"] for r in rs], [r["rss_per_sphere"] for r in rs], m, label=f"{t} thread(s)")
+    for ax in (a1, a2):
+        ax.set_xscale("log")
+        ax.set_xlabel("spheres N")
+        ax.legend(fontsize=8)
+    a1.set_ylabel("ns per sphere-step")
+    a1.set_ylim(bottom=0)
+    a2.set_ylabel("peak RSS / N (bytes)")
+    a2.set_yscale("log")
+    a1.set_title("time per sphere-step (flat = O(N))", fontsize=9)
+    a2.set_title("memory per sphere", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scaling.png"), dpi=110)
+    plt.close(fig)
+    L.append(f"![scaling]({rel}/scaling.png)")
+    L.append("")
+    return L
+
+
+def fronts_section(d, rel, out):
+    if not d:
+        return ["Not run.", ""]
+    L = []
+    f0 = d["default_dt_factor"]
+    L.append(f"Single head-on collisions (two spheres d = 1 mm, ρ = 1e4 kg/m³), dt = f √(m/k2) with the kit's default "
+             f"f = {f0} marked (★); truth: `demkit oracle collision`. demkit: the reference two-body driver "
+             "(reference/single, event-corrected velocity Verlet), cost = ns per collision of that driver. "
+             f"LIGGGHTS ({d['liggghts']}): edinburgh/stiffness at the same dt, errors from a traced two-sphere run, cost = "
+             "loop time of 1000 separated pairs colliding at once (no dumps) / 1000.")
+    L.append("")
+    for law, c in d["collisions"].items():
+        t = c["truth"]
+        L.append(f"**{law}** (v0 = {c['v0']} m/s; oracle restitution {t['restitution']:.6g}, peak force {t['max_force']:.6g} N)")
+        L.append("")
+        L.append("| f | dt (s) | demkit steps | demkit e err | demkit F err | demkit ns | LIGGGHTS e err | LIGGGHTS F err | LIGGGHTS ns |")
+        L.append("|---|---|---|---|---|---|---|---|---|")
+        for r in c["rows"]:
+            dk, lg = r["demkit"], r.get("liggghts", {})
+            mark = " ★" if abs(r["dt_factor"] - f0) < 1e-12 else ""
+            L.append(f"| {r['dt_factor']:g}{mark} | {r['dt']:.3g} | {dk['steps']} | {fx(dk['err_restitution'], '%.2e')} | "
+                     f"{fx(dk['err_max_force'], '%.2e')} | {dk['ns_per_collision']:.0f} | {fx(lg.get('err_restitution'), '%.2e')} | "
+                     f"{fx(lg.get('err_max_force'), '%.2e')} | {fx(lg.get('ns_per_collision'), '%.0f')} |")
+        L.append("")
+    laws = list(d["collisions"])
+    fig, axes = plt.subplots(len(laws), 2, figsize=(9, 3.3 * len(laws)), squeeze=False)
+    for i, law in enumerate(laws):
+        rows = d["collisions"][law]["rows"]
+        for j, (key, name) in enumerate((("err_restitution", "restitution"), ("err_max_force", "peak force"))):
+            ax = axes[i][j]
+            for code, color in (("demkit", "tab:blue"), ("liggghts", "tab:green")):
+                pts = [(r[code]["ns_per_collision"], r[code][key], r["dt_factor"]) for r in rows
+                       if code in r and r[code].get(key) is not None and r[code].get("ns_per_collision")]
+                if not pts:
+                    continue
+                ax.plot([p[0] for p in pts], [max(p[1], 1e-12) for p in pts], "o-", color=color, label=code)
+                for x, y, f in pts:
+                    ax.annotate("%g" % f, (x, max(y, 1e-12)), fontsize=6, xytext=(3, 3), textcoords="offset points")
+                    if abs(f - f0) < 1e-12:
+                        ax.plot([x], [max(y, 1e-12)], "*", color=color, ms=14, mec="k")
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_xlabel("ns per collision")
+            ax.set_ylabel("relative %s error" % name)
+            ax.set_title("%s: %s error vs cost (labels: dt factor, ★ default)" % (law, name), fontsize=8)
+            ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fronts_collision.png"), dpi=110)
+    plt.close(fig)
+    L.append(f"![collision fronts]({rel}/fronts_collision.png)")
+    L.append("")
+    if d.get("bed_features"):
+        L.append("Cost of each law feature on the bed (`build/bench/bench_solver`, Google Benchmark; the shared bed for the "
+                 "sphere variants, 1 000 paired-particle clumps for the clump variant; default = the throughput scene, "
+                 "spheres + tangential):")
+        L.append("")
+        L.append("| variant | kernel | ns / sphere-step | contacts / sphere |")
+        L.append("|---|---|---|---|")
+        for r in d["bed_features"]:
+            L.append(f"| {r['variant']}{' (default)' if r['default'] else ''} | {r['label']} | {r['ns_per_sphere_step']:.1f} | "
+                     f"{fx(r.get('contacts_per_sphere'))} |")
+        L.append("")
+        fig, ax = plt.subplots(figsize=(8, 3.2))
+        rs = d["bed_features"]
+        ax.barh(range(len(rs)), [r["ns_per_sphere_step"] for r in rs],
+                color=["tab:red" if r["default"] else "tab:blue" for r in rs])
+        ax.set_yticks(range(len(rs)), [r["variant"] for r in rs], fontsize=7)
+        ax.invert_yaxis()
+        ax.set_xlabel("ns per sphere-step (1 thread)")
+        ax.set_title("cost of each law feature on the bed (red: default)", fontsize=9)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "fronts_bed.png"), dpi=110)
+        plt.close(fig)
+        L.append(f"![bed features]({rel}/fronts_bed.png)")
+        L.append("")
+    return L
+
+
+def perf_section(d, status):
+    if not d:
+        return ["Not run.", ""]
+    L = [f"`ctest -L perf` (bench/perf_check.py): callgrind instructions inside each workload's measured region "
+         f"against `bench/baselines/callgrind.json` (fails above +3 %). This run: **{status or '?'}**. "
+         f"Tools: {d.get('compiler', '?')}; {d.get('valgrind', '?')}.", "",
+         "| workload | baseline Ir | this run Ir | change |", "|---|---|---|---|"]
+    for n, v in sorted(d["counts"].items()):
+        b = d["baseline"].get(n)
+        ch = "%+.2f %%" % (100 * (v / b - 1)) if b else "new"
+        L.append(f"| {n} | {b if b else '—'} | {v} | {ch} |")
+    L.append("")
+    return L
+
+
+def limit_section(d, peers):
+    if not d or "counted" not in d:
+        return ["Not run." if not d else "Not counted: %s" % d.get("error"), ""]
+    c, m, a = d["counted"], d["machine"], d["achieved"]
+    L = [f"Workload `{d['workload']}` (200 steps of the shared bed, Hooke, 1 thread: the whole step; the pair "
+         f"kernel is most of it). Counted per sphere-step from the executed machine code (callgrind "
+         f"`--dump-instr=yes --cache-sim=yes` × objdump; cache simulation {c['cache_config']}, the VM exposes no cache "
+         f"sizes so Zen 5's nominal ones are used):", "",
+         "| per sphere-step | value |", "|---|---|",
+         f"| instructions | {c['instructions_per_sphere_step']:.0f} |",
+         f"| floating-point operations | {c['flops_per_sphere_step']:.0f} (in {c['fp_arith_instructions_per_sphere_step']:.0f} FP arithmetic instructions) |",
+         f"| bytes loaded + stored (L1 traffic) | {c['bytes_loaded_per_sphere_step']:.0f} + {c['bytes_stored_per_sphere_step']:.0f} |",
+         f"| data accesses | {c['data_accesses_per_sphere_step']:.0f} |",
+         f"| bytes from beyond L1 (D1 misses × 64 B) | {c['d1_miss_bytes_per_sphere_step']:.0f} |",
+         f"| bytes from DRAM (LL misses × 64 B) | {c['ll_miss_bytes_per_sphere_step']:.2f} |",
+         f"| compulsory bytes from the data layout | {d['compulsory_bytes_per_sphere_step']:.0f} "
+         f"({d['layout']['listed_pairs_per_sphere']:.1f} listed and {d['layout']['touching_pairs_per_sphere']:.2f} touching pairs per sphere) |",
+         "", f"Machine (`build/bench/bench_stream`, same run): triad {m['triad_GBps']['1']:.1f} GB/s on 1 thread, "
+         f"{m['triad_GBps']['2']:.1f} GB/s on 2; floating-point peak of the portable (SSE2) build "
+         f"{m['peak_GFlops']['1']:.1f} GFlop/s on 1 thread, {m['peak_GFlops']['2']:.1f} on 2.", "",
+         f"At the measured {d['sphere_steps_per_s']:.3g} sphere-steps/s (1 thread, same run): "
+         f"{a['GFlops']:.2f} GFlop/s = **{100 * a['fraction_of_peak_flops']:.0f} % of the FP peak**; DRAM traffic "
+         f"{a['dram_GBps']:.3f} GB/s = **{100 * a['fraction_of_triad_dram']:.1f} % of the triad bandwidth** (the bed's working "
+         f"set stays in the caches); traffic from beyond L1 {a['beyond_l1_GBps']:.2f} GB/s; L1 load/store traffic "
+         f"{a['l1_traffic_GBps']:.1f} GB/s. The kernel is bound neither by DRAM bandwidth nor by arithmetic: it executes "
+         f"{c['instructions_per_sphere_step']:.0f} instructions for {c['flops_per_sphere_step']:.0f} flops, i.e. the cost is "
+         "instruction count, dependent loads (indexed gathers of the pair's spheres) and branches.", ""]
+    return L
+
+
+def main():
+    data, md = sys.argv[1], sys.argv[2]
+    rel = os.path.relpath(data, os.path.dirname(os.path.abspath(md)))
+    run = load(data, "run.json") or {}
+    peers, scal, fronts = load(data, "peers.json"), load(data, "scaling.json"), load(data, "fronts.json")
+    perf, lim = load(data, "callgrind_counts.json"), load(data, "limit.json")
+    m = run.get("machine", {})
+    L = ["# demkit performance report", "",
+         "Written by `./kit bench` (bench/performance.py → bench/report_performance.py); every number below comes "
+         "from the one run described here. Data: `%s/*.json`." % rel, "",
+         f"- **Run**: {run.get('started', '?')} → {run.get('finished', '?')} ({run.get('seconds', 0) / 60:.0f} min), commit "
+         f"`{run.get('commit', '?')}`{' — **quick mode: short runs, machinery check only**' if run.get('quick') else ''}.",
+         f"- **Machine**: {m.get('node', '?')}, {m.get('cpu', '?')}, {m.get('cpus', '?')} CPUs, "
+         f"{m.get('memory_GB', 0):.0f} GB, virtualisation {m.get('virtualisation', '?')}, Debian {m.get('os', '?')}, "
+         f"Linux {m.get('kernel', '?')}, {m.get('compiler', '?')} (Release, portable flags).",
+         "- **Conditions**: load average (1 min) before → after each section: " + "; ".join(
+             f"{s} {v['load_before'][0]:.1f} → {v['load_after'][0]:.1f} ({v['seconds']:.0f} s)" for s, v in run.get("load", {}).items())
+         + ". A load above 2 on this 2-CPU machine means other processes shared it: wall-clock rows are then "
+           "lower bounds of the code's speed and ratios between codes run interleaved are the meaningful numbers; "
+           "instruction counts (perf, limit) do not depend on load.",
+         "- **Sections**: " + ", ".join(f"{k} {v}" for k, v in run.get("status", {}).items()), ""]
+    L += ["## 1. Peers side by side (item 3)", ""] + peers_section(peers, rel, data)
+    L += ["## 2. Scaling (item 4)", ""] + scaling_section(scal, rel, data)
+    L += ["## 3. Speed against error (item 5)", ""] + fronts_section(fronts, rel, data)
+    L += ["## 4. Instruction-count regression tracking (item 6)", ""] + perf_section(perf, run.get("status", {}).get("perf_verdict"))
+    L += ["Accept a new baseline (prints the diff, then writes the file): `./kit bench --accept-baseline`.", ""]
+    L += ["## 5. The limit (item 7)", ""] + limit_section(lim, peers)
+    tmp = md + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("\n".join(L) + "\n")
+    os.replace(tmp, md)
+    print("wrote " + md)
+
+
+if __name__ == "__main__":
+    main()
