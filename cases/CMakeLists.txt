@@ -1,6 +1,6 @@
-# demkit_cases: the data-driven case runner. The one library that uses both derivations
-# (reference/ and oracles/), through cases/lib/adapters.
-add_library(demkit_cases STATIC lib/adapters.cpp lib/case_file.cpp lib/runner.cpp lib/golden.cpp lib/scene_case.cpp)
+# demkit_cases: the data-driven case runner (probes, truths, goldens, the report). It runs the
+# reference solver and compares with the oracles; with cli/ the only code that sees both.
+add_library(demkit_cases STATIC lib/case_file.cpp lib/report.cpp lib/runner.cpp lib/golden.cpp lib/scene_case.cpp)
 target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(demkit_cases PUBLIC demkit_reference demkit_oracles demkit_input demkit_verify)
+target_link_libraries(demkit_cases PUBLIC demkit_reference demkit_oracles demkit_input demkit_input_oracles)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.

@@ -12,12 +12,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "cases/lib/adapters.hpp"
 #include "cases/lib/golden.hpp"
+#include "cases/lib/report.hpp"
 #include "cli/commands.hpp"
-#include "demkit/oracles/collision.hpp"
-#include "reference/single/two_body.hpp"
 #include "input/json_reader.hpp"
+#include "reference/io/atomic_file.hpp"
 
 namespace demkit::cli {
 namespace fs = std::filesystem;
@@ -25,58 +24,11 @@ using nlohmann::json;
 
 namespace {
 
-// Writes next to the target and renames: no half-written output on failure.
-void write_atomically(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream o(tmp);
-    o << text;
-    if (!o) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, p);
-}
-
-json quantities_json(const cases::CaseResult& r) {
-  json q = json::object();
-  for (const auto& x : r.quantities) q[x.name] = {{"reference", x.reference}, {"oracle", x.oracle}};
-  return q;
-}
-
-// Case files below root (not goldens). group: only files directly in a directory of that name
-// ("single" for the report); empty: every group (single, assembly, ...).
-std::vector<std::string> find_cases(const fs::path& root, const std::string& group = "single") {
-  std::vector<std::string> files;
-  if (!fs::is_directory(root)) throw input::InputError(root.string() + ": not a directory");
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    const auto name = e.path().filename().string();
-    if (e.is_regular_file() && e.path().extension() == ".json" && name.find(".golden.") == std::string::npos &&
-        (group.empty() || e.path().parent_path().filename() == group))
-      files.push_back(e.path().string());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 std::string resolve_case(const std::string& arg, const std::string& root) {
   if (fs::exists(arg) && fs::is_regular_file(arg)) return arg;
   const fs::path p = fs::path(root) / (arg + ".json");
   if (fs::exists(p)) return p.string();
   throw input::InputError(arg + ": no such case (looked for " + p.string() + ")");
-}
-
-std::string loop_csv(const cases::CaseResult& r) {
-  std::string s = "source,x,y\n";
-  char line[128];
-  for (const auto& p : r.reference_loop) {
-    std::snprintf(line, sizeof line, "reference,%.10g,%.10g\n", p[0], p[1]);
-    s += line;
-  }
-  for (const auto& p : r.oracle_loop) {
-    std::snprintf(line, sizeof line, "oracle,%.10g,%.10g\n", p[0], p[1]);
-    s += line;
-  }
-  return s;
 }
 
 int check(const std::vector<std::string>& files) {
@@ -96,135 +48,6 @@ int check(const std::vector<std::string>& files) {
     all = all && rep.pass;
   }
   return all ? 0 : 1;
-}
-
-// Restitution against e for both limit_force settings (SPEC §1): plastic k2/k1 = 3.5, no adhesion.
-json restitution_sweep(std::string& csv) {
-  csv = "k2,e,limit_force,oracle,reference\n";
-  json rows = json::array();
-  for (double k2 : {1000.0, 3500.0}) {
-    for (int i = 1; i <= 20; ++i) {
-      const double e = i / 20.0;
-      for (bool lf : {false, true}) {
-        input::LawBlock b;
-        b.k1 = 1000;
-        b.k2 = k2;
-        b.e = e;
-        b.kt = 2.0 / 7.0 * 1000;
-        b.limit_force = lf;
-        const double m = 2.618e-6, v0 = 0.1;
-        const auto o = oracles::collide(cases::to_oracle(b, m), v0);
-        ref::CollisionSetup cs;
-        cs.mass_star = m;
-        cs.v0 = v0;
-        cs.dt = 0.01 * std::sqrt(m / k2);
-        const auto r = ref::collide_eepa(ref::make_eepa_coeffs(cases::to_reference(b)), cs);
-        const double ro = o.stuck ? 0.0 : o.restitution, rr = r.stuck ? 0.0 : r.restitution;
-        char line[160];
-        std::snprintf(line, sizeof line, "%g,%g,%d,%.10g,%.10g\n", k2, e, lf ? 1 : 0, ro, rr);
-        csv += line;
-        rows.push_back({{"k2", k2}, {"e", e}, {"limit_force", lf}, {"oracle", ro}, {"reference", rr}});
-      }
-    }
-  }
-  return rows;
-}
-
-int report(const std::string& root, const std::string& out_dir) {
-  const fs::path out(out_dir);
-  json summary;
-  summary["cases"] = json::array();
-  const std::vector<double> factors = {0.3, 0.1, 0.03, 0.01};
-  summary["dt_factors"] = factors;
-  int failed = 0;
-  const auto files = find_cases(fs::path(root) / "single");
-  for (const auto& f : files) {
-    const auto c = cases::load_case(f);
-    cases::RunOptions o;
-    o.want_loops = true;
-    const auto r = cases::run_case(c, o);
-    json entry;
-    entry["id"] = c.id;
-    entry["kind"] = c.kind;
-    entry["description"] = c.description;
-    entry["quantities"] = quantities_json(r);
-    bool pass = false;
-    if (fs::exists(c.golden_file())) {
-      const auto rep = cases::compare_with_golden(c, cases::run_case(c), input::load_json_file(c.golden_file()));
-      pass = rep.pass;
-      json lines = json::array();
-      for (const auto& l : rep.lines) lines.push_back(l.text);
-      entry["check"] = lines;
-    }
-    entry["pass"] = pass;
-    failed += pass ? 0 : 1;
-    if (cases::has_time_step(c)) {
-      const auto pts = cases::convergence_study(c, factors);
-      json conv = json::array();
-      for (std::size_t i = 0; i < pts.size(); ++i) {
-        json p;
-        p["dt_factor"] = pts[i].dt_factor;
-        p["dt"] = pts[i].result.dt;
-        json errs = json::object();
-        for (const auto& q : pts[i].result.quantities)
-          if (q.reference.is_number_float() && q.oracle.is_number_float())
-            errs[q.name] = std::abs(q.reference.get<double>() - q.oracle.get<double>());
-        p["abs_error"] = errs;
-        if (i > 0) {
-          json ord = json::object();
-          for (const auto& q : pts[i].result.quantities) {
-            const double ob = cases::observed_order(pts[i - 1], pts[i], q.name);
-            if (std::isfinite(ob)) ord[q.name] = ob;
-          }
-          p["order_from_previous"] = ord;
-        }
-        conv.push_back(p);
-      }
-      entry["convergence"] = conv;
-    }
-    std::string name = c.id;
-    std::replace(name.begin(), name.end(), '/', '_');
-    write_atomically(out / "data" / (name + ".loop.csv"), loop_csv(r));
-    entry["loop_csv"] = "data/" + name + ".loop.csv";
-    summary["cases"].push_back(entry);
-    std::cerr << (pass ? "PASS " : "FAIL ") << c.id << "\n";
-  }
-  // Scene cases (cases/assembly/...): each run once against its golden (their dt studies and seed
-  // ensembles live in the goldens). Listed under "scene_cases" for the report generator.
-  summary["scene_cases"] = json::array();
-  std::size_t scene_total = 0, scene_failed = 0;
-  for (const auto& f : find_cases(fs::path(root), "")) {
-    const auto c = cases::load_case(f);
-    if (!std::holds_alternative<cases::SceneSpec>(c.spec)) continue;
-    ++scene_total;
-    const auto r = cases::run_case(c);
-    json entry;
-    entry["id"] = c.id;
-    entry["description"] = c.description;
-    entry["labels"] = c.labels;
-    entry["steps"] = r.steps;
-    entry["seconds"] = r.seconds;
-    entry["quantities"] = quantities_json(r);
-    bool pass = false;
-    if (fs::exists(c.golden_file())) {
-      const auto rep = cases::compare_with_golden(c, r, input::load_json_file(c.golden_file()));
-      pass = rep.pass;
-      json lines = json::array();
-      for (const auto& l : rep.lines) lines.push_back(l.text);
-      entry["check"] = lines;
-    }
-    entry["pass"] = pass;
-    scene_failed += pass ? 0 : 1;
-    summary["scene_cases"].push_back(entry);
-    std::cerr << (pass ? "PASS " : "FAIL ") << c.id << " (" << r.seconds << " s)\n";
-  }
-  std::string csv;
-  summary["restitution_vs_e"] = restitution_sweep(csv);
-  write_atomically(out / "data" / "restitution_vs_e.csv", csv);
-  write_atomically(out / "summary.json", summary.dump(1));
-  std::cerr << files.size() - failed << "/" << files.size() << " single cases and " << scene_total - scene_failed << "/"
-            << scene_total << " scene cases pass; wrote " << (out / "summary.json").string() << "\n";
-  return failed == 0 && scene_failed == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -267,10 +90,10 @@ void add_case_commands(CLI::App& app, Action& action) {
           j["files"] = f;
         }
       }
-      j["quantities"] = quantities_json(r);
+      j["quantities"] = cases::quantities_json(r);
       if (!out_dir.empty()) {
-        write_atomically(fs::path(out_dir) / (name + ".json"), j.dump(1) + "\n");
-        if (!scene) write_atomically(fs::path(out_dir) / (name + ".loop.csv"), loop_csv(r));
+        ref::io::write_file_atomically((fs::path(out_dir) / (name + ".json")).string(), j.dump(1) + "\n");
+        if (!scene) ref::io::write_file_atomically((fs::path(out_dir) / (name + ".loop.csv")).string(), cases::loop_csv(r));
       }
       std::cout << j.dump(1) << "\n";
       return 0;
@@ -285,7 +108,7 @@ void add_case_commands(CLI::App& app, Action& action) {
   gold->callback([&action] {
     action = [] {
       std::vector<std::string> list;
-      if (all) list = find_cases(fs::path(cases_dir), "");
+      if (all) list = cases::find_cases(fs::path(cases_dir), "");
       for (const auto& a : files) list.push_back(resolve_case(a, cases_dir));
       if (list.empty()) throw input::InputError("goldens: name at least one case, or --all");
       for (const auto& f : list) {
@@ -308,7 +131,7 @@ void add_case_commands(CLI::App& app, Action& action) {
         if (old.is_object() && old.contains("quantities"))
           for (auto it = old["quantities"].begin(); it != old["quantities"].end(); ++it)
             if (!g["quantities"].contains(it.key())) std::cout << "  - " << it.key() << " (removed)\n";
-        write_atomically(c.golden_file(), g.dump(2) + "\n");
+        ref::io::write_file_atomically(c.golden_file(), g.dump(2) + "\n");
       }
       return 0;
     };
@@ -317,7 +140,7 @@ void add_case_commands(CLI::App& app, Action& action) {
   auto* rep = app.add_subcommand("report", "Run every single case with convergence studies; write report data");
   rep->add_option("--cases", cases_dir, "the cases/ directory");
   rep->add_option("--out", out_dir, "output directory (reports/)")->required();
-  rep->callback([&action] { action = [] { return report(cases_dir, out_dir); }; });
+  rep->callback([&action] { action = [] { return cases::write_report(cases_dir, out_dir); }; });
 }
 
 }  // namespace demkit::cli

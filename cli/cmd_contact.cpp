@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "cases/lib/adapters.hpp"
+#include "reference/scene/law_params.hpp"
 #include "cli/commands.hpp"
 #include "reference/contact/eepa.hpp"
 #include "input/csv.hpp"
@@ -24,7 +24,7 @@ void add_contact_commands(CLI::App& app, Action& action) {
     action = [] {
       const auto block = input::load_two_body_file(params);
       const auto p = input::read_path_csv(csv);
-      const auto c = ref::make_eepa_coeffs(cases::to_reference(block.law));
+      const auto c = ref::make_eepa_coeffs(ref::scene::eepa_params(block.law));
       const double beta = c.damping_n * std::sqrt(block.mass_star);
       ref::NormalState s;
       std::string out = "t,delta,delta_dot,f_hys,f_nd,f_n,branch,delta_p\n";

@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <nlohmann/json.hpp>
 
-#include "cases/lib/adapters.hpp"
+#include "input/oracle_law.hpp"
+#include "reference/scene/law_params.hpp"
 #include "cli/commands.hpp"
 #include "demkit/oracles/capture.hpp"
 #include "demkit/oracles/collision.hpp"
@@ -30,7 +31,7 @@ void add_oracle_commands(CLI::App& app, Action& action) {
     action = [] {
       const auto b = input::load_two_body_file(params);
       if (!(v0 > 0) || !std::isfinite(v0)) throw input::InputError("--v0: must be a finite number > 0");
-      const auto r = oracles::collide(cases::to_oracle(b.law, b.mass_star), v0);
+      const auto r = oracles::collide(input::to_oracle_law(b.law, b.mass_star), v0);
       nlohmann::json j;
       j["restitution"] = num(r.restitution, r.stuck);
       j["contact_time"] = num(r.contact_time, r.stuck);
@@ -48,7 +49,7 @@ void add_oracle_commands(CLI::App& app, Action& action) {
       const auto b = input::load_two_body_file(params);
       nlohmann::json j;
       try {
-        j["capture_velocity"] = oracles::capture_velocity(cases::to_oracle(b.law, b.mass_star));
+        j["capture_velocity"] = oracles::capture_velocity(input::to_oracle_law(b.law, b.mass_star));
       } catch (const std::domain_error& e) {  // the oracle found no rebound at any speed it tried
         j["capture_velocity"] = nullptr;
         j["note"] = e.what();

@@ -16,6 +16,7 @@
 
 #include "cli/commands.hpp"
 #include "input/input_error.hpp"
+#include "reference/io/atomic_file.hpp"
 #include "verify/collision_check.hpp"
 #include "verify/format.hpp"
 #include "verify/fuzz.hpp"
@@ -58,18 +59,13 @@ std::optional<double> positive(double x, const char* name) {
   return x;
 }
 
-// Writes `text` to `path` through a temporary file, so that a failure leaves no partial file.
+// Writes `text` to `path` atomically (reference/io); a failure is bad input naming the option.
 void write_file(const std::string& path, const std::string& text, const char* option) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw input::InputError(std::string(option) + ": cannot write " + path);
-    out << text;
-    if (!out.flush()) throw input::InputError(std::string(option) + ": cannot write " + path);
+  try {
+    ref::io::write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw input::InputError(std::string(option) + ": cannot write " + path + " (" + e.what() + ")");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw input::InputError(std::string(option) + ": cannot write " + path + ": " + ec.message());
 }
 
 std::string trace_csv(const verify::Trace& tr) {

@@ -22,7 +22,7 @@ add_library(demkit_verify STATIC
   report_plugin.cpp
 )
 target_include_directories(demkit_verify PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(demkit_verify PUBLIC demkit_oracles demkit_input PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(demkit_verify PUBLIC demkit_oracles demkit_input demkit_input_oracles PRIVATE ${CMAKE_DL_LIBS})
 
 add_executable(demkit_verify_dt_study tools/dt_study.cpp)
 target_link_libraries(demkit_verify_dt_study PRIVATE demkit_verify)

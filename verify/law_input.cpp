@@ -1,22 +1,11 @@
 #include "verify/law_input.hpp"
 
 #include "input/input_error.hpp"
+#include "input/oracle_law.hpp"
 
 namespace demkit::verify {
 
-oracles::Law to_oracle_law(const input::TwoBodyBlock& b) {
-  oracles::Law l{};
-  l.k1 = b.law.k1;
-  l.k2 = b.law.k2;
-  l.f0 = b.law.f0;
-  l.kadh = b.law.kadh;
-  l.n = b.law.n;
-  l.chi = b.law.chi;
-  l.e = b.law.e;
-  l.limit_force = b.law.limit_force;
-  l.mass_star = b.mass_star;
-  return l;
-}
+oracles::Law to_oracle_law(const input::TwoBodyBlock& b) { return input::to_oracle_law(b.law, b.mass_star); }
 
 LawInput load_law(const std::string& path) {
   LawInput in;

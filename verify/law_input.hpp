@@ -1,5 +1,5 @@
-// verify's own adapter from the strict SPEC §9 block to the oracle's law. (cases/lib/adapters
-// links the reference solver; verify judges other codes against the oracle alone.)
+// The law file of `demkit verify` (P.json) and its oracle law (through input/oracle_law, the one
+// LawBlock -> oracles::Law conversion, shared with cases/lib).
 #pragma once
 
 #include <string>
@@ -14,6 +14,7 @@ struct LawInput {
   oracles::Law law;
 };
 
+// input::to_oracle_law(b.law, b.mass_star).
 oracles::Law to_oracle_law(const input::TwoBodyBlock& b);
 
 // Reads P.json (one SPEC §9 block). mass_star (or m1, m2) is required only when e < 1, where the

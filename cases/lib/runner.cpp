@@ -4,7 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "cases/lib/adapters.hpp"
+#include "input/oracle_law.hpp"
+#include "reference/scene/law_params.hpp"
 #include "demkit/oracles/capture.hpp"
 #include "demkit/oracles/closed_forms.hpp"
 #include "demkit/oracles/collision.hpp"
@@ -48,7 +49,7 @@ void loops(CaseResult& r, const ref::CollisionOutcome& ref_out, const oracles::C
 
 CaseResult run(const Case& c, const CollisionSpec& s, const RunOptions& opt) {
   CaseResult r;
-  const auto law = to_oracle(s.body.law, s.body.mass_star);
+  const auto law = input::to_oracle_law(s.body.law, s.body.mass_star);
   const double v0 = s.v0 ? *s.v0 : *s.v0_capture_factor * oracles::capture_velocity(law);
   oracles::CollisionOptions oo;
   oo.want_trajectory = opt.want_loops;
@@ -60,7 +61,7 @@ CaseResult run(const Case& c, const CollisionSpec& s, const RunOptions& opt) {
   cs.v0 = v0;
   cs.dt = r.dt;
   cs.want_trace = opt.want_loops;
-  const auto out = ref::collide_eepa(ref::make_eepa_coeffs(to_reference(s.body.law)), cs);
+  const auto out = ref::collide_eepa(ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law)), cs);
   r.quantities.push_back({"v0", v0, v0});
   add_collision_quantities(r, out, orc);
   if (opt.want_loops) loops(r, out, orc);
@@ -70,11 +71,11 @@ CaseResult run(const Case& c, const CollisionSpec& s, const RunOptions& opt) {
 
 CaseResult run(const Case&, const CaptureSpec& s, const RunOptions& opt) {
   CaseResult r;
-  const auto law = to_oracle(s.body.law, s.body.mass_star);
+  const auto law = input::to_oracle_law(s.body.law, s.body.mass_star);
   const double vc = oracles::capture_velocity(law);
   r.time_scale = std::sqrt(s.body.mass_star / s.body.law.k2);
   r.dt = opt.dt_factor.value_or(s.dt_factor) * r.time_scale;
-  const double vr = ref::capture_velocity_eepa(ref::make_eepa_coeffs(to_reference(s.body.law)),
+  const double vr = ref::capture_velocity_eepa(ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law)),
                                                s.body.mass_star, r.dt, 1e-10);
   r.quantities.push_back({"capture_velocity", vr, vc});
   if (const auto cf = oracles::capture_velocity_closed_form(law))
@@ -92,8 +93,8 @@ CaseResult run(const Case&, const PathSpec& s, const RunOptions& opt) {
       path.push_back(s.waypoints[k - 1] + (s.waypoints[k] - s.waypoints[k - 1]) * i / s.steps_per_segment);
     ends.push_back(path.size() - 1);
   }
-  const auto orc = oracles::path_oracle(to_oracle(s.body.law, s.body.mass_star), path);
-  const auto c = ref::make_eepa_coeffs(to_reference(s.body.law));
+  const auto orc = oracles::path_oracle(input::to_oracle_law(s.body.law, s.body.mass_star), path);
+  const auto c = ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law));
   ref::NormalState st;
   double max_err = 0, fscale = 0;
   std::string ref_seq, orc_seq;
@@ -135,11 +136,11 @@ CaseResult run(const Case&, const TangentialSpec& s, const RunOptions& opt) {
   r.dt = s.dt;
   std::vector<double> load;
   for (int i = 1; i <= 200; ++i) load.push_back(s.load_to * i / 200.0);
-  const auto c = ref::make_eepa_coeffs(to_reference(s.body.law));
+  const auto c = ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law));
   const auto out = ref::tangential_ramp(c, s.body.mass_star, load, s.hold, s.v_t, s.dt,
                                         static_cast<std::size_t>(s.steps));
   // Oracle: the normal state from the path oracle (load, then hold), then the closed form.
-  const auto law = to_oracle(s.body.law, s.body.mass_star);
+  const auto law = input::to_oracle_law(s.body.law, s.body.mass_star);
   std::vector<double> hold_path = load;
   hold_path.push_back(s.hold);
   const auto np = oracles::path_oracle(law, hold_path).back();
@@ -159,11 +160,11 @@ CaseResult run(const Case&, const TangentialSpec& s, const RunOptions& opt) {
 CaseResult run(const Case&, const RollingSpec& s, const RunOptions& opt) {
   CaseResult r;
   r.dt = s.dt;
-  const auto c = ref::make_eepa_coeffs(to_reference(s.body.law));
+  const auto c = ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law));
   const auto out = ref::rolling_spin_down(c, s.delta, *s.body.radius, s.inertia, s.omega0, s.dt,
                                           static_cast<std::size_t>(s.steps));
   // Oracle: the hysteretic force on the loading branch from the path oracle, then the closed form.
-  const auto law = to_oracle(s.body.law, 1.0);
+  const auto law = input::to_oracle_law(s.body.law, 1.0);
   const auto p = oracles::path_oracle(law, {s.delta});
   const double lever = *s.body.radius - 0.5 * s.delta;
   const double t_rest =
@@ -180,7 +181,7 @@ CaseResult run(const Case&, const RollingSpec& s, const RunOptions& opt) {
 
 CaseResult run(const Case&, const HertzImpactSpec& s, const RunOptions& opt) {
   CaseResult r;
-  const auto hc = ref::make_hertz_mindlin_coeffs(to_reference(s.hm));
+  const auto hc = ref::make_hertz_mindlin_coeffs(ref::scene::hertz_mindlin_params(s.hm));
   // time scale from the normal stiffness 2 E* sqrt(R d) at the Hertz peak overlap
   const double dmax = std::pow(15 * s.mass * s.v0 * s.v0 / (16 * hc.E_star * std::sqrt(s.radius)), 0.4);
   r.time_scale = std::sqrt(s.mass / (2 * hc.E_star * std::sqrt(s.radius * dmax)));

@@ -10,7 +10,8 @@
 #include <optional>
 #include <sstream>
 
-#include "cases/lib/adapters.hpp"
+#include "input/oracle_law.hpp"
+#include "reference/scene/scene.hpp"
 #include "cases/lib/case_file.hpp"
 #include "cases/lib/runner.hpp"
 #include "demkit/oracles/closed_forms.hpp"
@@ -490,7 +491,7 @@ CollisionTruth collision_truth(const Scene& s, const json& scene, const Between&
       c.hertz = true;
       c.law_text = "Hertz–Mindlin wall, E* = " + num(E) + " Pa, R = " + num(R) + " m, m = " + num(c.mass_star) + " kg, e = " + num(w.hm.e);
     } else {
-      c.result = oracles::collide(to_oracle(w.linear, c.mass_star), ap.v0, oo);
+      c.result = oracles::collide(input::to_oracle_law(w.linear, c.mass_star), ap.v0, oo);
       const double k = w.linear.k1;
       c.elastic = [k](double d) { return k * d; };
       c.mu = w.linear.mu;
@@ -518,7 +519,7 @@ CollisionTruth collision_truth(const Scene& s, const json& scene, const Between&
     return c;
   }
   const input::LawBlock l = pair_law_block(scene, ta, tb, where);
-  oracles::Law law = to_oracle(l, c.mass_star / contacts);
+  oracles::Law law = input::to_oracle_law(l, c.mass_star / contacts);
   law.e = equivalent_e(l.e, contacts, where);
   c.result = oracles::collide(law, ap.v0, oo);
   c.lambda = 0.5;

@@ -1,6 +1,6 @@
 # reference/scene: JSON scene -> DemSystem (strict reading through input/ and its ObjectReader) and the
 # scene runner (fixed-body velocity programs, CSV/VTK outputs, observation helpers).
-target_sources(demkit_reference PRIVATE scene.cpp scene_run.cpp)
+target_sources(demkit_reference PRIVATE scene.cpp scene_run.cpp law_params.cpp)
 target_link_libraries(demkit_reference PUBLIC demkit_input)
 
 add_executable(test_ref_scene tests/test_scene.cpp)

@@ -516,23 +516,6 @@ void apply_time_step(ObjectReader& r, Scene& s, const std::vector<std::string>& 
 
 }  // namespace
 
-EepaParams eepa_params(const input::LawBlock& b) {
-  EepaParams p;
-  p.k1 = b.k1;
-  p.k2 = b.k2;
-  p.f0 = b.f0;
-  p.kadh = b.kadh;
-  p.n = b.n;
-  p.chi = b.chi;
-  p.e = b.e;
-  p.kt = b.kt;
-  p.mu = b.mu;
-  p.mu_r = b.mu_r;
-  p.friction_limit = b.total_normal_limit ? FrictionLimit::total_normal : FrictionLimit::eq13;
-  p.limit_force = b.limit_force;
-  return p;
-}
-
 double hertz_peak_overlap(double E_star, double R, double m, double v) {
   return std::pow(15 * m * v * v / (16 * E_star * std::sqrt(R)), 0.4);
 }
@@ -698,14 +681,7 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
         ObjectReader h(law.value("hertz_mindlin"), law.field("hertz_mindlin"));
         const auto b = input::read_hertz_mindlin(h);
         h.finish();
-        HertzMindlinParams p;
-        p.G = b.G;
-        p.nu = b.nu;
-        p.G_wall = b.G_wall;
-        p.nu_wall = b.nu_wall;
-        p.mu_wall = b.mu_wall;
-        p.e = b.e;
-        idx = add_wall(S, g, p, name);
+        idx = add_wall(S, g, hertz_mindlin_params(b), name);
         S.walls.options[idx].mu_r = q.has("mu_r") ? nonnegative(q, "mu_r") : 0.0;
         S.walls.options[idx].clamp_tension = q.boolean_or("clamp_tension", false);
         label += " hertz_mindlin";

@@ -78,15 +78,11 @@
 
 #include "reference/solver/solver.hpp"
 #include "input/law_block.hpp"
+#include "reference/scene/law_params.hpp"
 #include "reference/solver/system.hpp"
 #include "input/input_error.hpp"
 
 namespace demkit::ref::scene {
-
-// SPEC §9 law block (read by spec/) -> the solver's EEPA parameters. The one conversion: the case
-// runner's adapters use it too.
-EepaParams eepa_params(const input::LawBlock& b);
-
 
 struct BodySegment {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
