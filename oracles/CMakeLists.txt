@@ -14,6 +14,7 @@ add_library(demkit_oracles
   src/closed_forms.cpp
   src/hertz.cpp
   src/friction.cpp
+  src/oblique.cpp
 )
 add_library(demkit::oracles ALIAS demkit_oracles)
 target_compile_features(demkit_oracles PUBLIC cxx_std_20)
@@ -47,6 +48,7 @@ if(BUILD_TESTING OR NOT DEFINED BUILD_TESTING)
     tests/test_capture.cpp
     tests/test_hertz.cpp
     tests/test_friction.cpp
+    tests/test_oblique.cpp
   )
   target_link_libraries(demkit_oracles_tests PRIVATE demkit::oracles GTest::gtest GTest::gtest_main)
   gtest_discover_tests(demkit_oracles_tests

@@ -248,32 +248,42 @@ for k, deg in enumerate(range(5, 90, 5)):
         }
         for key in probes:
             meas[b + "." + key] = q(probes[key], truths[key], dt_study())
-    elif deg in published4:
-        pv = published4[deg]
-        tol = {"tangential_restitution": (0.08, "0.08") if deg == 5 else (0.05, "0.05"), "omega": (40.0, "40 rad/s"),
-               "rebound_angle": (3.0, "3 degrees")}
+    else:
+        # Sticking regime: the oblique-impact oracle (same SPEC §4 law, stick-slip events, spin);
+        # the paper's digitised value is reported next to it, not compared.
+        truths = {
+            "tangential_restitution": {"oblique_impact": {"body": b, "against": "wall:plane", "of": "tangential_restitution", "along": [1, 0, 0]}},
+            "omega": {"oblique_impact": {"body": b, "against": "wall:plane", "of": "omega", "along": [0, -1, 0]}},
+            "rebound_angle": {"oblique_impact": {"body": b, "against": "wall:plane", "of": "rebound_angle", "normal": [0, 0, 1], "tangent": [1, 0, 0]}},
+        }
+        pv = published4.get(deg)
         for idx, key in enumerate(("tangential_restitution", "omega", "rebound_angle")):
-            meas[b + "." + key] = q(probes[key], {"published": {"value": pv[idx], "source": CO + " test 4, Al oxide, sticking regime (values digitised from the paper's figure, as in Kratos DEMApplication's paper_data)"}},
-                                    {"abs_tol": tol[key][0], "why": "published: the sticking regime depends on the tangential (Mindlin) stiffness, for which no closed form exists; " + tol[key][1] + " covers the digitising (about 1% of the axis range) and the spread between the codes the paper compares" + (" (widest at 5 degrees, where the tangential restitution is most sensitive to the stiffness ratio)" if deg == 5 and key == "tangential_restitution" else "")})
+            note = None
+            if pv:
+                note = ("published (digitised, %s test 4, as in Kratos DEMApplication's paper_data): %.4g; reported side by side, "
+                        "not a pass criterion (the paper's codes use other tangential dashpots and caps)" % (CO, pv[idx]))
+            meas[b + "." + key] = q(probes[key], truths[key], dt_study(), note)
 scene = {"dt": 2e-9, "duration": 3e-5, "bodies": bodies,
          "walls": [{"name": "plane", "plane": {"point": [0, 0, 0], "normal": [0, 0, 1]}, "law": {"hertz_mindlin": hm_block(E, nu, E4, MU4)}}]}
 write("chung-ooi-4-oblique-constant-speed",
       CO + " test 4: oblique impact of an aluminium oxide sphere (R = 2.5 mm, E = 380 GPa, nu = 0.23, rho = 4000) on a "
       "rigid plane at a resultant speed of 3.9 m/s and incident angles 5 ... 85 degrees, mu = 0.092, e = 0.98; 17 spheres "
       "side by side on one plane. Gross sliding (tan(angle) > 3.5 mu (1 + e)): the rigid-body impulse closed form; "
-      "sticking (5 ... 30 degrees): the paper's values. Omega is reported along -y (the paper's sign).", scene, meas)
+      "sticking (5 ... 30 degrees): oracles::oblique_impact (the same law with stick-slip events), the paper's digitised "
+      "values reported beside it. Omega is reported along -y (the paper's sign).", scene, meas)
 
 # Test 5: oblique impact at constant normal velocity 5 m/s and varying tangential velocity; steel
 # (E = 208 GPa, nu = 0.3, rho = 7850), R = 10 um, mu = 0.3, e = 1 (the Kratos benchmark's set).
 E, nu, rho, R5, VN5, MU5 = 2.08e11, 0.30, 7850.0, 1e-5, 5.0, 0.3
 bodies, meas = [], {}
-for k, psi in enumerate((7.5, 8.0, 9.0, 10.0, 12.0, 14.0)):
+for k, psi in enumerate((0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.5, 8.0, 9.0, 10.0, 12.0, 14.0)):
     b = "psi%04.1f" % psi
     vt = psi * MU5 * VN5
+    truth = "sliding_impact" if psi > 7 else "oblique_impact"  # 7 = 3.5 (1 + e): gross sliding beyond
     bodies.append({"name": b, "sphere": {"radius": R5}, "density": rho, "position": [0, 1e-4 * k, R5 + 1e-12], "velocity": [vt, 0, -VN5]})
     for key, of, along in (("velocity", "velocity", [1, 0, 0]), ("omega", "omega", [0, 1, 0])):
         meas[b + "." + key] = q({"final": {"body": b, "of": of, "along": along}},
-                                {"sliding_impact": {"body": b, "against": "wall:plane", "of": of, "along": along}}, dt_study())
+                                {truth: {"body": b, "against": "wall:plane", "of": of, "along": along}}, dt_study())
     meas[b + ".restitution"] = q({"restitution": {"between": [b, "wall:plane"]}}, {"oracle_collision": {"between": [b, "wall:plane"], "output": "restitution"}}, dt_study())
 Es = 1 / ((1 - nu * nu) / E)
 tc = hertz_tc(Es, R5, sphere_mass(R5, rho), VN5)
@@ -281,12 +291,12 @@ scene = {"dt": tc / 1000, "duration": 1.5 * tc, "bodies": bodies,
          "walls": [{"name": "plane", "plane": {"point": [0, 0, 0], "normal": [0, 0, 1]}, "law": {"hertz_mindlin": hm_block(E, nu, 1.0, MU5)}}]}
 write("chung-ooi-5-oblique-constant-normal",
       CO + " test 5: oblique impact of a steel sphere (R = 10 um, E = 208 GPa, nu = 0.3, rho = 7850) on a rigid plane at a "
-      "constant normal velocity of 5 m/s and tangential velocities psi = v_t/(mu v_n) = 7.5 ... 14, mu = 0.3, e = 1. These "
-      "are the gross-sliding points (psi > 7 = 3.5 (1 + e)), where the rigid-body impulse closed form is exact; below, "
-      "the outcome depends on the Mindlin stiffness and is not compared: the paper's curves (Kratos DEMApplication "
+      "constant normal velocity of 5 m/s and tangential velocities psi = v_t/(mu v_n) = 0.5 ... 14, mu = 0.3, e = 1. At the "
+      "gross-sliding points (psi > 7 = 3.5 (1 + e)) the rigid-body impulse closed form is exact; below, the outcome depends "
+      "on the Mindlin stiffness and the truth is oracles::oblique_impact (the same law with stick-slip events). The paper's curves (Kratos DEMApplication "
       "paper_data_5_to_8/benchmark5_graph*.dat) use a normalisation of the incident angle and spin that does not map onto "
-      "v_t/(mu v_n) and R omega/(mu v_n) (the plotted sliding plateau is reached near 5 instead of 7), and Kratos itself "
-      "compares only the sliding points.", scene, meas)
+      "v_t/(mu v_n) and R omega/(mu v_n) (the plotted sliding plateau is reached near 5 instead of 7), so they are not "
+      "reported here.", scene, meas)
 
 # Tests 6-8 sweep the paper's incident angles 5 ... 85 degrees (tan = contact-point slip / normal
 # speed, as in Kratos' DEMApplication benchmarks 6-8). beta = -(final contact-point slip) /
@@ -308,15 +318,20 @@ BETA8A = BETA6[:14] + [-0.20419947506561686, -0.2482939632545932, -0.31758530183
 BETA8B = BETA6[:14] + [-0.10551181102362195, -0.1076115485564304, -0.10551181102362195]
 SRC68 = (CO + " tests 6 and 8, beta = -(rebound contact-point slip)/(incident slip) against 3.5 mu (1 + e) v_n / v_t, "
          "sticking regime (values digitised from the paper's figure, as in Kratos DEMApplication's paper_data_5_to_8/benchmark8_graph1.dat)")
-BETA_TOL = 0.08
-BETA_WHY = ("published trend: in the sticking regime beta depends on the ratio of the Mindlin to the Hertz stiffness (St/Sn = 4 G*/E* "
-            "= 2 (1 - nu)/(2 - nu), the same for a sphere on a rigid plane and for two spheres of one material) and on the "
-            "tangential damping and Coulomb-cap details, for which no closed form exists. The SPEC §4 law (tangential dashpot "
-            "2 sqrt(5/6) |beta| sqrt(St m*), cap mu F_elastic) lies up to 0.055 above the digitised curve around its peak "
-            "(x = 1.2 ... 2.5; the same for the wall law of test 6 and the pair law of test 8) and about 0.02 ... 0.04 above it "
-            "for x = 4.5 ... 5.8; 0.08 (set after that comparison) checks the trend - the positive peak near x = 1.5, the sign "
-            "change near x = 2.5 ... 3, the level near -0.12 ... -0.16 beyond - with the digitising (about 1% of the axis "
-            "range -1 ... 0.6) included, not the digitised value")
+
+
+# At 60 degrees (x = 1.21) the slip comes to rest late in the unloading, where the limit shrinks:
+# the motion then stays on the stick-slip boundary (the dashpot switching on decelerates the slip
+# back into sliding, and off again: a Filippov sliding motion, a step-to-step chatter in the
+# solver). oracles::oblique_impact refuses that case, so this angle is not compared.
+FILIPPOV_DEG = 60
+
+
+def pub_note(beta, curve, xp):
+    """The paper's digitised beta, reported beside the oracle's (not a pass criterion)."""
+    return ("published (digitised): beta = %.4g at x = %.4g, %s, curve %s; reported side by side, not a pass criterion "
+            "(it depends on the tangential stiffness ratio and the dashpot and cap details of the codes the paper compares)"
+            % (beta, xp, SRC68, curve))
 
 
 def published_beta(deg, table):
@@ -346,12 +361,14 @@ for k, deg in enumerate(ANGLES):
         for key, of, along in (("velocity", "velocity", [1, 0, 0]), ("omega", "omega", [0, 1, 0])):
             meas[b + "." + key] = q({"final": {"body": b, "of": of, "along": along}},
                                     {"sliding_impact": {"body": b, "against": "wall:plane", "of": of, "along": along}}, dt_study())
-    elif x < 6:  # beyond, the paper's curves for the plane and for two spheres (case B) disagree
+    elif deg != FILIPPOV_DEG:  # sticking: the oblique-impact oracle; the paper's digitised beta reported beside it
         xp, beta = published_beta(deg, BETA6)
         assert abs(xp - x) < 0.02 * x, (deg, xp, x)
         meas[b + ".beta"] = q({"slip_beta": {"body": b, "normal": [0, 0, 1], "tangent": [1, 0, 0]}},
-                              {"published": {"value": beta, "source": SRC68 + ", curve 'Sphere vs rigid surface (Test 6)', x = %.4g" % xp}},
-                              {"abs_tol": BETA_TOL, "why": BETA_WHY})
+                              {"oblique_impact": {"body": b, "against": "wall:plane", "of": "slip_beta", "normal": [0, 0, 1], "tangent": [1, 0, 0]}},
+                              dt_study(), pub_note(beta, "'Sphere vs rigid surface (Test 6)'", xp))
+        meas[b + ".omega"] = q({"final": {"body": b, "of": "omega", "along": [0, 1, 0]}},
+                               {"oblique_impact": {"body": b, "against": "wall:plane", "of": "omega", "along": [0, 1, 0]}}, dt_study())
 Es = 1 / ((1 - nu * nu) / E)
 tc = hertz_tc(Es, R6, sphere_mass(R6, rho), VN6)
 scene = {"dt": tc / 2000, "duration": 1.6 * tc, "bodies": bodies,
@@ -360,9 +377,9 @@ write("chung-ooi-6-spin-plane",
       CO + " test 6: impact of a spinning aluminium alloy sphere (R = 0.1 m, E = 70 GPa, nu = 0.33, rho = 2700) on a "
       "rigid plane at a constant normal velocity of 0.2 m/s, no centre tangential velocity, spins giving a contact-point slip "
       "of tan(5 ... 85 degrees) v_n, mu = 0.4, e = 0.5. Gross sliding (x = 3.5 mu (1 + e) v_n / v_t < 1/1.2): rigid-body "
-      "impulse closed form; sticking (0.83 < x < 6): the paper's beta = -(rebound slip)/(incident slip) as a trend. Below 20 "
-      "degrees (x > 6) the paper's curves disagree with each other (plane -0.20 ... -0.34, two spheres case B -0.11) and are "
-      "not compared.", scene, meas)
+      "impulse closed form; sticking (x > 0.83): beta = -(rebound slip)/(incident slip) and the spin against "
+      "oracles::oblique_impact (the same law with stick-slip events); the paper's digitised beta is reported beside it. Not compared at 60 degrees: the slip stops on the "
+      "stick-slip boundary (a Filippov sliding motion the oracle does not model).", scene, meas)
 
 # Test 7: two identical spheres, constant normal velocity, equal and opposite spins (Al alloy,
 # R = 0.1 m, 0.2 m/s each, mu = 0.4, e = 0.5, the paper's set): the contact points move together,
@@ -415,12 +432,14 @@ for k, deg in enumerate(ANGLES):
         for key, of, along in (("velocity", "velocity", [0, 0, 1]), ("omega", "omega", [0, 1, 0])):
             meas[a + "." + key] = q({"final": {"body": a, "of": of, "along": along}},
                                     {"sliding_impact": {"body": a, "against": b, "of": of, "along": along}}, dt_study(), NOTE8)
-    elif x < 6:  # beyond, the paper's curves for cases A and B disagree
+    elif deg != FILIPPOV_DEG:  # sticking: the oblique-impact oracle (the normal turns with the sphere); the paper's beta beside it
         xp, beta = published_beta(deg, BETA8A)
         assert abs(xp - x) < 0.02 * x, (deg, xp, x)
         meas[a + ".beta"] = q({"slip_beta": {"body": a, "normal": [-1, 0, 0], "tangent": [0, 0, -1]}},
-                              {"published": {"value": beta, "source": SRC68 + ", curve 'Two spheres impact (case A)' (= case B here), x = %.4g" % xp}},
-                              {"abs_tol": BETA_TOL, "why": BETA_WHY})
+                              {"oblique_impact": {"body": a, "against": b, "of": "slip_beta", "normal": [-1, 0, 0], "tangent": [0, 0, -1]}},
+                              dt_study(), pub_note(beta, "'Two spheres impact (case A)'", xp))
+        meas[a + ".omega"] = q({"final": {"body": a, "of": "omega", "along": [0, 1, 0]}},
+                               {"oblique_impact": {"body": a, "against": b, "of": "omega", "along": [0, 1, 0]}}, dt_study())
 Es = 1 / (2 * (1 - nu * nu) / E)
 Rs = R8a * R8b / (R8a + R8b)
 m = sphere_mass(R8a, rho)
@@ -430,8 +449,9 @@ write("chung-ooi-8-two-sizes-spin",
       CO + " test 8: a spinning aluminium alloy sphere (R = 0.1 m, 0.2 m/s) hits a larger fixed sphere (R = 0.5 m) of the "
       "same material (E = 70 GPa, nu = 0.33) through the Hertz–Mindlin pair law; contact-point slip tan(5 ... 85 degrees) v_n, "
       "mu = 0.4, e = 0.5. Normal restitution against oracles::hertz_mindlin_collision at every angle; gross sliding "
-      "(x = 3.5 mu (1 + e) v_n / v_t < 1/1.2): rigid-body impulse closed form; sticking (0.83 < x < 6): the paper's beta. "
-      "Below 20 degrees (x > 6) the paper's curves for cases A and B disagree and are not compared.", scene, meas)
+      "(x = 3.5 mu (1 + e) v_n / v_t < 1/1.2): rigid-body impulse closed form; sticking (x > 0.83): beta and the spin against "
+      "oracles::oblique_impact (the normal turns with the small sphere), the paper's digitised beta reported beside it. Not compared at 60 degrees (the slip stops on the "
+      "stick-slip boundary: a Filippov sliding motion the oracle does not model).", scene, meas)
 
 # ---------------------------------------------------------------------------------------------
 # (c) torque-free asymmetric clump

@@ -1,4 +1,5 @@
 #include "cases/lib/scene_case.hpp"
+#include "cases/lib/oblique_truth.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -559,7 +560,7 @@ class Truth {
         if (!c.is_number_integer() || c.get<int>() < 1 || c.get<int>() > 8) r.fail("contacts", "must be an integer 1 ... 8");
         contacts_ = c.get<int>();
       }
-    } else if (kind_ == "sliding_impact") {
+    } else if (kind_ == "sliding_impact" || kind_ == "oblique_impact") {
       body_ = body_of(r, "body", s);
       const json against = r.value("against");
       json pair = json::array({r.value("body"), against});
@@ -568,10 +569,11 @@ class Truth {
       if (between_.a != body_) between_.a = body_;
       output_ = r.string("of");
       if (output_ == "velocity" || output_ == "omega" || output_ == "tangential_restitution") along_ = vec3(r, "along");
-      else if (output_ == "rebound_angle") {
+      else if (output_ == "rebound_angle" || (kind_ == "oblique_impact" && output_ == "slip_beta")) {
         normal_ = vec3(r, "normal");
         tangent_ = vec3(r, "tangent");
-      } else r.fail("of", "must be velocity, omega, tangential_restitution or rebound_angle");
+      } else r.fail("of", kind_ == "oblique_impact" ? "must be velocity, omega, tangential_restitution, rebound_angle or slip_beta"
+                                                     : "must be velocity, omega, tangential_restitution or rebound_angle");
     } else if (kind_ == "static_overlap" || kind_ == "rolling_incline") {
       body_ = body_of(r, "body", s);
       wall_ = wall_of(r, "wall", s);
@@ -594,7 +596,7 @@ class Truth {
         seeds_.push_back(x.get<std::uint64_t>());
       }
     } else {
-      throw InputError(where + ": unknown truth \"" + kind_ + "\" (oracle_collision, hertz_impact, sliding_impact, static_overlap, rolling_incline, initial, weight, zero, published, ensemble)");
+      throw InputError(where + ": unknown truth \"" + kind_ + "\" (oracle_collision, hertz_impact, sliding_impact, oblique_impact, static_overlap, rolling_incline, initial, weight, zero, published, ensemble)");
     }
     r.finish();
   }
@@ -653,6 +655,8 @@ class Truth {
               "F_max = (4/3) E* sqrt(R*) delta_max^1.5, t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5)), v0 = " + num(ap.v0) + " m/s";
     } else if (kind_ == "sliding_impact") {
       t = sliding(s, scene);
+    } else if (kind_ == "oblique_impact") {
+      t = oblique(s, scene);
     } else if (kind_ == "static_overlap" || kind_ == "rolling_incline") {
       const WallBlock w = wall_block(scene, wall_, where_);
       const auto& g = sys.walls.geometry[wall_];
@@ -706,6 +710,57 @@ class Truth {
   }
 
  private:
+  TruthValue oblique(const Scene& s, const json& scene) const {
+    const auto& sys = s.system;
+    const auto& B = sys.bodies;
+    const std::uint32_t a = between_.a;
+    const auto sa = spheres_of(sys, a);
+    if (sa.size() != 1) throw InputError(where_ + ": oblique_impact needs a one-sphere body");
+    ObliqueSetupIn in;
+    in.radius = sys.spheres.radius[sa[0]];
+    in.mass = B.mass[a];
+    in.inertia = B.inertia[a].x();
+    in.position = B.position[a];
+    in.velocity = B.velocity[a];
+    in.omega = B.omega[a];
+    if (between_.wall) {
+      const WallBlock w = wall_block(scene, between_.w, where_);
+      const auto& g = sys.walls.geometry[between_.w];
+      if (!w.hertz || g.kind == ref::WallKind::cylinder_inside || sys.walls.velocity[between_.w].norm() != 0)
+        throw InputError(where_ + ": oblique_impact needs a stationary plane or disk wall with a Hertz–Mindlin law");
+      in.wall = true;
+      in.wall_normal = g.normal;
+      in.E_star = e_star_of(w.hm);
+      in.G_star = oracles::effective_shear_modulus(w.hm.G, w.hm.nu, w.hm.G_wall, w.hm.nu_wall);
+      in.e = w.hm.e;
+      in.mu = w.hm.mu_wall;
+    } else {
+      const std::uint32_t b = between_.b;
+      const auto sb = spheres_of(sys, b);
+      if (sb.size() != 1 || std::isfinite(B.mass[b]))
+        throw InputError(where_ + ": oblique_impact needs a fixed one-sphere target body");
+      const auto hm = pair_hm_block(scene, sys.spheres.type[sa[0]], sys.spheres.type[sb[0]], where_);
+      if (!hm) throw InputError(where_ + ": oblique_impact between bodies needs a Hertz–Mindlin pair law");
+      in.wall = false;
+      in.target_position = B.position[b];
+      in.target_radius = sys.spheres.radius[sb[0]];
+      in.E_star = e_star_of_pair(*hm);
+      in.G_star = oracles::effective_shear_modulus(hm->G, hm->nu, hm->G, hm->nu);
+      in.e = hm->e;
+      in.mu = hm->mu;
+    }
+    ObliqueQuery q;
+    q.of = output_;
+    q.along = along_;
+    q.normal = normal_;
+    q.tangent = tangent_;
+    const ObliqueAnswer ans = oblique_truth(in, q, where_);
+    TruthValue t;
+    t.value = ans.value;
+    t.why = ans.why;
+    return t;
+  }
+
   TruthValue sliding(const Scene& s, const json& scene) const {
     const auto& sys = s.system;
     const auto& B = sys.bodies;
