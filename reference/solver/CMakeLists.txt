@@ -1,5 +1,12 @@
 target_sources(demkit_reference PRIVATE solver.cpp builder.cpp)
 
-add_executable(test_solver tests/test_solver.cpp)
+add_executable(test_solver tests/test_solver.cpp tests/test_bed_checksum.cpp)
 target_link_libraries(test_solver PRIVATE demkit_reference GTest::gtest_main)
+# The shared bed of `demkit bench bed`: ../shared beside the checkout (or beside the worktree
+# folder when the checkout is a git worktree one level down); the test skips when absent.
+set(_bed "${PROJECT_SOURCE_DIR}/../shared/scenes/settled-bed-4407.csv")
+if(NOT EXISTS "${_bed}" AND EXISTS "${PROJECT_SOURCE_DIR}/../../shared/scenes/settled-bed-4407.csv")
+  set(_bed "${PROJECT_SOURCE_DIR}/../../shared/scenes/settled-bed-4407.csv")
+endif()
+target_compile_definitions(test_solver PRIVATE DEMKIT_BED_CSV="${_bed}")
 gtest_discover_tests(test_solver PROPERTIES LABELS unit)
