@@ -2,12 +2,14 @@
 // (no hash map): both key lists are ascending (NeighborList guarantees it), so one linear pass
 // finds, for every pair of the new list, its index in the old list.
 //
-// Use after NeighborList::update() returned true:
+// Use after every NeighborList::build() (the solver builds when needs_rebuild() says so;
+// update() does both):
 //
 //     HistoryMap map;                       // member of the solver, reused (no allocation)
 //     std::vector<double> dp, dp_scratch;   // one flat array per history field
 //     ...
-//     if (list.update(x, r, body)) {
+//     if (list.needs_rebuild(x)) {
+//       list.build(x, r, body);
 //       map.match(list.previous_keys(), list.keys());
 //       map.apply(dp, dp_scratch, 0.0);     // same for every field (any copyable type)
 //     }

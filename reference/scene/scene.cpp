@@ -412,7 +412,7 @@ std::vector<LawStiffness> law_stiffnesses(const Scene& s, const std::vector<std:
         if (s.system.pair_is_hertz_mindlin(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b))) {
           // Hertz–Mindlin pair: stiffnesses at the Hertz peak overlap of the largest R* of the
           // two types (the stiffest contact) with the smallest m*.
-          const HertzMindlinCoeffs& c = s.system.pair_hm[static_cast<std::size_t>(a * T + b)];
+          const HertzMindlinCoeffs& c = s.system.pair_law[static_cast<std::size_t>(a * T + b)].hm;
           const auto& SP = s.system.spheres;
           double ra = 0, rb = 0;
           for (std::size_t i = 0; i < SP.size(); ++i) {
@@ -426,7 +426,7 @@ std::vector<LawStiffness> law_stiffnesses(const Scene& s, const std::vector<std:
           out.push_back({kn, std::max(kn, kt), mstar_pair, m_min, pair_names[static_cast<std::size_t>(a * T + b)]});
           continue;
         }
-        const EepaCoeffs& l = s.system.law(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b));
+        const EepaCoeffs& l = s.system.law(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)).eepa;
         const double d = std::pow((l.n + 1) * mstar_pair * v * v / (2 * l.k1), 1.0 / (l.n + 1));
         const double kn = l.n == 1.0 ? l.k2 : l.n * l.k2 * std::pow(d, l.n - 1);
         const double ka = l.kadh > 0 ? (l.chi == 1.0 ? l.kadh : l.chi * l.kadh * std::pow(d, l.chi - 1)) : 0.0;
@@ -436,12 +436,12 @@ std::vector<LawStiffness> law_stiffnesses(const Scene& s, const std::vector<std:
   const auto& W = s.system.walls;
   const auto& S = s.system.spheres;
   for (std::size_t w = 0; w < W.size(); ++w) {
-    if (s.system.wall_law[w] == WallLaw::linear) {
-      const EepaCoeffs& l = s.system.wall_linear[w];
+    if (W.law[w].kind == LawKind::eepa) {  // linear spring–dashpot
+      const EepaCoeffs& l = W.law[w].eepa;
       out.push_back({l.k2, std::max(l.k2, l.kt), m_min, m_min, wall_names[w]});
       continue;
     }
-    const HertzMindlinCoeffs& c = W.law[w];
+    const HertzMindlinCoeffs& c = W.law[w].hm;
     std::set<std::pair<double, double>> seen;
     for (std::size_t i = 0; i < S.size(); ++i) {
       const std::uint32_t b = S.body[i];
@@ -705,9 +705,8 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
         p.nu_wall = b.nu_wall;
         p.mu_wall = b.mu_wall;
         p.e = b.e;
-        idx = add_wall(S, g, p, name);
-        S.walls.options[idx].mu_r = q.has("mu_r") ? nonnegative(q, "mu_r") : 0.0;
-        S.walls.options[idx].clamp_tension = q.boolean_or("clamp_tension", false);
+        const double mu_r = q.has("mu_r") ? nonnegative(q, "mu_r") : 0.0;
+        idx = add_wall(S, g, make_wall_law(p, q.boolean_or("clamp_tension", false), mu_r), name);
         label += " hertz_mindlin";
       } else {
         const EepaParams p = read_law_object(law.value("linear"), law.field("linear"));
@@ -880,7 +879,7 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
           mr.fail("pairs", "no law for types (" + std::to_string(std::min(a, b)) + ", " + std::to_string(std::max(a, b)) +
                                "): add a pairs entry or a default");
         if (!laws[ab]) pair_names[ab] = "materials.default";
-        S.pair_law[ab] = make_eepa_coeffs(laws[ab] ? *laws[ab] : *def);
+        S.pair_law[ab] = make_pair_law(laws[ab] ? *laws[ab] : *def);
       }
     for (int a = 0; a < T; ++a)
       for (int b = a; b < T; ++b)

@@ -4,14 +4,35 @@
 #include <cmath>
 #include <limits>
 
-#include "reference/contact/rolling.hpp"
-#include "reference/contact/tangential.hpp"
+#include "reference/contact/law.hpp"
 
 namespace demkit::ref {
 namespace {
 
 // The overlap just inside the contact: the one-sided limit delta -> 0+ of the laws.
 constexpr double kInside = 1e-300;
+
+// A head-on contact along x: body i approaches at delta_dot (> 0 approaching), so its velocity
+// relative to the other body is -delta_dot along the normal.
+ContactKinematics head_on(double delta, double delta_dot, double m_star, double R_star) {
+  ContactKinematics k;
+  k.normal = Eigen::Vector3d(1, 0, 0);
+  k.v_rel = Eigen::Vector3d(-delta_dot, 0, 0);
+  k.delta = delta;
+  k.m_star = m_star;
+  k.sqrt_m_star = std::sqrt(m_star);
+  k.R_star = R_star;
+  return k;
+}
+
+PairLaw eepa_law(const EepaCoeffs& c) {
+  PairLaw l;
+  l.eepa = c;
+  l.clamp_tension = c.clamp_tension;
+  l.mu_r = c.mu_r;
+  l.tangential = c.mu > 0 && c.kt > 0;
+  return l;
+}
 
 struct ForceSample {
   double f_n, f_hys;
@@ -95,18 +116,22 @@ CollisionOutcome drive(const CollisionSetup& s, Law&& law) {
 }  // namespace
 
 CollisionOutcome collide_eepa(const EepaCoeffs& c, const CollisionSetup& s) {
-  const double beta = c.damping_n * std::sqrt(s.mass_star);
+  const PairLaw law = eepa_law(c);
   return drive<NormalState>(s, [&](double d, double v, NormalState& st) {
-    const NormalForce f = eepa_normal(c, beta, st, d, v);
+    TangentialState none;
+    const ContactForce f = contact_force<false>(law, head_on(d, v, s.mass_star, 0.0), st, none);
     return ForceSample{f.f_n, f.f_hys, f.branch, delta_p_of(st, c.n)};
   });
 }
 
 CollisionOutcome collide_hertz(const HertzMindlinCoeffs& c, double radius, const CollisionSetup& s) {
-  struct None {};
-  return drive<None>(s, [&](double d, double v, None&) {
-    const HertzNormal f = hertz_normal(c, radius, s.mass_star, d, v);
-    return ForceSample{f.f_n, f.f_elastic, Branch::load, 0.0};
+  WallLaw law;
+  law.kind = LawKind::hertz_mindlin;
+  law.hm = c;
+  return drive<NormalState>(s, [&](double d, double v, NormalState& st) {
+    TangentialState none;
+    const ContactForce f = contact_force<false>(law, head_on(d, v, s.mass_star, radius), st, none);
+    return ForceSample{f.f_n, f.f_hys, Branch::load, 0.0};
   });
 }
 
@@ -143,18 +168,32 @@ TangentialOutcome tangential_ramp(const EepaCoeffs& c, double mass_star,
                                   const std::vector<double>& normal_path, double hold_delta,
                                   double v_t, double dt, std::size_t steps) {
   TangentialOutcome out;
+  // The normal overlap is prescribed (no normal dashpot: delta_dot = 0); the tangential
+  // relative velocity is v_t along x in the plane normal to z.
+  const PairLaw law = eepa_law(c);
   NormalState ns;
-  NormalForce nf;
-  for (double d : normal_path) nf = eepa_normal(c, 0.0, ns, d, 0.0);
-  nf = eepa_normal(c, 0.0, ns, hold_delta, 0.0);
-  const double beta_t = c.damping_t * std::sqrt(mass_star);
-  TangentialState ts;
-  const Eigen::Vector3d normal(0, 0, 1), vt(v_t, 0, 0);
+  TangentialState ts, unused;
+  ContactKinematics k0;
+  k0.normal = Eigen::Vector3d(0, 0, 1);
+  k0.v_rel = Eigen::Vector3d::Zero();
+  for (double d : normal_path) {
+    k0.delta = d;
+    if (d > 0) contact_force<false>(law, k0, ns, unused);
+    else ns = NormalState{};
+  }
+  ContactKinematics kin = k0;
+  kin.delta = hold_delta;
+  kin.v_rel = Eigen::Vector3d(v_t, 0, 0);
+  kin.sqrt_m_star = std::sqrt(mass_star);
+  kin.dt = dt;
+  k0.delta = hold_delta;
+  contact_force<false>(law, k0, ns, unused);
+  PairLaw sliding = law;
+  sliding.tangential = true;  // the ramp drives the spring even for mu = 0 (then it slides at once)
   bool slid = false;
   for (std::size_t k = 1; k <= steps; ++k) {
-    nf = eepa_normal(c, 0.0, ns, hold_delta, 0.0);
-    const double fct = friction_limit(c, nf, hold_delta);
-    const TangentialForce tf = tangential_force(c.kt, beta_t, fct, ts, normal, vt, dt);
+    const ContactForce tf = contact_force<true>(sliding, kin, ns, ts);
+    const double fct = friction_limit(c, NormalForce{tf.f_hys, 0.0, tf.f_n, tf.branch}, hold_delta);
     const double s = v_t * dt * static_cast<double>(k);
     out.s.push_back(s);
     out.f_t.push_back(tf.f_t.norm());
@@ -172,8 +211,14 @@ TangentialOutcome tangential_ramp(const EepaCoeffs& c, double mass_star,
 SpinDownOutcome rolling_spin_down(const EepaCoeffs& c, double delta, double radius, double inertia,
                                   double omega0, double dt, std::size_t max_steps) {
   SpinDownOutcome out;
+  const PairLaw law = eepa_law(c);
   NormalState ns;
-  const NormalForce nf = eepa_normal(c, 0.0, ns, delta, 0.0);
+  TangentialState none;
+  ContactKinematics k;
+  k.normal = Eigen::Vector3d(0, 0, 1);
+  k.v_rel = Eigen::Vector3d::Zero();
+  k.delta = delta;
+  const ContactForce nf = contact_force<false>(law, k, ns, none);
   const double R = radius - 0.5 * delta;  // contact point to centre, half the overlap each side
   Eigen::Vector3d w(0, 0, omega0);
   double t = 0;
@@ -187,7 +232,7 @@ SpinDownOutcome rolling_spin_down(const EepaCoeffs& c, double delta, double radi
       // round-off of w - (dt/I)(I w/dt), which may have either sign.
       w.setZero();
     } else {
-      w += (dt / inertia) * rolling_torque(c.mu_r, nf.f_hys, R, w, rolling_stop_torque(inertia, w_mag, dt));
+      w += (dt / inertia) * rolling_couple(law, nf, R, w, rolling_stop_torque(inertia, w_mag, dt));
     }
     t += dt;
     out.t.push_back(t);

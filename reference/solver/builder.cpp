@@ -7,34 +7,19 @@ namespace demkit::ref {
 
 void set_uniform_law(DemSystem& s, const EepaParams& p, int types) {
   s.types = types;
-  s.pair_law.assign(static_cast<std::size_t>(types * types), make_eepa_coeffs(p));
-  s.pair_kind.clear();
-  s.pair_hm.clear();
+  s.pair_law.assign(static_cast<std::size_t>(types * types), make_pair_law(p));
+}
+
+void set_pair_law(DemSystem& s, int a, int b, const PairLaw& law) {
+  const std::size_t T = static_cast<std::size_t>(s.types);
+  if (a < 0 || b < 0 || a >= s.types || b >= s.types || s.pair_law.size() != T * T)
+    throw std::invalid_argument("set_pair_law: type outside the pair-law table");
+  s.pair_law[static_cast<std::size_t>(a) * T + static_cast<std::size_t>(b)] = law;
+  s.pair_law[static_cast<std::size_t>(b) * T + static_cast<std::size_t>(a)] = law;
 }
 
 void set_hertz_mindlin_pair(DemSystem& s, int a, int b, double G, double nu, double mu, double e) {
-  const std::size_t T = static_cast<std::size_t>(s.types);
-  if (a < 0 || b < 0 || a >= s.types || b >= s.types || s.pair_law.size() != T * T)
-    throw std::invalid_argument("set_hertz_mindlin_pair: type outside the pair-law table");
-  HertzMindlinParams p;
-  p.G = p.G_wall = G;
-  p.nu = p.nu_wall = nu;
-  p.mu_wall = mu;
-  p.e = e;
-  const HertzMindlinCoeffs c = make_hertz_mindlin_coeffs(p);
-  if (s.pair_kind.empty()) {
-    s.pair_kind.assign(T * T, PairLawKind::eepa);
-    s.pair_hm.assign(T * T, HertzMindlinCoeffs{});
-  }
-  EepaParams inert;
-  inert.k1 = inert.k2 = 1;
-  const EepaCoeffs placeholder = make_eepa_coeffs(inert);
-  for (const std::size_t k : {static_cast<std::size_t>(a) * T + static_cast<std::size_t>(b),
-                              static_cast<std::size_t>(b) * T + static_cast<std::size_t>(a)}) {
-    s.pair_kind[k] = PairLawKind::hertz_mindlin;
-    s.pair_hm[k] = c;
-    s.pair_law[k] = placeholder;
-  }
+  set_pair_law(s, a, b, make_hertz_mindlin_pair_law(G, nu, mu, e));
 }
 
 std::uint32_t add_sphere_body(DemSystem& s, const Eigen::Vector3d& x, double r, double rho, std::uint8_t type,
@@ -54,22 +39,16 @@ std::uint32_t add_clump_body(DemSystem& s, const Clump& c, const Eigen::Vector3d
   return b;
 }
 
+std::size_t add_wall(DemSystem& s, const WallGeometry& g, const WallLaw& law, std::string name) {
+  return s.walls.add(g, law, std::move(name));
+}
+
 std::size_t add_wall(DemSystem& s, const WallGeometry& g, const HertzMindlinParams& hm, std::string name) {
-  const std::size_t w = s.walls.add(g, make_hertz_mindlin_coeffs(hm), std::move(name));
-  s.wall_law.push_back(WallLaw::hertz_mindlin);
-  s.wall_linear.push_back(EepaCoeffs{});
-  return w;
+  return add_wall(s, g, make_wall_law(hm), std::move(name));
 }
 
 std::size_t add_linear_wall(DemSystem& s, const WallGeometry& g, const EepaParams& lin, std::string name) {
-  if (lin.k1 != lin.k2 || lin.f0 != 0 || lin.kadh != 0)
-    throw std::invalid_argument("add_linear_wall: a wall law is elastic without adhesion (k1 = k2, f0 = kadh = 0)");
-  HertzMindlinParams unused;
-  unused.e = 1;
-  const std::size_t w = s.walls.add(g, make_hertz_mindlin_coeffs(unused), std::move(name));
-  s.wall_law.push_back(WallLaw::linear);
-  s.wall_linear.push_back(make_eepa_coeffs(lin));
-  return w;
+  return add_wall(s, g, make_linear_wall_law(lin), std::move(name));
 }
 
 }  // namespace demkit::ref

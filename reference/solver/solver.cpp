@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <istream>
 #include <limits>
-#include <ostream>
 #include <stdexcept>
 
-#include "reference/contact/hertz_mindlin.hpp"
+#include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
 #include "reference/walls/wall_force.hpp"
 
@@ -47,25 +45,20 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   for (std::size_t s = 0; s < ns; ++s)
     if (S.body[s] >= nb || S.type[s] >= sys_.types || !(S.radius[s] > 0))
       throw std::invalid_argument("Solver: sphere " + std::to_string(s) + " has a bad body, type or radius");
-  if (sys_.wall_law.size() != sys_.walls.size() || sys_.wall_linear.size() != sys_.walls.size())
+  if (sys_.walls.law.size() != sys_.walls.size())
     throw std::invalid_argument("Solver: one wall law per wall");
-  if (!sys_.pair_kind.empty() &&
-      (sys_.pair_kind.size() != sys_.pair_law.size() || sys_.pair_hm.size() != sys_.pair_law.size()))
-    throw std::invalid_argument("Solver: pair_kind and pair_hm must hold types x types entries (or be empty)");
   if (opt_.threads < 1) opt_.threads = 1;
 
   feat_.clumps = detect_clumps(sys_);
   if (feat_.clumps) sys_.rotation = RotationMode::rigid;
-  for (std::size_t k = 0; k < sys_.pair_law.size(); ++k) {
-    if (!sys_.pair_kind.empty() && sys_.pair_kind[k] == PairLawKind::hertz_mindlin) {
+  for (const PairLaw& l : sys_.pair_law) {
+    feat_.tangential = feat_.tangential || l.tangential;
+    feat_.rolling = feat_.rolling || l.mu_r > 0;
+    if (l.kind == LawKind::hertz_mindlin) {
       feat_.hertz_mindlin = true;
-      feat_.tangential = feat_.tangential || sys_.pair_hm[k].mu_wall > 0;
       continue;
     }
-    const auto& l = sys_.pair_law[k];
-    feat_.tangential = feat_.tangential || (l.mu > 0 && l.kt > 0);
-    feat_.rolling = feat_.rolling || l.mu_r > 0;
-    feat_.adhesion = feat_.adhesion || l.f0 < 0 || l.kadh > 0;
+    feat_.adhesion = feat_.adhesion || l.eepa.f0 < 0 || l.eepa.kadh > 0;
   }
   feat_.walls = sys_.walls.size() > 0;
   // The specialisations of the pair kernel; one pair (fused for one thread, stored for more)
@@ -251,37 +244,21 @@ void Solver::pair_forces() {
       aj = rj - 0.5 * delta;
       vrel = (vpred_[bi] - vpred_[bj]) - (ai * wpred_[bi] + aj * wpred_[bj]).cross(n);
     }
-    const double vn = vrel.dot(n);
-    const double sq_m = pair_sqrt_mstar_[k];
-    const EepaCoeffs& law = sys_.law(S.type[i], S.type[j]);
-    NormalForce nf;
-    V3 F;
-    bool hm_pair = false;
-    if constexpr (HertzMindlin) {
-      const std::size_t tij = static_cast<std::size_t>(S.type[i] * sys_.types + S.type[j]);
-      if (sys_.pair_kind[tij] == PairLawKind::hertz_mindlin) {
-        // SPEC §4 between two particles: R* and m* of this pair; no plastic history (pn_ unused).
-        hm_pair = true;
-        const HertzMindlinCoeffs& c = sys_.pair_hm[tij];
-        const double m_star = sq_m * sq_m;
-        const HertzNormal hn = hertz_normal(c, ri * rj / rs, m_star, delta, -vn);
-        nf.f_n = hn.f_n;
-        nf.f_hys = hn.f_elastic;
-        F = nf.f_n * n;
-        if constexpr (Tangential) {
-          if (c.mu_wall > 0) F += hertz_mindlin_tangential(c, hn, m_star, pt_[k], n, vrel - vn * n, dt).f_t;
-        }
-      }
+    const PairLaw& law = sys_.law(S.type[i], S.type[j]);
+    ContactKinematics kin;
+    kin.normal = n;
+    kin.v_rel = vrel;
+    kin.delta = delta;
+    kin.sqrt_m_star = pair_sqrt_mstar_[k];
+    if constexpr (HertzMindlin) {  // SPEC §4 between two particles: R* and m* of this pair
+      kin.m_star = kin.sqrt_m_star * kin.sqrt_m_star;
+      kin.R_star = ri * rj / rs;
     }
-    if (!hm_pair) {
-      nf = eepa_normal(law, law.damping_n * sq_m, pn_[k], delta, -vn);
-      F = nf.f_n * n;
-      if constexpr (Tangential) {
-        const V3 vt = vrel - vn * n;
-        const double fct = friction_limit(law, nf, delta);
-        F += tangential_force(law.kt, law.damping_t * sq_m, fct, pt_[k], n, vt, dt).f_t;
-      }
-    }
+    kin.dt = dt;
+    TangentialState no_spring;
+    const ContactForce cf = contact_force<Tangential, true, HertzMindlin>(
+        law, kin, pn_[k], Tangential ? pt_[k] : no_spring);
+    const V3& F = cf.force;
     V3 ti, tj;
     if constexpr (Clumps) {
       ti = li.cross(F);
@@ -299,12 +276,12 @@ void Solver::pair_forces() {
         const double Ii = sys_.rotation == RotationMode::rigid ? bodies.inertia[bi].maxCoeff() : bodies.inertia[bi].x();
         const double Ij = sys_.rotation == RotationMode::rigid ? bodies.inertia[bj].maxCoeff() : bodies.inertia[bj].x();
         const double Ri = Clumps ? li.norm() : ai, Rj = Clumps ? lj.norm() : aj;
-        ti += rolling_torque(law.mu_r, nf.f_hys, Ri, wi, rolling_stop_torque(Ii, wim, dt));
-        tj += rolling_torque(law.mu_r, nf.f_hys, Rj, wj, rolling_stop_torque(Ij, wjm, dt));
+        ti += rolling_couple(law, cf, Ri, wi, rolling_stop_torque(Ii, wim, dt));
+        tj += rolling_couple(law, cf, Rj, wj, rolling_stop_torque(Ij, wjm, dt));
       }
     }
-    pfn_[k] = nf.f_n;
-    pfhys_[k] = nf.f_hys;
+    pfn_[k] = cf.f_n;
+    pfhys_[k] = cf.f_hys;
     if constexpr (Fused) {
       force_[bi] += F;
       force_[bj] -= F;
@@ -378,10 +355,12 @@ void Solver::wall_forces(bool parallel) {
   const auto& S = sys_.spheres;
   const auto& bodies = sys_.bodies;
   const double dt = sys_.dt;
+  const bool clumps = feat_.clumps, rigid = sys_.rotation == RotationMode::rigid;
   for (std::size_t w = 0; w < nw; ++w) {
     if (!W.active[w]) continue;
     const auto& cand = wall_cand_[w];
     const long nc = static_cast<long>(cand.size());
+    const WallLaw& law = W.law[w];
 #pragma omp parallel for schedule(static) num_threads(opt_.threads) if (parallel && nc >= opt_.min_parallel)
     for (long cc = 0; cc < nc; ++cc) {
       const std::size_t s = cand[static_cast<std::size_t>(cc)];
@@ -405,32 +384,19 @@ void Solver::wall_forces(bool parallel) {
       wtouch_[slot] = 1;
       const V3 lever = S.position[s] - bodies.position[b];
       const V3 v_centre = vpred_[b] + wpred_[b].cross(lever);
-      V3 F, Tq;
-      double fn;
-      if (sys_.wall_law[w] == WallLaw::hertz_mindlin) {
-        const WallForce f = wall_contact_force(W.law[w], bodies.mass[b], S.radius[s], c, v_centre,
-                                               wpred_[b], wt_[slot], dt, W.options[w]);
-        F = f.force;
-        Tq = f.torque;
-        fn = f.f_n;
-      } else {
-        const EepaCoeffs& lin = sys_.wall_linear[w];
-        const V3 arm = -(S.radius[s] - c.delta) * c.normal;
-        const V3 vrel = v_centre + wpred_[b].cross(arm) - c.wall_velocity;
-        const double vn = vrel.dot(c.normal);
-        const double sq_m = std::sqrt(bodies.mass[b]);
-        NormalState elastic;  // k1 = k2: no plastic history
-        const NormalForce nf = eepa_normal(lin, lin.damping_n * sq_m, elastic, c.delta, -vn);
-        F = nf.f_n * c.normal;
-        if (lin.mu > 0 && lin.kt > 0) {
-          const V3 vt = vrel - vn * c.normal;
-          F += tangential_force(lin.kt, lin.damping_t * sq_m, friction_limit(lin, nf, c.delta), wt_[slot],
-                                c.normal, vt, dt)
-                   .f_t;
-        }
-        Tq = arm.cross(F);
-        fn = nf.f_n;
+      // Rolling: the arm is the distance from the contact point to the body's centre of mass
+      // (r - delta for a lone sphere), the cap the torque that stops the body's spin in one step.
+      double arm = 0, tau_stop = 0;
+      if (law.mu_r > 0) {
+        arm = clumps ? (lever - (S.radius[s] - c.delta) * c.normal).norm() : S.radius[s] - c.delta;
+        const double I = rigid ? bodies.inertia[b].maxCoeff() : bodies.inertia[b].x();
+        tau_stop = rolling_stop_torque(I, wpred_[b].norm(), dt);
       }
+      const WallForce f = wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b],
+                                             wt_[slot], dt, arm, tau_stop);
+      const V3& F = f.force;
+      const V3& Tq = f.torque;
+      const double fn = f.f_n;
       wf_[slot] = F;
       wtq_[slot] = Tq + lever.cross(F);
       wfn_[slot] = fn;
@@ -527,139 +493,6 @@ void Solver::tensile_contacts(std::size_t& count, double& mean_magnitude) const 
       sum -= f;
     }
   mean_magnitude = count ? sum / static_cast<double>(count) : 0.0;
-}
-
-// ---- checkpoint -------------------------------------------------------------------------------
-namespace {
-constexpr std::uint64_t kMagic = 0x314b4d4b44u;  // "DKMK1"
-template <class T>
-void put(std::ostream& o, const T& x) {
-  o.write(reinterpret_cast<const char*>(&x), sizeof(T));
-}
-template <class T>
-void get(std::istream& i, T& x) {
-  i.read(reinterpret_cast<char*>(&x), sizeof(T));
-  if (!i) throw std::runtime_error("checkpoint: truncated");
-}
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  put(o, static_cast<std::uint64_t>(v.size()));
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-template <class T>
-void get_vec(std::istream& i, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  get(i, n);
-  if (n > (1ull << 32)) throw std::runtime_error("checkpoint: corrupt size");
-  v.resize(n);
-  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  if (!i) throw std::runtime_error("checkpoint: truncated");
-}
-}  // namespace
-
-void Solver::save_checkpoint(std::ostream& o) const {
-  const auto& b = sys_.bodies;
-  put(o, kMagic);
-  put(o, static_cast<std::uint64_t>(b.size()));
-  put(o, static_cast<std::uint64_t>(sys_.spheres.size()));
-  put(o, static_cast<std::uint64_t>(sys_.walls.size()));
-  put(o, time_);
-  put(o, steps_);
-  put_vec(o, b.position);
-  put_vec(o, b.velocity);
-  put_vec(o, b.orientation);
-  put_vec(o, b.angular_momentum_body);
-  put_vec(o, b.omega);
-  put_vec(o, force_);
-  put_vec(o, torque_);
-  // neighbour list: the positions of its last build (rebuilt from them on load), and the history
-  const auto ref = nlist_.reference_positions();
-  put_vec(o, std::vector<V3>(ref.begin(), ref.end()));
-  put_vec(o, pn_);
-  put_vec(o, pt_);
-  put_vec(o, pfn_);
-  put_vec(o, pfhys_);
-  put_vec(o, touching_);
-  put_vec(o, wt_);
-  put_vec(o, wtouch_);
-  const auto& W = sys_.walls;
-  std::vector<V3> points;
-  for (const auto& g : W.geometry) points.push_back(g.point);
-  put_vec(o, points);
-  put_vec(o, W.velocity);
-  put_vec(o, W.active);
-  put_vec(o, W.load);
-  put_vec(o, W.segment);
-  put_vec(o, W.segment_elapsed);
-  put_vec(o, W.segment_start);
-  put_vec(o, W.segment_armed);
-  put_vec(o, W.segment_start_time);
-  put(o, W.time);
-  put(o, W.last_dt);
-  if (!o) throw std::runtime_error("checkpoint: write failed");
-}
-
-void Solver::load_checkpoint(std::istream& in) {
-  auto& b = sys_.bodies;
-  std::uint64_t magic = 0, nb = 0, ns = 0, nw = 0;
-  get(in, magic);
-  if (magic != kMagic) throw std::runtime_error("checkpoint: not a demkit checkpoint");
-  get(in, nb);
-  get(in, ns);
-  get(in, nw);
-  if (nb != b.size() || ns != sys_.spheres.size() || nw != sys_.walls.size())
-    throw std::runtime_error("checkpoint: scene does not match (bodies, spheres or walls differ)");
-  get(in, time_);
-  get(in, steps_);
-  get_vec(in, b.position);
-  get_vec(in, b.velocity);
-  get_vec(in, b.orientation);
-  get_vec(in, b.angular_momentum_body);
-  get_vec(in, b.omega);
-  get_vec(in, force_);
-  get_vec(in, torque_);
-  std::vector<V3> ref;
-  get_vec(in, ref);
-  std::vector<NormalState> pn;
-  std::vector<TangentialState> pt;
-  get_vec(in, pn);
-  get_vec(in, pt);
-  get_vec(in, pfn_);
-  get_vec(in, pfhys_);
-  get_vec(in, touching_);
-  get_vec(in, wt_);
-  get_vec(in, wtouch_);
-  auto& W = sys_.walls;
-  std::vector<V3> points;
-  get_vec(in, points);
-  for (std::size_t w = 0; w < W.size(); ++w) W.geometry[w].point = points.at(w);
-  get_vec(in, W.velocity);
-  get_vec(in, W.active);
-  get_vec(in, W.load);
-  get_vec(in, W.segment);
-  get_vec(in, W.segment_elapsed);
-  get_vec(in, W.segment_start);
-  get_vec(in, W.segment_armed);
-  get_vec(in, W.segment_start_time);
-  get(in, W.time);
-  get(in, W.last_dt);
-  // The neighbour list is rebuilt from the positions of its last build, so it lists exactly the
-  // same pairs in the same order as when it was saved; then the saved history is put back.
-  auto& S = sys_.spheres;
-  nlist_.build(ref, S.radius, S.body);
-  pn_ = std::move(pn);
-  pt_ = std::move(pt);
-  if (pn_.size() != nlist_.size() || ((feat_.tangential || opt_.generic_kernel) && pt_.size() != nlist_.size()))
-    throw std::runtime_error("checkpoint: contact history does not match the rebuilt list");
-  const std::size_t np = nlist_.size();
-  pf_.resize(np);
-  pti_.resize(np);
-  ptj_.resize(np);
-  if (pfn_.size() != np || pfhys_.size() != np || touching_.size() != np)
-    throw std::runtime_error("checkpoint: contact forces do not match the rebuilt list");
-  cache_pair_masses();
-  refresh_positions();
-  build_wall_candidates();
 }
 
 }  // namespace demkit::ref

@@ -11,8 +11,7 @@ namespace {
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
 }  // namespace
 
-std::size_t WallSet::add(const WallGeometry& g, const HertzMindlinCoeffs& c, std::string wall_name,
-                         const WallLawOptions& opt) {
+std::size_t WallSet::add(const WallGeometry& g, const WallLaw& wall_law, std::string wall_name) {
   if (!finite(g.point) || !finite(g.normal) || std::abs(g.normal.norm() - 1.0) > 1e-12)
     throw std::invalid_argument("WallSet::add: wall point/normal must be finite, normal unit");
   if (g.kind != WallKind::plane && !(g.radius > 0.0 && std::isfinite(g.radius)))
@@ -26,8 +25,7 @@ std::size_t WallSet::add(const WallGeometry& g, const HertzMindlinCoeffs& c, std
 
   name.push_back(std::move(wall_name));
   geometry.push_back(g);
-  law.push_back(c);
-  options.push_back(opt);
+  law.push_back(wall_law);
   area.push_back(a);
   velocity.push_back(Eigen::Vector3d::Zero());
   active.push_back(1);

@@ -55,7 +55,7 @@
 #include <string_view>
 #include <vector>
 
-#include "reference/contact/params.hpp"
+#include "reference/contact/law.hpp"
 #include "reference/walls/wall_force.hpp"
 #include "reference/walls/wall_geometry.hpp"
 
@@ -154,8 +154,7 @@ struct WallSet {
   // configuration
   std::vector<std::string> name;
   std::vector<WallGeometry> geometry;        // geometry[w].point moves with the wall
-  std::vector<HertzMindlinCoeffs> law;       // per wall (the paper: side wall mu 0, platens 0.1)
-  std::vector<WallLawOptions> options;
+  std::vector<WallLaw> law;                  // per wall (the paper: side wall mu 0, platens 0.1)
   std::vector<double> area;                  // m^2, for stress
   // state
   std::vector<Eigen::Vector3d> velocity;     // current velocity (used for the contacts), m/s
@@ -175,8 +174,7 @@ struct WallSet {
 
   // Set-up (may allocate / throw). Returns the wall index. Validates unit normal, radius > 0,
   // zmin < zmax. A new wall is active, still and has an empty program.
-  std::size_t add(const WallGeometry& g, const HertzMindlinCoeffs& c, std::string wall_name = {},
-                  const WallLawOptions& opt = {});
+  std::size_t add(const WallGeometry& g, const WallLaw& wall_law, std::string wall_name = {});
   // Index of the wall called `wall_name`; size() if none.
   std::size_t find(std::string_view wall_name) const;
   void set_area(std::size_t w, double a);

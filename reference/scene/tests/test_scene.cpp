@@ -207,9 +207,9 @@ TEST(SceneLoader, HertzMindlinPairLaw) {
   const Scene s = load_scene(j, "t.json: scene");
   ASSERT_TRUE(s.system.pair_is_hertz_mindlin(0, 0));
   const double E = 2e7 * 1.3;
-  EXPECT_NEAR(s.system.pair_hm[0].E_star, E / (2 * (1 - 0.09)), 1e-6);
-  EXPECT_NEAR(s.system.pair_hm[0].G_star, 1e7 / (2 * 1.7), 1e-6);
-  EXPECT_EQ(s.system.pair_hm[0].mu_wall, 0.2);
+  EXPECT_NEAR(s.system.pair_law[0].hm.E_star, E / (2 * (1 - 0.09)), 1e-6);
+  EXPECT_NEAR(s.system.pair_law[0].hm.G_star, 1e7 / (2 * 1.7), 1e-6);
+  EXPECT_EQ(s.system.pair_law[0].hm.mu_wall, 0.2);
   EXPECT_EQ(Solver(s.system).features().name(), "spheres+tangential+hertz_mindlin");
   j["materials"]["pairs"][0]["hertz_mindlin"]["mu_wall"] = 0.1;
   EXPECT_NE(error_of(j).find("scene.materials.pairs[0].hertz_mindlin"), std::string::npos);

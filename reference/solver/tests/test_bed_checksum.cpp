@@ -31,7 +31,8 @@ struct Fnv {
     }
   }
   void add(const V3& v) {
-    for (int c = 0; c < 3; ++c) add(v[c]);
+    for (int c = 0; c < 3; ++c)
+      add(v[c]);
   }
 };
 
@@ -49,7 +50,7 @@ bool bed(DemSystem& s) {
   std::ifstream in(DEMKIT_BED_CSV);
   if (!in) return false;
   std::string line;
-  std::getline(in, line);  // id,x,y,z,diameter,density
+  std::getline(in, line); // id,x,y,z,diameter,density
   set_uniform_law(s, hooke());
   while (std::getline(in, line)) {
     for (char& c : line)
@@ -60,7 +61,8 @@ bool bed(DemSystem& s) {
     add_sphere_body(s, V3(x, y, z), 0.5 * d, rho);
   }
   add_linear_wall(s, WallGeometry::plane(V3::Zero(), V3(0, 0, 1)), hooke(), "floor");
-  add_linear_wall(s, WallGeometry::cylinder_inside(V3::Zero(), V3(0, 0, 1), 7.5e-3), hooke(), "side");
+  add_linear_wall(s, WallGeometry::cylinder_inside(V3::Zero(), V3(0, 0, 1), 7.5e-3), hooke(),
+                  "side");
   s.gravity = V3(0, 0, -9.81);
   s.dt = 1e-6;
   return s.bodies.size() == 4407;
@@ -80,7 +82,7 @@ std::uint64_t checksum(const Solver& solver) {
 // Value of the trajectory at commit "bed checksum test" (before the contact-law refactor).
 constexpr std::uint64_t kBedChecksum = 0x0523cd1e94ab6f37ull;
 
-}  // namespace
+} // namespace
 
 TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
   DemSystem s;
@@ -91,6 +93,7 @@ TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
     Solver solver(s, opt);
     solver.run(200);
     EXPECT_GT(solver.sphere_contacts(), 8000u) << "the bed must be in contact";
-    EXPECT_EQ(checksum(solver), kBedChecksum) << std::hex << "threads " << threads << ": 0x" << checksum(solver);
+    EXPECT_EQ(checksum(solver), kBedChecksum)
+        << std::hex << "threads " << threads << ": 0x" << checksum(solver);
   }
 }

@@ -97,8 +97,6 @@ TEST(Solver, LinearMomentumConservedWithoutWallsOrGravity) {
   auto s = falling_bed(150, false, 7);
   s.gravity.setZero();
   s.walls = WallSet{};
-  s.wall_law.clear();
-  s.wall_linear.clear();
   // converge the bodies so they collide
   for (std::size_t i = 0; i < s.bodies.size(); ++i) s.bodies.velocity[i] = -20.0 * s.bodies.position[i] + V3(0, 0, 0.06);
   Solver solver(std::move(s));

@@ -17,11 +17,11 @@ constexpr double kR = 5e-4;
 const double kMass = 1e4 * 4.0 / 3.0 * M_PI * kR * kR * kR;
 const double kInertia = 0.4 * kMass * kR * kR;
 
-HertzMindlinCoeffs law(double e, double mu = 0.0) {
+WallLaw law(double e, double mu = 0.0, bool clamp_tension = false, double mu_r = 0.0) {
   HertzMindlinParams p;  // Gp 1e7, nu 0.3, Gw 1e10, nuw 0.25 (SPEC §4)
   p.e = e;
   p.mu_wall = mu;
-  return make_hertz_mindlin_coeffs(p);
+  return make_wall_law(p, clamp_tension, mu_r);
 }
 
 struct Ball {
@@ -38,7 +38,7 @@ void compute_forces(WallSet& walls, Ball& b, const Vector3d& g, double dt) {
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const WallContact c = walls.contact(w, b.x, kR);
     const WallForce f =
-        wall_contact_force(walls.law[w], kMass, kR, c, b.v, b.w, b.hist[w], dt, walls.options[w]);
+        wall_contact_force(walls.law[w], kMass, kR, c, b.v, b.w, b.hist[w], dt);
     if (!c.touching) continue;
     b.F += f.force;
     b.T += f.torque;
@@ -72,13 +72,15 @@ TEST(WallForce, KinematicsAndTorque) {
   // Sphere velocity at the contact point: v + w x (-(R - delta) z); relative to the wall.
   const Vector3d arm(0, 0, -(kR - 1e-6));
   const Vector3d vrel = v + w.cross(arm) - vw;
-  const HertzNormal hn = hertz_normal(c, kR, kMass, 1e-6, -vrel.z());
-  EXPECT_NEAR(f.normal.f_n, hn.f_n, 1e-15);
+  const HertzNormal hn = hertz_normal(c.hm, kR, kMass, 1e-6, -vrel.z());
+  EXPECT_NEAR(f.f_n, hn.f_n, 1e-15);
+  EXPECT_NEAR(f.f_hys, hn.f_elastic, 1e-15);
   EXPECT_NEAR(f.force.z(), hn.f_n, 1e-15);
-  EXPECT_GT(f.normal.f_damp, 0.0);  // approaching: the dashpot repels
-  const double St = 8 * c.G_star * std::sqrt(kR * 1e-6);
+  EXPECT_GT(hn.f_damp, 0.0);  // approaching: the dashpot repels
+  EXPECT_GT(f.f_n, f.f_hys);
+  const double St = 8 * c.hm.G_star * std::sqrt(kR * 1e-6);
   const double vt = vrel.x();
-  EXPECT_NEAR(f.force.x(), -St * vt * 1e-7 - c.damping * std::sqrt(St * kMass) * vt, 1e-15);
+  EXPECT_NEAR(f.force.x(), -St * vt * 1e-7 - c.hm.damping * std::sqrt(St * kMass) * vt, 1e-15);
   EXPECT_EQ(f.force.y(), 0.0);
   const Vector3d T = arm.cross(Vector3d(f.force.x(), 0, 0));
   EXPECT_NEAR((f.torque - T).norm(), 0.0, 1e-20);
@@ -97,15 +99,18 @@ TEST(WallForce, ClampTensionAndRollingHook) {
   const Vector3d leaving(0, 0, 0.1);
   const WallForce lit = wall_contact_force(c, kMass, kR, gc, leaving, Vector3d::Zero(), h, 1e-7);
   EXPECT_LT(lit.f_n, 0.0);  // viscous tension of a fast separating contact (literal SPEC §4)
-  WallLawOptions opt;
-  opt.clamp_tension = true;
-  opt.mu_r = 0.01;
+  const WallLaw clamped = law(0.3, 0.0, true, 0.01);
   const Vector3d spin(0, 0, -3.0);
-  const WallForce cl = wall_contact_force(c, kMass, kR, gc, leaving, spin, h, 1e-7, opt);
+  const WallForce cl = wall_contact_force(clamped, kMass, kR, gc, leaving, spin, h, 1e-7);
   EXPECT_EQ(cl.f_n, 0.0);
   EXPECT_EQ(cl.force.z(), 0.0);
   // Rolling couple -mu_r |F_el| (R - delta) omega_hat (the spin here is normal: no Mindlin part).
-  EXPECT_NEAR(cl.torque.z(), 0.01 * cl.normal.f_elastic * (kR - 1e-9), 1e-22);
+  EXPECT_NEAR(cl.torque.z(), 0.01 * cl.f_hys * (kR - 1e-9), 1e-22);
+  // The arm and the no-reversal cap are the caller's: a clump's arm, and a cap below the couple.
+  const WallForce arm = wall_contact_force(clamped, kMass, kR, gc, leaving, spin, h, 1e-7, 2e-3);
+  EXPECT_NEAR(arm.torque.z(), 0.01 * arm.f_hys * 2e-3, 1e-22);
+  const WallForce capped = wall_contact_force(clamped, kMass, kR, gc, leaving, spin, h, 1e-7, 2e-3, 1e-13);
+  EXPECT_NEAR(capped.torque.z(), 1e-13, 1e-25);  // the couple alone would be 5.4e-13
 }
 
 TEST(WallForce, SphereRestsAtStaticHertzOverlap) {
@@ -119,7 +124,7 @@ TEST(WallForce, SphereRestsAtStaticHertzOverlap) {
   Ball b{Vector3d(0, 0, kR), Vector3d::Zero()};
   compute_forces(walls, b, g, dt);
   for (int i = 0; i < 80000; ++i) step(walls, b, g, dt);  // 8 ms ~ 12 periods of 0.64 ms
-  const double E = walls.law[bottom].E_star;
+  const double E = walls.law[bottom].hm.E_star;
   const double expected = std::pow(3 * kMass * 9.81 / (4 * E * std::sqrt(kR)), 2.0 / 3.0);
   const double delta = kR - b.x.z();
   // Tolerance 1e-8 (measured 2e-10): the velocity-Verlet fixed point is exact; what remains is

@@ -10,7 +10,7 @@ using namespace demkit::ref;
 using Eigen::Vector3d;
 
 namespace {
-HertzMindlinCoeffs law() { return make_hertz_mindlin_coeffs(HertzMindlinParams{}); }
+WallLaw law() { return make_wall_law(HertzMindlinParams{}); }
 
 // A fake sample under a top platen: a linear spring of stiffness k whose free top is at z_top.
 // Feeds the platen's accumulator as one contact while the platen is below z_top.
