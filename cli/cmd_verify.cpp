@@ -111,7 +111,8 @@ int run_collision() {
 int run_plugin() {
   verify::FuzzOptions opt;
   opt.tol = tolerance();
-  require(args().paths >= 1, "--paths: must be >= 1");
+  // CLI11 wraps "-1" into 2^64 - 1: the upper bound catches it
+  require(args().paths >= 1 && args().paths <= 10'000'000, "--paths: must be >= 1 and <= 10000000");
   opt.paths = args().paths;
   opt.seed = args().seed;
   if (auto d = positive(args().delta_scale, "--delta-scale")) opt.delta_scale = d;
@@ -195,8 +196,8 @@ void add_verify_commands(CLI::App& app, Action& action) {
   auto* plug = verify->add_subcommand("plugin", "Drive a contact plug-in (include/demkit/contact_plugin.h)");
   plug->add_option("lib", a.lib, "the plug-in shared library")->required();
   add_common(plug, true);
-  // checked as text: CLI11 would wrap "-1" into a huge unsigned count
-  plug->add_option("--paths", a.paths, "number of random paths (default 2000)")->check(CLI::Range(1, 10000000));
+  // checked as text: CLI11 would wrap "-3" into a huge unsigned seed
+  plug->add_option("--paths", a.paths, "number of random paths (default 2000)");
   plug->add_option("--seed", a.seed, "random seed (default 1)")->check(CLI::NonNegativeNumber);
   plug->add_option("--delta-scale", a.delta_scale, "overlap scale of the random paths, m");
   plug->add_option("--counterexample", a.counterexample, "write the minimal failing path here (CSV)");

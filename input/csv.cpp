@@ -128,9 +128,11 @@ CsvTable read_csv(std::istream& in, const std::string& path, const std::vector<s
       double x = 0;
       const auto& s = cells[c];
       const auto res = std::from_chars(s.data(), s.data() + s.size(), x);
-      if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(x))
+      if (res.ec == std::errc::result_out_of_range && res.ptr == s.data() + s.size())
         throw InputError(at(path, lineno) + ": column '" + t.header[c] +
-                         "': not a finite number within the double range: '" + s + "'");
+                         "': not a finite number: outside the double range: '" + s + "'");
+      if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(x))
+        throw InputError(at(path, lineno) + ": column '" + t.header[c] + "': not a finite number: '" + s + "'");
       const auto p = printed(s);
       t.precision[c].digits = std::max(t.precision[c].digits, p.digits);
       if (p.has_exponent || (decimals[c] >= 0 && decimals[c] != p.decimals)) fixed[c] = false;

@@ -65,7 +65,9 @@ TEST(LawBlock, RejectsEachRule) {
       {"k1", -1, "P.json.k1: must be > 0"},
       {"e", 0.0, "P.json.e: must be in (0, 1]"},
       {"e", 1.5, "P.json.e: must be in (0, 1]"},
-      {"n", 0, "P.json.n: must be > 0"},
+      {"n", 0, "P.json.n: must be in (0, 10]"},
+      {"n", 11, "P.json.n: must be in (0, 10]"},
+      {"chi", 0, "P.json.chi: must be in (0, 10]"},
       {"f0", 0.001, "P.json.f0: must be <= 0"},
       {"kadh", -5, "P.json.kadh: must be >= 0"},
       {"kt", -5, "P.json.kt: must be >= 0"},
@@ -95,7 +97,7 @@ TEST(JsonFile, MalformedNamesTheFile) {
     load_json_file(p);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json: malformed JSON"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("bad.json:1:13: malformed JSON"), std::string::npos) << e.what();
   }
 }
 
@@ -125,4 +127,44 @@ TEST(Csv, ErrorsNameFileAndLine) {
   expect("t,delta\n0,nan\n", "e.csv:2: column 'delta': not a finite number");
   expect("", "empty file");
   expect("t,delta\n", "no data rows");
+}
+
+// nlohmann's DOM parser keeps the last of repeated keys and reports a number beyond the double
+// range as out_of_range (not parse_error): both are bad input with a position or a key path.
+TEST(JsonFile, RepeatedKeysOverflowAndDepthAreBadInput) {
+  const auto error = [](const std::string& text) {
+    try {
+      parse_json(text, "x.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(error(R"({"k1": 1, "k1": 2})"), "x.json: k1: duplicate key (a JSON object must not repeat a key)");
+  EXPECT_EQ(error(R"({"a": [{"b": 1}, {"c": {"d": 1, "d": 1}}]})"),
+            "x.json: a[1].c.d: duplicate key (a JSON object must not repeat a key)");
+  EXPECT_EQ(error("{\n  \"k1\": 1e999}"), "x.json:2:13: malformed JSON: number outside the range of a double: '1e999'");
+  EXPECT_EQ(error("[-1e400]"), "x.json:1:7: malformed JSON: number outside the range of a double: '-1e400'");
+  EXPECT_NE(error(std::string(65, '[') + std::string(65, ']')).find("nested deeper than 64 levels"), std::string::npos);
+  EXPECT_EQ(error(std::string(64, '[') + std::string(64, ']')), "accepted");
+  EXPECT_EQ(error(R"({"a": {"k": 1}, "b": {"k": 1}})"), "accepted");  // same key, other objects
+  EXPECT_NE(error("{\"k1\": 1} x").find("x.json:1:11: malformed JSON"), std::string::npos) << error("{\"k1\": 1} x");
+  EXPECT_DOUBLE_EQ(parse_json("1e308", "x").get<double>(), 1e308);
+}
+
+TEST(Csv, PrintedPrecisionAndRange) {
+  const auto t = read_csv(write("q.csv", "a,b,c\n1.5,0.100,1e-7\n2.25e-3,0.200,1.2345e-6\n"), {"a", "b", "c"}, {});
+  EXPECT_EQ(t.precision[0].digits, 3);
+  EXPECT_FALSE(t.precision[0].fixed);
+  EXPECT_TRUE(t.precision[1].fixed);
+  EXPECT_DOUBLE_EQ(t.half_unit[1][0], 5e-4);             // fixed: the last decimal
+  EXPECT_DOUBLE_EQ(t.half_unit[2][0], 0.5e-7 * 1e-4);    // %g with 5 digits: 1.0000e-7
+  EXPECT_DOUBLE_EQ(t.half_unit[0][1], 0.5e-3 * 1e-2);    // 3 digits: 2.25e-3
+  try {
+    read_path_csv(write("o.csv", "t,delta\n0,1e999\n"));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("o.csv:2: column 'delta': not a finite number: outside the double range: '1e999'"),
+              std::string::npos) << e.what();
+  }
 }
