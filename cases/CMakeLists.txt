@@ -4,3 +4,4 @@ add_library(demkit_cases STATIC lib/adapters.cpp lib/case_file.cpp lib/runner.cp
 target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(demkit_cases PUBLIC demkit_reference demkit_oracles demkit_input demkit_verify)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.
+add_subdirectory(hard)

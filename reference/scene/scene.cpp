@@ -456,6 +456,43 @@ std::vector<LawStiffness> law_stiffnesses(const Scene& s, const std::vector<std:
   return out;
 }
 
+// An overlap beyond the smaller radius at the start (sphere-sphere of different bodies, not both
+// fixed; or sphere-wall) is refused: the laws are not meant for it and the first step would throw
+// the bodies apart at an arbitrary speed.
+void check_start_overlaps(ObjectReader& r, const Scene& s, const std::vector<std::string>& wall_names) {
+  const auto& S = s.system.spheres;
+  auto body = [&](std::uint32_t b) {
+    return s.body_name[b].empty() ? "body " + std::to_string(b) : "body \"" + s.body_name[b] + "\"";
+  };
+  // sweep over x: only spheres whose x ranges meet can overlap
+  std::vector<std::uint32_t> order(S.size());
+  for (std::uint32_t i = 0; i < S.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](auto a, auto b) { return S.position[a].x() - S.radius[a] < S.position[b].x() - S.radius[b]; });
+  for (std::size_t ii = 0; ii < order.size(); ++ii) {
+    const std::uint32_t i = order[ii];
+    for (std::size_t jj = ii + 1; jj < order.size(); ++jj) {
+      const std::uint32_t j = order[jj];
+      if (S.position[j].x() - S.radius[j] > S.position[i].x() + S.radius[i]) break;
+      const std::uint32_t bi = S.body[i], bj = S.body[j];
+      if (bi == bj || (s.body_fixed[bi] && s.body_fixed[bj])) continue;
+      const double delta = S.radius[i] + S.radius[j] - (S.position[i] - S.position[j]).norm();
+      const double rmin = std::min(S.radius[i], S.radius[j]);
+      if (delta > rmin)
+        r.fail("bodies", body(std::min(bi, bj)) + " and " + body(std::max(bi, bj)) + " overlap by " + num(delta) +
+                             " m at the start, more than the smaller sphere radius " + num(rmin) +
+                             " m: the contact laws are not meant for that; separate them");
+    }
+  }
+  for (std::size_t w = 0; w < s.system.walls.size(); ++w)
+    for (std::uint32_t i = 0; i < S.size(); ++i) {
+      if (s.body_fixed[S.body[i]]) continue;
+      const auto c = s.system.walls.contact(w, S.position[i], S.radius[i]);
+      if (c.touching && c.delta > S.radius[i])
+        r.fail("bodies", body(S.body[i]) + " overlaps " + wall_names[w] + " by " + num(c.delta) +
+                             " m at the start, more than its sphere radius " + num(S.radius[i]) + " m; move it clear");
+    }
+}
+
 void apply_time_step(ObjectReader& r, Scene& s, const std::vector<std::string>& pair_names,
                      const std::vector<std::string>& wall_names, const LoadOptions& opt) {
   const double v = reference_speed(s);
@@ -900,6 +937,7 @@ Scene load_scene(const json& j, const std::string& where, const LoadOptions& opt
   sphere_world_positions(S.bodies, S.spheres.body, S.spheres.offset, S.spheres.position,
                          S.rotation == RotationMode::rigid ? RotationMode::rigid : RotationMode::isotropic);
   if (s.free_bodies() == 0) r.fail("bodies", "the scene needs at least one body that is not fixed");
+  check_start_overlaps(r, s, wall_names);
   apply_time_step(r, s, pair_names, wall_names, opt);
   read_outputs(r, s);
   r.finish();

@@ -408,8 +408,13 @@ void Solver::wall_forces(bool parallel) {
       V3 F, Tq;
       double fn;
       if (sys_.wall_law[w] == WallLaw::hertz_mindlin) {
+        WallLawOptions o = W.options[w];
+        if (o.mu_r > 0) {  // SPEC §3 no reversal, as for pairs: cap at the torque that stops the spin in one step
+          const double I = sys_.rotation == RotationMode::rigid ? bodies.inertia[b].maxCoeff() : bodies.inertia[b].x();
+          o.tau_stop = rolling_stop_torque(I, wpred_[b].norm(), dt);
+        }
         const WallForce f = wall_contact_force(W.law[w], bodies.mass[b], S.radius[s], c, v_centre,
-                                               wpred_[b], wt_[slot], dt, W.options[w]);
+                                               wpred_[b], wt_[slot], dt, o);
         F = f.force;
         Tq = f.torque;
         fn = f.f_n;
