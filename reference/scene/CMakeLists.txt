@@ -1,6 +1,8 @@
 # reference/scene: JSON scene -> DemSystem (strict reading through input/ and its ObjectReader) and the
 # scene runner (fixed-body velocity programs, CSV/VTK outputs, observation helpers).
-target_sources(demkit_reference PRIVATE scene.cpp scene_run.cpp law_params.cpp)
+target_sources(demkit_reference PRIVATE scene.cpp scene_run.cpp law_params.cpp read_common.cpp
+                                         read_bodies.cpp generator.cpp read_walls.cpp
+                                         read_materials.cpp read_outputs.cpp)
 target_link_libraries(demkit_reference PUBLIC demkit_input)
 
 add_executable(test_ref_scene tests/test_scene.cpp)

@@ -35,12 +35,8 @@
 //                         | { "cylinder": { "base": [..], "axis": [..], "radius": R, "height": H } },
 //                 "orientation": "random" | "fixed", "velocity": [..], "gap": 0,
 //                 "name_prefix": "p", "max_attempts": 100000 }
-//               Random sequential addition: uniform centres whose bounding sphere lies inside the
-//               region, does not overlap a wall and keeps "gap" from every body placed before
-//               (explicit ones included); uniform random orientations (Shoemake). The random
-//               stream is a 64-bit Mersenne twister seeded with seed * 1000003 + (index of the
-//               generator among the generators), and uniform numbers are built from its bits
-//               directly, so a scene places the same bodies on every platform.
+//               Random sequential addition (reference/scene/generator.hpp): non-overlapping,
+//               clear of every wall (both sides of a disk), reproducible on every platform.
 //   WALL      = { "name": "floor", "plane": { "point": [..], "normal": [..] }
 //                 | "disk": { "centre": [..], "normal": [..], "radius": R }
 //                 | "cylinder_inside": { "point": [..], "axis": [..], "radius": R, "zmin": a, "zmax": b },
@@ -55,32 +51,28 @@
 //             | "wall:NAME.(load|stress|contacts|x|y|z|fx|fy|fz)"
 //             | "body:NAME.(x|y|z|vx|vy|vz|wx|wy|wz|fx|fy|fz)"        (NAME or body index)
 //
-// Time step rules (SPEC §5). For every law the loader takes an effective stiffness k and the
-// mass m* it acts on: pair laws k = max(n k2 d^(n-1), chi kadh d^(chi-1), kt) with m* = m_min/2
-// (m_min if the scene has fixed bodies); linear walls k = max(k2, kt); Hertz–Mindlin walls
-// k = max(2 E* sqrt(R d), 8 G* sqrt(R d)) for every distinct (mass, sphere radius), m* = body
-// mass. d is the peak overlap of an impact at the scene's reference speed v_ref = the largest of
-// the bodies' initial speeds (spin included), the walls' programmed speeds and sqrt(2 g H) (H the
-// extent of the scene along g), at least 1e-3 m/s. Then
-//   refuse  dt > sqrt(2 m*_min / k_max)   (InputError naming dt or dt_factor and the rule),
-//   warn    dt > 0.3 sqrt(m_min / k_max)  (Scene::warnings),
-// with the minimum over the laws; dt_factor means dt = dt_factor sqrt(m_min / k_ref), k_ref the
-// largest effective normal (unloading) stiffness (k2 for n = 1: SPEC's sqrt(m/k2)).
+// Time step (SPEC §5): the rules of reference/solver/dt_rules.hpp, with the fixed bodies' programmed
+// speeds in the reference speed. A dt above sqrt(2 m*_min / k_max) is refused (InputError naming
+// dt or dt_factor and the rule), one above 0.3 sqrt(m_min / k_max) warns (Scene::warnings);
+// dt_factor means dt = dt_factor sqrt(m_min / k_ref).
+//
+// The loader's parts: scene.cpp (load_scene, the time step), read_bodies.cpp, generator.cpp,
+// read_walls.cpp, read_materials.cpp, read_outputs.cpp.
 #pragma once
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <random>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "reference/solver/solver.hpp"
+#include "input/input_error.hpp"
 #include "input/law_block.hpp"
 #include "reference/scene/law_params.hpp"
+#include "reference/solver/dt_rules.hpp"
+#include "reference/solver/solver.hpp"
 #include "reference/solver/system.hpp"
-#include "input/input_error.hpp"
 
 namespace demkit::ref::scene {
 
@@ -113,14 +105,21 @@ struct OutputSpec {
   std::uint64_t vtk_every = 0;  // 0: no VTK
 };
 
-struct DtReport {
-  double dt = 0;           // the time step used (after LoadOptions::dt_scale)
-  double dt_unstable = 0;  // sqrt(2 m*_min / k_max): larger is refused
-  double dt_warn = 0;      // 0.3 sqrt(m_min / k_max): larger warns
-  double m_min = 0;        // smallest finite body mass
-  double k_ref = 0;        // stiffness of the dt_factor rule
-  double v_ref = 0;        // reference impact speed of the nonlinear laws
-  std::string limiting;    // which law sets dt_unstable
+// The time step chosen and the rules it was checked against.
+struct DtReport : DtLimits {
+  double dt = 0;  // the time step used (after LoadOptions::dt_scale)
+};
+
+// The law blocks as read (SPEC §9 units), kept for the truths of the scene cases: they compute
+// from the blocks, never from the solver's derived coefficients.
+struct PairLawBlock {
+  std::optional<input::LawBlock> eepa;                         // a law (or the default)
+  std::optional<input::HertzMindlinPairBlock> hertz_mindlin;  // or Hertz–Mindlin
+};
+struct WallLawBlock {
+  std::optional<input::HertzMindlinBlock> hertz_mindlin;  // or
+  std::optional<input::LawBlock> linear;
+  double mu_r = 0;  // Hertz–Mindlin walls' rolling friction
 };
 
 struct Scene {
@@ -134,6 +133,8 @@ struct Scene {
   OutputSpec outputs;
   DtReport dt_info;
   bool has_pair_law = true;             // false: "materials" omitted, bodies must never touch
+  std::vector<PairLawBlock> pair_blocks;  // types x types (empty without materials)
+  std::vector<WallLawBlock> wall_blocks;  // per wall
   std::vector<std::string> warnings;
   std::string where;                    // prefix of the messages ("case.json: scene")
 
@@ -141,6 +142,9 @@ struct Scene {
   std::optional<std::uint32_t> find_body(std::string_view name) const;
   std::optional<std::size_t> find_wall(std::string_view name) const;
   std::size_t free_bodies() const;
+  // The law block of the type pair (a, b); throws input::InputError (prefixed `where`) when the
+  // scene has no materials.
+  const PairLawBlock& pair_block(int a, int b, const std::string& where) const;
 };
 
 struct LoadOptions {
@@ -151,22 +155,5 @@ struct LoadOptions {
 // `where` prefixes every message. Throws input::InputError.
 Scene load_scene(const nlohmann::json& j, const std::string& where, const LoadOptions& opt = {});
 Scene load_scene_file(const std::string& path, const LoadOptions& opt = {});
-
-// Hertz impact peak overlap (15 m v^2 / (16 E* sqrt(R)))^(2/5) (used by the dt rules).
-double hertz_peak_overlap(double E_star, double R, double m, double v);
-
-// The deterministic random stream of the generators: 64-bit Mersenne twister, uniform doubles
-// in [0, 1) from the top 53 bits.
-// (std::mt19937_64 is specified exactly by the standard; its distributions are not, so none is
-// used.)
-class SceneRandom {
- public:
-  explicit SceneRandom(std::uint64_t seed) : mt_(seed) {}
-  double uniform() { return static_cast<double>(mt_() >> 11) * 0x1.0p-53; }
-  double uniform(double a, double b) { return a + (b - a) * uniform(); }
-
- private:
-  std::mt19937_64 mt_;
-};
 
 }  // namespace demkit::ref::scene

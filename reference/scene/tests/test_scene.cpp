@@ -217,3 +217,34 @@ TEST(SceneLoader, HertzMindlinPairLaw) {
   j["materials"]["pairs"][0]["law"] = law();
   EXPECT_NE(error_of(j).find("give exactly one of law (EEPA) and hertz_mindlin"), std::string::npos);
 }
+
+// Issue 8: a one-sided disk gives no contact for a centre behind it, so a generator that checked
+// only wall contacts placed bodies straddling a platen inside its region. Every sphere of every
+// generated body must keep clear of the plate on both sides (and of its rim).
+TEST(SceneLoader, GeneratorKeepsEverySphereClearOfBothSidesOfADisk) {
+  json gen = {{"count", 70}, {"clump", "pair"}, {"density", 1e4}};
+  gen["region"]["box"] = {{"min", {-4e-3, -4e-3, 0}}, {"max", {4e-3, 4e-3, 8e-3}}};
+  json plate = {{"name", "plate"},
+                {"disk", {{"centre", {0, 0, 4e-3}}, {"normal", {0, 0, -1}}, {"radius", 3e-3}}}};
+  plate["law"]["hertz_mindlin"] = {{"e", 0.4}};
+  json j = {{"dt_factor", 0.1}, {"steps", 1}};
+  j["materials"]["default"] = law(1000, 3500);
+  j["templates"]["pair"]["paired_particle"] = {{"diameter", 1e-3}, {"centre_distance", 5e-4}};
+  j["walls"] = json::array({plate});
+  j["bodies"] = json::array({{{"generate", gen}}});
+  const Scene s = load_scene(j, "g");
+  ASSERT_EQ(s.system.bodies.size(), 70u);
+  const auto& S = s.system.spheres;
+  const Eigen::Vector3d c(0, 0, 4e-3), n(0, 0, -1);
+  std::size_t near_plane = 0;
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    const Eigen::Vector3d rel = S.position[i] - c;
+    const double d = rel.dot(n), rho = (rel - d * n).norm();
+    const double dist = rho <= 3e-3 ? std::abs(d) : std::hypot(d, rho - 3e-3);
+    EXPECT_GE(dist, S.radius[i]) << "sphere " << i << " of body " << S.body[i]
+                                 << " cuts the plate (d = " << d << ", rho = " << rho << ")";
+    if (std::abs(d) < 1e-3) ++near_plane;
+  }
+  // The region is dense enough that bodies do sit beside the plate's plane (past its rim).
+  EXPECT_GT(near_plane, 0u);
+}
