@@ -100,7 +100,7 @@ std::vector<std::string> read_materials(ObjectReader& r, Scene& s, int max_type)
         pair_names[ab] = "materials.default";
         blocks[ab].eepa = def;
       }
-      S.pair_law[ab] = make_eepa_coeffs(eepa_params(*blocks[ab].eepa));
+      S.pair_law[ab] = make_pair_law(eepa_params(*blocks[ab].eepa));
     }
   for (int a = 0; a < T; ++a)
     for (int b = a; b < T; ++b)

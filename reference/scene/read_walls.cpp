@@ -99,10 +99,11 @@ std::size_t add_wall_with_law(ObjectReader& q, const WallGeometry& g, const std:
     ObjectReader h(law.value("hertz_mindlin"), law.field("hertz_mindlin"));
     block.hertz_mindlin = input::read_hertz_mindlin(h);
     h.finish();
-    idx = add_wall(S, g, hertz_mindlin_params(*block.hertz_mindlin), name);
     block.mu_r = q.has("mu_r") ? nonnegative(q, "mu_r") : 0.0;
-    S.walls.options[idx].mu_r = block.mu_r;
-    S.walls.options[idx].clamp_tension = q.boolean_or("clamp_tension", false);
+    idx = add_wall(S, g,
+                   make_wall_law(hertz_mindlin_params(*block.hertz_mindlin),
+                                 q.boolean_or("clamp_tension", false), block.mu_r),
+                   name);
     label += " hertz_mindlin";
   } else {
     ObjectReader l(law.value("linear"), law.field("linear"));

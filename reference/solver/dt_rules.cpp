@@ -84,7 +84,7 @@ std::vector<LawStiffness> law_stiffnesses(const DemSystem& s, const DtRuleOption
         if (s.pair_is_hertz_mindlin(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b))) {
           // Hertz–Mindlin pair: stiffnesses at the Hertz peak overlap of the largest R* of the
           // two types (the stiffest contact) with the smallest m*.
-          const HertzMindlinCoeffs& c = s.pair_hm[static_cast<std::size_t>(a * T + b)];
+          const HertzMindlinCoeffs& c = s.pair_law[static_cast<std::size_t>(a * T + b)].hm;
           const auto& SP = s.spheres;
           double ra = 0, rb = 0;
           for (std::size_t i = 0; i < SP.size(); ++i) {
@@ -98,7 +98,7 @@ std::vector<LawStiffness> law_stiffnesses(const DemSystem& s, const DtRuleOption
           out.push_back({kn, std::max(kn, kt), mstar_pair, m_min, pair_name(o, T, a, b)});
           continue;
         }
-        const EepaCoeffs& l = s.law(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b));
+        const EepaCoeffs& l = s.law(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)).eepa;
         const double d = std::pow((l.n + 1) * mstar_pair * v * v / (2 * l.k1), 1.0 / (l.n + 1));
         const double kn = l.n == 1.0 ? l.k2 : l.n * l.k2 * std::pow(d, l.n - 1);
         const double ka =
@@ -108,12 +108,12 @@ std::vector<LawStiffness> law_stiffnesses(const DemSystem& s, const DtRuleOption
   const auto& W = s.walls;
   const auto& S = s.spheres;
   for (std::size_t w = 0; w < W.size(); ++w) {
-    if (s.wall_law[w] == WallLaw::linear) {
-      const EepaCoeffs& l = s.wall_linear[w];
+    if (W.law[w].kind == LawKind::eepa) {  // linear spring–dashpot
+      const EepaCoeffs& l = W.law[w].eepa;
       out.push_back({l.k2, std::max(l.k2, l.kt), m_min, m_min, wall_name(o, w)});
       continue;
     }
-    const HertzMindlinCoeffs& c = W.law[w];
+    const HertzMindlinCoeffs& c = W.law[w].hm;
     std::set<std::pair<double, double>> seen;
     for (std::size_t i = 0; i < S.size(); ++i) {
       const std::uint32_t b = S.body[i];
