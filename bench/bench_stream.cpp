@@ -1,8 +1,8 @@
 // This machine's limits for bench/limit.py: memory bandwidth by a STREAM-like triad
 // a[i] = b[i] + s c[i] (3 arrays of 2^24 doubles, 384 MiB, far beyond the caches; counted as 24
 // bytes per element, no write-allocate traffic; best of 10) and the floating-point peak of this
-// build (multiply-add chains on 16 independent accumulators in the portable SSE2 build, 2 flops
-// each; best of 5), on 1 and 2 OpenMP threads.
+// build (multiply-add chains on 24 independent accumulators (12 SSE2 registers) in the portable SSE2 build, 2 flops
+// each; best of 10), on 1 and 2 OpenMP threads.
 //   bench_stream     prints {"triad_GBps": {"1": .., "2": ..}, "peak_GFlops": {"1": .., "2": ..}}
 #include <omp.h>
 
@@ -37,23 +37,23 @@ double triad(int threads) {
 }
 
 double peak(int threads) {
-  const long iters = 20'000'000;
+  const long iters = 10'000'000;
   double best = 1e300, sink = 0;
-  for (int rep = 0; rep < 5; ++rep) {
+  for (int rep = 0; rep < 10; ++rep) {
     const double t0 = now();
 #pragma omp parallel num_threads(threads) reduction(+ : sink)
     {
-      double x[16];
-      for (int k = 0; k < 16; ++k) x[k] = 1.0 + 1e-3 * k + omp_get_thread_num();
+      double x[24];
+      for (int k = 0; k < 24; ++k) x[k] = 1.0 + 1e-3 * k + omp_get_thread_num();
       const double m = 0.999999999, d = 1e-9;
       for (long i = 0; i < iters; ++i)
-        for (int k = 0; k < 16; ++k) x[k] = x[k] * m + d;
-      for (int k = 0; k < 16; ++k) sink += x[k];
+        for (int k = 0; k < 24; ++k) x[k] = x[k] * m + d;
+      for (int k = 0; k < 24; ++k) sink += x[k];
     }
     best = std::min(best, now() - t0);
   }
   if (sink == 42) std::puts("");
-  return 2.0 * 16 * static_cast<double>(iters) * threads / best * 1e-9;
+  return 2.0 * 24 * static_cast<double>(iters) * threads / best * 1e-9;
 }
 
 }  // namespace

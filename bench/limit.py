@@ -200,6 +200,11 @@ def main():
             "d1_miss_bytes_per_sphere_step": per(64 * (tot[idx["D1mr"]] + tot[idx["D1mw"]])),
             "ll_miss_bytes_per_sphere_step": per(64 * (tot[idx["DLmr"]] + tot[idx["DLmw"]])),
             "cache_config": cache_cfg}
+        res["cachegrind"] = cachegrind_check(binary)
+        cg = res["cachegrind"]
+        print("  cachegrind cross-check (difference of 60 and 20 steps): %.0f instructions, %.0f data accesses, "
+              "%.0f B beyond L1 per sphere-step" % (cg["instructions_per_sphere_step"], cg["data_accesses_per_sphere_step"],
+                                                    cg["d1_miss_bytes_per_sphere_step"]), flush=True)
     # compulsory traffic per sphere-step from the data layout (doubles, 8 B): per sphere read
     # position, velocity, spin, force, torque (5 x 24), 1/m and radius (16), write position,
     # velocity, spin (3 x 24), force and torque accumulated (2 x 24 written); per listed pair the
@@ -246,6 +251,29 @@ def main():
     with open(os.path.join(a.out, "limit.json"), "w") as f:
         json.dump(res, f, indent=1)
     return 0
+
+
+def cachegrind_check(binary, n=4407, short=20, long=60):
+    """cachegrind counts the whole process (no toggles in valgrind 3.19): the per-step numbers are
+    the difference of a 60-step and a 20-step run of the same bed divided by 40 x N."""
+    tot = {}
+    with tempfile.TemporaryDirectory() as work:
+        for steps in (short, long):
+            out = os.path.join(work, "cg.%d" % steps)
+            r = subprocess.run(["valgrind", "--tool=cachegrind", "--cache-sim=yes"] + CACHES +
+                               ["--cachegrind-out-file=" + out, binary, "bed:hooke:%d" % steps],
+                               capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+            if r.returncode:
+                raise RuntimeError(r.stderr[-500:])
+            text = open(out).read()
+            ev = re.search(r"^events:\s+(.*)$", text, re.M).group(1).split()
+            sm = [int(x) for x in re.search(r"^summary:\s+(.*)$", text, re.M).group(1).split()]
+            tot[steps] = dict(zip(ev, sm))
+    d = {k: (tot[long][k] - tot[short][k]) / ((long - short) * n) for k in tot[long]}
+    return {"per_sphere_step": d, "instructions_per_sphere_step": d["Ir"],
+            "data_accesses_per_sphere_step": d["Dr"] + d["Dw"],
+            "d1_miss_bytes_per_sphere_step": 64 * (d["D1mr"] + d["D1mw"]),
+            "ll_miss_bytes_per_sphere_step": 64 * (d["DLmr"] + d["DLmw"])}
 
 
 def bed_csv(build):

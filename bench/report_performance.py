@@ -76,6 +76,16 @@ def peers_section(d, rel, out):
     plt.close(fig)
     L.append(f"![peers]({rel}/peers.png)")
     L.append("")
+    L.append("Set-up (bench/peers.py): every code reads the same CSV positions at rest and runs the same law on "
+             "the pairs, the floor and the cylinder, Δt = 1e-6 s; the times are the stepping loop only (LAMMPS' and "
+             "LIGGGHTS' `Loop time`, demkit's timer around its steps). LIGGGHTS' Hooke is `model hooke/stiffness "
+             "tangential history` (kn, kt, relative damping γ = β/m*, per type pair with the walls as type 2): its "
+             "plain `model hooke` derives kn from Young's modulus and a characteristic velocity, so k = 1000 N/m "
+             "cannot be given. The EEPA comparison uses kt = k1 and |ft| ≤ μ|fn| in demkit because that is what "
+             "`edinburgh/stiffness` does; LIGGGHTS' walls must use the pair model, so they run edinburgh/stiffness "
+             "with k2 = k1 and f0 = 0 (the linear law demkit's walls run). Two cores: demkit with 2 OpenMP threads, "
+             "the peers with `mpirun -np 2` (Debian's Open MPI 4.1.4, which both Debian packages link).")
+    L.append("")
     return L
 
 
@@ -234,6 +244,9 @@ def limit_section(d, peers):
          f"| bytes from DRAM (LL misses × 64 B) | {c['ll_miss_bytes_per_sphere_step']:.2f} |",
          f"| compulsory bytes from the data layout | {d['compulsory_bytes_per_sphere_step']:.0f} "
          f"({d['layout']['listed_pairs_per_sphere']:.1f} listed and {d['layout']['touching_pairs_per_sphere']:.2f} touching pairs per sphere) |",
+         ] + ([f"| cachegrind cross-check (60 − 20 steps, whole process): instructions / data accesses / bytes beyond L1 | "
+               f"{d['cachegrind']['instructions_per_sphere_step']:.0f} / {d['cachegrind']['data_accesses_per_sphere_step']:.0f} / "
+               f"{d['cachegrind']['d1_miss_bytes_per_sphere_step']:.0f} |"] if d.get("cachegrind") else []) + [
          "", f"Machine (`build/bench/bench_stream`, same run): triad {m['triad_GBps']['1']:.1f} GB/s on 1 thread, "
          f"{m['triad_GBps']['2']:.1f} GB/s on 2; floating-point peak of the portable (SSE2) build "
          f"{m['peak_GFlops']['1']:.1f} GFlop/s on 1 thread, {m['peak_GFlops']['2']:.1f} on 2.", "",
@@ -241,9 +254,16 @@ def limit_section(d, peers):
          f"{a['GFlops']:.2f} GFlop/s = **{100 * a['fraction_of_peak_flops']:.0f} % of the FP peak**; DRAM traffic "
          f"{a['dram_GBps']:.3f} GB/s = **{100 * a['fraction_of_triad_dram']:.1f} % of the triad bandwidth** (the bed's working "
          f"set stays in the caches); traffic from beyond L1 {a['beyond_l1_GBps']:.2f} GB/s; L1 load/store traffic "
-         f"{a['l1_traffic_GBps']:.1f} GB/s. The kernel is bound neither by DRAM bandwidth nor by arithmetic: it executes "
-         f"{c['instructions_per_sphere_step']:.0f} instructions for {c['flops_per_sphere_step']:.0f} flops, i.e. the cost is "
-         "instruction count, dependent loads (indexed gathers of the pair's spheres) and branches.", ""]
+         f"{a['l1_traffic_GBps']:.1f} GB/s. "
+         + ("The step is bound neither by DRAM bandwidth nor by arithmetic: it executes "
+            f"{c['instructions_per_sphere_step']:.0f} instructions for {c['flops_per_sphere_step']:.0f} flops "
+            f"({c['flops_per_sphere_step'] / c['instructions_per_sphere_step']:.2f} flops per instruction) and moves "
+            f"{(c['bytes_loaded_per_sphere_step'] + c['bytes_stored_per_sphere_step']) / d['compulsory_bytes_per_sphere_step']:.1f}× "
+            "the compulsory bytes through L1, so its cost is instruction count, dependent indexed loads of each "
+            "pair's two spheres and branches; the headroom is in doing less per contact and in vector width "
+            "(the portable build is scalar SSE2)."
+            if a["fraction_of_peak_flops"] < 0.5 and a["fraction_of_triad_dram"] < 0.5 else
+            "The step is close to a machine limit (see the fractions above)."), ""]
     return L
 
 
