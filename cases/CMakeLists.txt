@@ -1,6 +1,9 @@
 # demkit_cases: the data-driven case runner (probes, truths, goldens, the report). It runs the
 # reference solver and compares with the oracles; with cli/ the only code that sees both.
-add_library(demkit_cases STATIC lib/case_file.cpp lib/report.cpp lib/runner.cpp lib/golden.cpp lib/scene_case.cpp lib/oblique_truth.cpp)
+add_library(demkit_cases STATIC
+  lib/case_file.cpp lib/runner.cpp lib/golden.cpp lib/report.cpp
+  lib/scene_case.cpp lib/scene_view.cpp lib/probes.cpp lib/truths.cpp lib/truth_collision.cpp
+  lib/oblique_truth.cpp lib/scene_golden.cpp)
 target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(demkit_cases PUBLIC demkit_reference demkit_oracles demkit_input demkit_input_oracles)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.

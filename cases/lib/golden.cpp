@@ -57,7 +57,7 @@ CheckReport compare_with_golden(const Case& c, const CaseResult& r, const json& 
     add(false, c.id + ": golden has no \"quantities\" object");
     return rep;
   }
-  const double orc_rel = golden.value("oracle_rel_tol", 1e-9);
+  const double orc_rel = golden.value("oracle_rel_tol", kOracleRelTol);
   const auto& gq = golden["quantities"];
   for (auto it = gq.begin(); it != gq.end(); ++it) {
     const auto& g = it.value();
@@ -192,7 +192,7 @@ json make_golden(const Case& c) {
     qs[n] = e;
   }
   g["quantities"] = qs;
-  g["oracle_rel_tol"] = 1e-9;
+  g["oracle_rel_tol"] = kOracleRelTol;
   g["produced_by"] = "./kit goldens --regenerate " + c.id;
   return g;
 }

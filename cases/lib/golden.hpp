@@ -18,6 +18,10 @@
 
 namespace demkit::cases {
 
+// The live oracle must reproduce a golden value to this relative tolerance (the golden's
+// "oracle_rel_tol"): the truths are deterministic, so anything larger is a changed oracle.
+inline constexpr double kOracleRelTol = 1e-9;
+
 struct CheckLine {
   bool pass;
   std::string text;

@@ -61,6 +61,8 @@
 //        scale^expected_order), e = |reference - truth| (a contact starting and ending inside a
 //        step makes e depend on the phase: the coarse run guards against a lucky one)
 //   {ensemble: {k: 3, floor_abs: 0, floor_rel: 0}}   k x the sample standard deviation
+// Code: probes.cpp (one type per probe kind, a registry), truths.cpp and truth_collision.cpp
+// (likewise for truths), scene_golden.cpp (tolerances, the golden), scene_case.cpp (read, run).
 #pragma once
 
 #include <nlohmann/json.hpp>
