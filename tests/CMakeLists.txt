@@ -53,3 +53,4 @@ add_test(NAME cli:bad-input
                  -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/bad_input -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_catalogue.cmake)
 set_tests_properties(cli:bad-input PROPERTIES LABELS "unit")
+add_subdirectory(mutation)
