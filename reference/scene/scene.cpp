@@ -122,27 +122,14 @@ void apply_time_step(ObjectReader& r, Scene& s, const DtRuleOptions& rules,
     s.warnings.push_back(r.field(field) + ": dt = " + num(d.dt) + " s" + scaled + " exceeds " +
                          d.warn_rule + " (accuracy, SPEC §5)");
   s.system.dt = d.dt;
-<<<<<<< HEAD
-  if (r.has("duration") == r.has("steps")) r.fail("duration", "give exactly one of duration (s) and steps");
+  if (r.has("duration") == r.has("steps"))
+    r.fail("duration", "give exactly one of duration (s) and steps");
   // the step count as a double first: a cast of a value beyond the integer range is undefined
   const double n = r.has("duration") ? std::ceil(positive(r, "duration") / d.dt - 1e-9)
                                      : std::round(static_cast<double>(positive_int(r, "steps")) / opt.dt_scale);
   if (!(n >= 1 && n <= 2e9))
     r.fail(r.has("steps") ? "steps" : "duration", "gives " + num(n) + " steps (must be 1 ... 2e9)");
   s.steps = static_cast<std::uint64_t>(n);
-=======
-  if (r.has("duration") == r.has("steps"))
-    r.fail("duration", "give exactly one of duration (s) and steps");
-  if (r.has("duration")) {
-    const double T = positive(r, "duration");
-    s.steps = static_cast<std::uint64_t>(std::ceil(T / d.dt - 1e-9));
-  } else {
-    const double n = static_cast<double>(positive_int(r, "steps")) / opt.dt_scale;
-    s.steps = static_cast<std::uint64_t>(std::llround(n));
-  }
-  if (s.steps == 0 || s.steps > 2'000'000'000ull)
-    r.fail(r.has("steps") ? "steps" : "duration",
-           "gives " + std::to_string(s.steps) + " steps (must be 1 ... 2e9)");
 }
 
 double program_speed(const Scene& s) {
@@ -150,7 +137,6 @@ double program_speed(const Scene& s) {
   for (const auto& p : s.programs)
     for (const auto& seg : p.segments) v = std::max(v, seg.velocity.norm());
   return v;
->>>>>>> main
 }
 
 }  // namespace
@@ -158,11 +144,7 @@ double program_speed(const Scene& s) {
 std::optional<std::uint32_t> Scene::find_body(std::string_view name) const {
   for (std::size_t b = 0; b < body_name.size(); ++b)
     if (!body_name[b].empty() && body_name[b] == name) return static_cast<std::uint32_t>(b);
-<<<<<<< HEAD
   if (!name.empty() && name.size() <= 18 &&  // an index; more digits would overflow stoull
-=======
-  if (!name.empty() &&
->>>>>>> main
       std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
     const auto i = std::stoull(std::string(name));
     if (i < body_name.size()) return static_cast<std::uint32_t>(i);
