@@ -55,6 +55,10 @@ def main():
     ap.add_argument("--jobs", default="2")
     ap.add_argument("--test-timeout", default="600")
     ap.add_argument("--only", nargs="*")
+    ap.add_argument("--reuse", action="store_true", help="reuse an existing scratch copy and its build (its commit is "
+                    "read from <scratch>/.mutation-head); skips the copy and the baseline run")
+    ap.add_argument("--cheap-first", action="store_true", help="mutants of .cpp files (one translation unit to "
+                    "rebuild) before those of headers")
     ap.add_argument("--report", default=os.path.join(ROOT, "reports", "mutation.md"))
     a = ap.parse_args()
     cat = json.load(open(a.catalogue))
@@ -63,19 +67,33 @@ def main():
         sys.exit("catalogue: duplicate ids")
     if a.only:
         cat = [m for m in cat if m["id"] in a.only]
+    if a.cheap_first:
+        cat.sort(key=lambda m: 0 if m["file"].endswith(".cpp") else 1)
     scratch = a.scratch or os.path.abspath(a.source.rstrip("/")) + "-mutation"
-    head = subprocess.check_output(["git", "rev-parse", "HEAD"], cwd=a.source, text=True).strip()
-    if os.path.exists(scratch):
-        shutil.rmtree(scratch)
-    os.makedirs(scratch)
-    log = open(os.path.join(scratch, "mutation.log"), "w")
-    arch = subprocess.Popen(["git", "archive", head], cwd=a.source, stdout=subprocess.PIPE)
-    subprocess.run(["tar", "-x", "-C", scratch], stdin=arch.stdout, check=True)
-    arch.wait()
     build = os.path.join(scratch, "build")
-    cfg = ["cmake", "-S", scratch, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
-    if sh(cfg, scratch, log=log).returncode:
-        sys.exit("configure failed (see %s)" % log.name)
+    stamp = os.path.join(scratch, ".mutation-head")
+    if a.reuse:
+        head = open(stamp).read().strip()
+        log = open(os.path.join(scratch, "mutation.log"), "a")
+        # a previous run may have been killed with a mutant applied: restore every catalogued file
+        for f in sorted(set(m["file"] for m in cat)):
+            orig = subprocess.check_output(["git", "show", head + ":" + f], cwd=a.source)
+            path = os.path.join(scratch, f)
+            if open(path, "rb").read() != orig:
+                open(path, "wb").write(orig)
+    else:
+        head = subprocess.check_output(["git", "rev-parse", "HEAD"], cwd=a.source, text=True).strip()
+        if os.path.exists(scratch):
+            shutil.rmtree(scratch)
+        os.makedirs(scratch)
+        open(stamp, "w").write(head + "\n")
+        log = open(os.path.join(scratch, "mutation.log"), "w")
+        arch = subprocess.Popen(["git", "archive", head], cwd=a.source, stdout=subprocess.PIPE)
+        subprocess.run(["tar", "-x", "-C", scratch], stdin=arch.stdout, check=True)
+        arch.wait()
+        cfg = ["cmake", "-S", scratch, "-B", build, "-DCMAKE_BUILD_TYPE=Release", "-DCMAKE_CXX_COMPILER_LAUNCHER=ccache"]
+        if sh(cfg, scratch, log=log).returncode:
+            sys.exit("configure failed (see %s)" % log.name)
 
     targets = []
 
@@ -94,9 +112,10 @@ def main():
         return ("pass" if t.returncode == 0 else "fail"), failed_tests(t.stdout)
 
     t0 = time.time()
-    base, _ = build_and_test()
-    if base != "pass":
-        sys.exit("the unmutated tree does not pass the subset (see %s)" % log.name)
+    if not a.reuse:
+        base, _ = build_and_test()
+        if base != "pass":
+            sys.exit("the unmutated tree does not pass the subset (see %s)" % log.name)
     listing = json.loads(subprocess.check_output(["ctest", "-L", a.labels, "-LE", "full|bench|mutation", "-N", "--show-only=json-v1"],
                                                  cwd=build, text=True))
     exes = set()
@@ -118,6 +137,7 @@ def main():
             continue
         open(path, "w").write(text.replace(m["original"], m["replacement"]))
         log.write("==== mutant %s\n" % m["id"])
+        log.flush()
         try:
             res, failed = build_and_test()
         finally:
@@ -125,13 +145,20 @@ def main():
         verdict = {"pass": "survived", "fail": "killed", "no-compile": "does not compile"}[res]
         rows.append((m, verdict, failed, time.time() - t1))
         print("%-34s %-16s %s" % (m["id"], verdict, " ".join(failed[:3])), flush=True)
-    killed = sum(1 for r in rows if r[1] == "killed")
-    survived = [r for r in rows if r[1] == "survived"]
-    counted = killed + len(survived)
-    rate = killed / counted if counted else float("nan")
-    print("kill rate: %d/%d = %.1f %%" % (killed, counted, 100 * rate))
-    write_report(a, head, rows, killed, counted, rate, time.time() - t0)
+        report(a, head, rows, cat, time.time() - t0)  # after every mutant: an interrupted run leaves a report
+    rate = report(a, head, rows, cat, time.time() - t0)
     return 0 if rate >= 0.95 else 1
+
+
+def report(a, head, rows, cat, seconds):
+    killed = sum(1 for r in rows if r[1] == "killed")
+    counted = killed + sum(1 for r in rows if r[1] == "survived")
+    rate = killed / counted if counted else float("nan")
+    print("kill rate so far: %d/%d" % (killed, counted), flush=True)
+    done = set(r[0]["id"] for r in rows)
+    pending = [m for m in cat if m["id"] not in done]
+    write_report(a, head, rows + [(m, "not run yet", [], 0) for m in pending], killed, counted, rate, seconds)
+    return rate
 
 
 def write_report(a, head, rows, killed, counted, rate, seconds):
@@ -149,7 +176,7 @@ def write_report(a, head, rows, killed, counted, rate, seconds):
         f.write("| id | file | fault | result | first failing tests |\n|---|---|---|---|---|\n")
         for m, verdict, failed, _ in rows:
             f.write("| %s | %s | %s | %s | %s |\n" % (m["id"], m["file"], m["description"], verdict, ", ".join(failed[:3])))
-        surv = [r for r in rows if r[1] != "killed"]
+        surv = [r for r in rows if r[1] not in ("killed", "not run yet")]
         if surv:
             f.write("\n## Not killed\n\n")
             for m, verdict, _, _ in surv:
