@@ -19,7 +19,12 @@ hits every code alike:
 Prints a table and the ratios (per core) and writes OUT/peers.json. A peer whose binary is
 missing is reported as missing (its rows absent, its ratios null); exit 0 either way.
 
-usage: peers.py DEMKIT SCENE.csv [--steps 20000] [--repeat 3] [--out DIR] [--only hooke|eskal]"""
+usage: peers.py DEMKIT SCENE.csv [--steps 20000] [--repeat 3] [--out DIR] [--only hooke|eskal]
+       peers.py DEMKIT SCENE.csv --callgrind-steps 100 --perf-counts BUILD/bench/perf_counts [--out DIR]
+The second form counts instructions instead of time (load-independent): every code's stepping
+loop under valgrind --tool=callgrind, one core (LAMMPS and LIGGGHTS: only inside
+LAMMPS_NS::Verlet::run, i.e. without reading and set-up; demkit: perf_counts' bed workload,
+the same scene, between its toggles), written to OUT/peers_callgrind.json."""
 import argparse
 import json
 import math
@@ -173,6 +178,44 @@ def run_demkit(demkit, scene, steps, threads, law):
     return j["wall_time_s"], j
 
 
+def callgrind_mode(a, rows, peers):
+    n = len(rows)
+    out = {"steps": a.callgrind_steps, "spheres": n, "rows": [], "missing": {}}
+    vg = shutil.which("valgrind")
+    if not vg:
+        out["missing"]["valgrind"] = "not installed"
+        return out
+
+    def total(path):
+        m = re.search(r"^totals:\s+(\d+)", open(path).read(), re.M)
+        return int(m.group(1))
+
+    with tempfile.TemporaryDirectory() as work:
+        for law in ("hooke", "eskal"):
+            cg = os.path.join(work, "cg.demkit." + law)
+            subprocess.run([vg, "--tool=callgrind", "--collect-atstart=no", "--callgrind-out-file=" + cg,
+                            a.perf_counts, "bed:%s:%d" % (law, a.callgrind_steps)], check=True, capture_output=True,
+                           env=dict(os.environ, OMP_NUM_THREADS="1"))
+            out["rows"].append({"code": "demkit", "law": law, "instructions": total(cg)})
+            for code in ("lammps", "liggghts"):
+                if code == "lammps" and law != "hooke":
+                    continue
+                if not peers[code]:
+                    out["missing"][code] = "binary not found on PATH"
+                    continue
+                inp = lammps_input(rows, a.callgrind_steps, work) if code == "lammps" else \
+                    liggghts_input(rows, a.callgrind_steps, work, law)
+                cg = os.path.join(work, "cg.%s.%s" % (code, law))
+                subprocess.run([vg, "--tool=callgrind", "--toggle-collect=LAMMPS_NS::Verlet::run(int)",
+                                "--callgrind-out-file=" + cg, peers[code], "-in", inp, "-log", "none", "-screen", "none"],
+                               check=True, capture_output=True, cwd=work, env=dict(os.environ, **MPI_ENV))
+                out["rows"].append({"code": code, "law": law, "instructions": total(cg)})
+    for r in out["rows"]:
+        r["per_sphere_step"] = r["instructions"] / (n * a.callgrind_steps)
+        print("  %-8s %-5s %8.0f instructions per sphere-step" % (r["code"], r["law"], r["per_sphere_step"]), flush=True)
+    return out
+
+
 def median(xs):
     xs = sorted(xs)
     return xs[len(xs) // 2]
@@ -186,10 +229,19 @@ def main():
     ap.add_argument("--repeat", type=int, default=3, help="runs per row; the median is reported")
     ap.add_argument("--out", default=None)
     ap.add_argument("--only", choices=["hooke", "eskal"], default=None)
+    ap.add_argument("--callgrind-steps", type=int, default=0)
+    ap.add_argument("--perf-counts", default=None)
     a = ap.parse_args()
     rows = read_bed(a.scene)
     n = len(rows)
     peers = {"lammps": shutil.which("lmp"), "liggghts": shutil.which("liggghts")}
+    if a.callgrind_steps:
+        res = callgrind_mode(a, rows, peers)
+        if a.out:
+            os.makedirs(a.out, exist_ok=True)
+            with open(os.path.join(a.out, "peers_callgrind.json"), "w") as f:
+                json.dump(res, f, indent=1)
+        return 0
     mpirun = shutil.which("mpirun")
     laws = [a.only] if a.only else ["hooke", "eskal"]
     samples, notes, missing = {}, {}, {}

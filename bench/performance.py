@@ -3,12 +3,14 @@
 reports/performance.md with its plots and data (reports/performance/*.png, *.json).
 
   peers    bench/peers.py    demkit, LAMMPS, LIGGGHTS on the shared bed, 1 and 2 cores
+  peers_ir bench/peers.py --callgrind-steps: the same codes' instructions per sphere-step
   scaling  bench/scaling.py  rainfall beds of 1e3, 1e4, 1e5 spheres, 1 and 2 threads, peak RSS
   fronts   bench/fronts.py   speed against error of single collisions (+ LIGGGHTS), bed features
   perf     bench/perf_check.py  callgrind instruction counts against the committed baseline
   limit    bench/limit.py    bytes and flops per sphere-step against the machine's bandwidth/peak
 
-usage: performance.py --build BUILD --out REPORTS [--only SECTION]... [--repeat 3] [--quick]
+usage: performance.py --build BUILD --out REPORTS [--only SECTION]... [--repeat 3] [--peer-steps 20000]
+                      [--quick]
 --quick: short runs to check the machinery (numbers not for the report's conclusions).
 Exit 0 when every section ran, 1 otherwise (the report says which failed and why)."""
 import argparse
@@ -21,7 +23,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
-SECTIONS = ["peers", "scaling", "fronts", "perf", "limit"]
+SECTIONS = ["peers", "peers_ir", "scaling", "fronts", "perf", "limit"]
 
 
 def sh(cmd, **kw):
@@ -73,6 +75,8 @@ def main():
     ap.add_argument("--only", action="append", choices=SECTIONS)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--peer-steps", type=int, default=20000, help="steps of the peer runs (default 20000)")
+    ap.add_argument("--scaling-sphere-steps", default="2e7", help="sphere-steps per scaling run (default 2e7)")
     a = ap.parse_args()
     build = os.path.abspath(a.build)
     data = os.path.join(os.path.abspath(a.out), "performance")
@@ -83,17 +87,21 @@ def main():
     status, load = {}, {}
     t_start = time.time()
     run_info = {"started": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime()), "commit": git_state(),
-                "machine": machine(), "quick": a.quick, "repeat": a.repeat}
+                "machine": machine(), "quick": a.quick, "repeat": a.repeat, "peer_steps": a.peer_steps,
+                "scaling_sphere_steps": a.scaling_sphere_steps}
     for sec in todo:
         l0 = os.getloadavg()
         t0 = time.time()
         try:
             if sec == "peers":
                 sh([py, os.path.join(HERE, "peers.py"), os.path.join(build, "demkit"), bed, "--steps",
-                    "2000" if a.quick else "20000", "--repeat", "1" if a.quick else str(a.repeat), "--out", data])
+                    "2000" if a.quick else str(a.peer_steps), "--repeat", "1" if a.quick else str(a.repeat), "--out", data])
+            elif sec == "peers_ir":
+                sh([py, os.path.join(HERE, "peers.py"), os.path.join(build, "demkit"), bed, "--callgrind-steps",
+                    "20" if a.quick else "50", "--perf-counts", os.path.join(build, "bench", "perf_counts"), "--out", data])
             elif sec == "scaling":
                 sh([py, os.path.join(HERE, "scaling.py"), "--build", build, "--out", data] +
-                   (["--sizes", "1e3,1e4", "--sphere-steps", "2e6"] if a.quick else []))
+                   (["--sizes", "1e3,1e4", "--sphere-steps", "2e6"] if a.quick else ["--sphere-steps", a.scaling_sphere_steps]))
             elif sec == "fronts":
                 sh([py, os.path.join(HERE, "fronts.py"), "--build", build, "--out", data] +
                    (["--factors", "0.03,0.1,0.3"] if a.quick else []))
@@ -112,6 +120,17 @@ def main():
             status[sec] = "failed: %s" % e
             print("performance: section %s failed: %s" % (sec, e), file=sys.stderr)
         load[sec] = {"load_before": l0, "load_after": os.getloadavg(), "seconds": time.time() - t0}
+    if a.only and os.path.exists(os.path.join(data, "run.json")):
+        # a partial rerun: keep the other sections' record, say which sections were rerun when
+        old = json.load(open(os.path.join(data, "run.json")))
+        old.setdefault("reruns", []).append({"sections": todo, "started": run_info["started"], "commit": run_info["commit"]})
+        old["status"].update(status)
+        old["load"].update(load)
+        with open(os.path.join(data, "run.json"), "w") as f:
+            json.dump(old, f, indent=1)
+        sh([py, os.path.join(HERE, "report_performance.py"), data, os.path.join(os.path.abspath(a.out), "performance.md")])
+        failed = [s for s in todo if status.get(s) != "ok"]
+        return 1 if failed else 0
     run_info.update(status=status, load=load, finished=time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime()),
                     seconds=time.time() - t_start)
     with open(os.path.join(data, "run.json"), "w") as f:

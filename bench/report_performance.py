@@ -89,6 +89,22 @@ def peers_section(d, rel, out):
     return L
 
 
+def peers_ir_section(d, peers):
+    if not d or not d.get("rows"):
+        return []
+    L = [f"Instructions per sphere-step of the same runs' stepping loops, one core, {d['steps']} steps from rest "
+         "(callgrind; LAMMPS and LIGGGHTS counted inside `Verlet::run` only, demkit inside perf_counts' toggles "
+         "around its steps; independent of the machine's load):", "",
+         "| code | law | instructions / sphere-step |", "|---|---|---|"]
+    names = {"demkit": "demkit", "lammps": "LAMMPS gran/hooke/history", "liggghts": "LIGGGHTS 3.8"}
+    for r in d["rows"]:
+        L.append(f"| {names[r['code']]} | {'Hooke' if r['law'] == 'hooke' else 'EEPA ESKAL n = 1'} | {r['per_sphere_step']:.0f} |")
+    for k, v in d.get("missing", {}).items():
+        L.append(f"| {k} | — | missing: {v} |")
+    L.append("")
+    return L
+
+
 def scaling_section(d, rel, out):
     if not d:
         return ["Not run.", ""]
@@ -209,6 +225,9 @@ def fronts_section(d, rel, out):
         plt.close(fig)
         L.append(f"![bed features]({rel}/fronts_bed.png)")
         L.append("")
+        L.append("The clump variant is a different scene (bench_solver's 1 000 paired particles after 3 000 steps, "
+                 "contacts as listed), so its cost per sphere-step is not a feature cost on the same packing.")
+        L.append("")
     return L
 
 
@@ -287,8 +306,19 @@ def main():
          + ". A load above 2 on this 2-CPU machine means other processes shared it: wall-clock rows are then "
            "lower bounds of the code's speed and ratios between codes run interleaved are the meaningful numbers; "
            "instruction counts (perf, limit) do not depend on load.",
-         "- **Sections**: " + ", ".join(f"{k} {v}" for k, v in run.get("status", {}).items()), ""]
-    L += ["## 1. Peers side by side (item 3)", ""] + peers_section(peers, rel, data)
+         "- **Sections**: " + ", ".join(f"{k} {v}" for k, v in run.get("status", {}).items())
+         + "".join(f"; rerun {', '.join(r['sections'])} at {r['started']} (commit `{r['commit']}`)" for r in run.get("reruns", [])),
+         f"- **Run lengths**: peers {run.get('peer_steps', '?')} steps × {run.get('repeat', '?')} repeat(s); scaling "
+         f"{run.get('scaling_sphere_steps', '?')} sphere-steps per row (at least 100 steps).", ""]
+    loads = [v["load_before"][0] for v in run.get("load", {}).values()] + [v["load_after"][0] for v in run.get("load", {}).values()]
+    if loads and max(loads) > 4:
+        L += [f"> **This run was taken on a heavily shared machine (load average up to {max(loads):.0f} on 2 CPUs).** Its "
+              "wall-clock numbers, and even the ratios of codes run interleaved with one repeat, are samples of the "
+              "machine's contention, not of the codes: they are recorded, not evidence for or against the targets. The "
+              "instruction counts (peers_ir, perf, limit) are exact and load-independent. Rerun `./kit bench` on an "
+              "idle machine for wall-clock conclusions.", ""]
+    L += ["## 1. Peers side by side (item 3)", ""] + peers_section(peers, rel, data) + \
+        peers_ir_section(load(data, "peers_callgrind.json"), peers)
     L += ["## 2. Scaling (item 4)", ""] + scaling_section(scal, rel, data)
     L += ["## 3. Speed against error (item 5)", ""] + fronts_section(fronts, rel, data)
     L += ["## 4. Instruction-count regression tracking (item 6)", ""] + perf_section(perf, run.get("status", {}).get("perf_verdict"))

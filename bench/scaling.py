@@ -8,7 +8,7 @@ d = 1 mm in a cylinder whose radius keeps the settled bed about 10 mm tall, at s
 throughput scene's Hooke law at dt_factor 0.2), run once by build/bench/bench_fill and cached as
 BUILD/bench-beds/rain-<N>.csv (not in git; delete it to refill).
 The runs: `demkit bench bed --scene rain-<N>.csv --radius R --law hooke` (dt = 1e-6 s), steps =
-max(200, 2e7 / N); peak RSS of each run from wait4(2) (ru_maxrss, the whole process: CSV table,
+max(100, 2e7 / N); peak RSS of each run from wait4(2) (ru_maxrss, the whole process: CSV table,
 solver, neighbour list). Memory per sphere: the RSS slope between the 1e4 and 1e5 beds (and
 RSS / N as printed).
 
@@ -64,7 +64,7 @@ def main():
     for tag in a.sizes.split(","):
         csv, radius, fill = ensure_bed(a.build, tag)
         n = fill["spheres"]
-        steps = max(200, int(a.sphere_steps / n))
+        steps = max(100, int(a.sphere_steps / n))
         for t in (int(x) for x in a.threads.split(",")):
             out, rss = run([demkit, "bench", "bed", "--scene", csv, "--radius", repr(radius), "--law", "hooke",
                             "--steps", str(steps), "--threads", str(t)])
