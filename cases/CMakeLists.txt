@@ -7,3 +7,4 @@ add_library(demkit_cases STATIC
 target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(demkit_cases PUBLIC demkit_reference demkit_oracles demkit_input demkit_input_oracles)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.
+add_subdirectory(hard)
