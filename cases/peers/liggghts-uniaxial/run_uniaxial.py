@@ -1,0 +1,188 @@
+#!/usr/bin/python3
+"""Run a kit uniaxial case (SPEC §6, kind "uniaxial") in LIGGGHTS 3.8 and write the kit's outputs.
+
+    /usr/bin/python3 cases/peers/liggghts-uniaxial/run_uniaxial.py CASE.json --out DIR
+        [--variant matched|defaults] [--ranks R] [--dt DT | --kit-result KIT/result.json]
+        [--seeds 1,2] [--levels 16000,36000] [--jobs J] [--nice N] [--keep-raw] [--liggghts BIN]
+
+Per seed: one fill (fill.in, written to a restart), then one LIGGGHTS process per sigma1 level
+from that restart (level.in); each level's series and contact frames go through postprocess.py.
+Writes DIR/result.json (the kit's layout: fill_porosity, fill_time, flow_function [{sigma1,
+sigma_u: {mean, sd, per_seed}, ...}], seeds [...], wall_seconds, dt) and per run
+DIR/curves/seed<S>-<L>kPa-{confined,unconfined,micro}.csv. Exit 0 ran, 77 LIGGGHTS missing,
+1 a LIGGGHTS run failed, 2 bad input.
+"""
+import argparse
+import json
+import os
+import shutil
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+import adapter  # noqa: E402
+import postprocess as pp  # noqa: E402
+import protocol  # noqa: E402
+
+LEVEL_FIELDS = ("sigma_u", "strain_at_peak", "porosity_c", "Z_peak", "f_atp", "bulk_plasticity",
+                "inertial_number_max", "sigma1_reached", "fill_porosity")
+
+
+def die(msg):
+    sys.stderr.write(msg + "\n")
+    sys.exit(2)
+
+
+def stat(values):
+    m, sd = pp.mean_sd(values)
+    j = {"mean": m, "sd": sd, "per_seed": values}
+    if m and sd is not None:
+        j["cov"] = sd / abs(m)
+    return j
+
+
+def run_fill(binary, p, v, seed, wdir, ranks, nice):
+    os.makedirs(wdir, exist_ok=True)
+    vv = dict(v, tdir=HERE, seed=str(adapter.insertion_seed(seed)))
+    wall, screen = adapter.run_liggghts(binary, os.path.join(HERE, "fill.in"), vv, wdir, ranks,
+                                        "log.fill", nice)
+    lines = adapter.demkit_lines(open(os.path.join(wdir, "log.fill"), errors="replace").read())
+    settled = [ln for ln in lines if ln.startswith("demkit: settled")]
+    if not settled:
+        raise RuntimeError("fill did not settle (seed %s): %s" % (seed, lines[-1:] or "no output"))
+    kv = dict(tok.split("=") for tok in settled[0].split()[2:])
+    return dict(time=float(kv["t"]), ke_pe=float(kv["KE/PE"]), sphere_contacts=float(kv["ncont"]),
+                wall_seconds=wall, insertion_seed=adapter.insertion_seed(seed))
+
+
+def run_level(binary, p, v, seed, sigma1, fill_dir, wdir, ranks, nice, keep_raw):
+    os.makedirs(wdir, exist_ok=True)
+    vv = dict(v, tdir=HERE, tdir_out=fill_dir, fillrestart=os.path.join(fill_dir, "fill.restart"),
+              sigma1=adapter.fmt(sigma1))
+    wall, _ = adapter.run_liggghts(binary, os.path.join(HERE, "level.in"), vv, wdir, ranks,
+                                   "log.level", nice)
+    series = pp.read_liggghts_series(os.path.join(wdir, "level_series.txt"))
+    frames = []
+    for step, a in pp.iter_local_dump(os.path.join(wdir, "contacts.txt")):
+        z, fat, _ = pp.contact_frame_measures(a, p["n_bodies"])
+        frames.append((step, z, fat))
+    res, curves = pp.measures(series, frames, p, sigma1)
+    res["wall_seconds"] = wall
+    res["steps"] = int(series["step"][-1] - series["step"][0])
+    if not keep_raw:
+        for fn in ("contacts.txt", "log.level"):
+            try:
+                os.remove(os.path.join(wdir, fn))
+            except OSError:
+                pass
+    return res, curves
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("case")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--variant", default="matched", choices=("matched", "defaults"))
+    ap.add_argument("--ranks", type=int, default=1)
+    ap.add_argument("--dt", type=float)
+    ap.add_argument("--kit-result", help="take dt from the kit's result.json of the same case")
+    ap.add_argument("--seeds")
+    ap.add_argument("--levels")
+    ap.add_argument("--jobs", type=int, default=1, help="level processes at a time")
+    ap.add_argument("--nice", type=int, default=0)
+    ap.add_argument("--keep-raw", action="store_true")
+    ap.add_argument("--liggghts")
+    ap.add_argument("--quiet", action="store_true")
+    a = ap.parse_args(argv)
+
+    try:
+        case = json.load(open(a.case))
+    except (OSError, ValueError) as e:
+        die("%s: cannot read the case: %s" % (a.case, e))
+    if case.get("kind") != "uniaxial":
+        die("%s: kind: must be \"uniaxial\" (got %r)" % (a.case, case.get("kind")))
+    p = protocol.protocol(case)
+    if a.kit_result:
+        p["dt"] = float(json.load(open(a.kit_result))["dt"])
+        protocol.derive(p)
+    if a.dt:
+        p["dt"] = a.dt
+        protocol.derive(p)
+    if a.seeds:
+        p["seeds"] = [int(s) for s in a.seeds.split(",")]
+    if a.levels:
+        p["sigma1"] = [float(s) for s in a.levels.split(",")]
+    binary = adapter.find_liggghts(a.liggghts)
+    if binary is None:
+        print("liggghts not installed: skipped")
+        return 77
+
+    out = os.path.abspath(a.out)
+    os.makedirs(os.path.join(out, "curves"), exist_ok=True)
+    raw = os.path.join(out, "raw")
+    v = adapter.liggghts_vars(p, a.variant)
+    t0 = time.monotonic()
+    seeds = []
+    log = (lambda *x: None) if a.quiet else (lambda *x: sys.stderr.write(" ".join(map(str, x)) + "\n"))
+    for seed in p["seeds"]:
+        fdir = os.path.join(raw, "seed%d" % seed, "fill")
+        log("liggghts-uniaxial: seed %d fill (%d bodies, dt %.4g s, %d rank(s))"
+            % (seed, p["n_bodies"], p["dt"], a.ranks))
+        fill = run_fill(binary, p, v, seed, fdir, a.ranks, a.nice)
+        adapter.write_disk_stl(os.path.join(fdir, "disk.stl"), p["platen_radius"])
+        log("  settled at t = %.4f s in %.1f s wall" % (fill["time"], fill["wall_seconds"]))
+
+        def one(s1, seed=seed, fdir=fdir):
+            wdir = os.path.join(raw, "seed%d" % seed, "%gkPa" % (s1 / 1000))
+            return run_level(binary, p, v, seed, s1, fdir, wdir, a.ranks, a.nice, a.keep_raw)
+        with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
+            results = list(ex.map(one, p["sigma1"]))
+        ff = []
+        for s1, (res, curves) in zip(p["sigma1"], results):
+            tag = "seed%d-%gkPa" % (seed, s1 / 1000)
+            for name, cols in curves.items():
+                if cols and len(cols[next(iter(cols))]):
+                    pp.write_csv(os.path.join(out, "curves", "%s-%s.csv" % (tag, name)), cols)
+            log("  sigma1 %g kPa: sigma_u = %.1f Pa (eps %.4f), eta_c %.4f, Z %.3f, %.1f s wall"
+                % (s1 / 1000, res["sigma_u"], res["strain_at_peak"], res["porosity_c"],
+                   res["Z_peak"] or 0, res["wall_seconds"]))
+            ff.append(res)
+        seeds.append(dict(seed=seed, fill=fill, flow_function=ff))
+        if not a.keep_raw:
+            shutil.rmtree(os.path.join(raw, "seed%d" % seed), ignore_errors=True)
+
+    result = dict(case=case.get("case"), code="LIGGGHTS-PUBLIC 3.8.0 (Debian %s)" % binary,
+                  variant=a.variant, ranks=a.ranks, dt=p["dt"],
+                  parameters={k: p[k] for k in sorted(p) if k != "from_case"},
+                  from_case=p["from_case"], seeds=seeds)
+    result["fill_porosity"] = stat([s["flow_function"][0]["fill_porosity"] for s in seeds])
+    result["fill_porosity_0.3kPa"] = stat([s["flow_function"][0]["fill_porosity_0.3kPa"]
+                                           for s in seeds])
+    result["fill_time"] = stat([s["fill"]["time"] for s in seeds])
+    ffs = []
+    for i, s1 in enumerate(p["sigma1"]):
+        e = dict(sigma1=s1)
+        for f in LEVEL_FIELDS:
+            e[f] = stat([s["flow_function"][i].get(f) for s in seeds])
+        e["peak_reached"] = [s["flow_function"][i]["peak_reached"] for s in seeds]
+        ffs.append(e)
+    result["flow_function"] = ffs
+    result["wall_seconds"] = time.monotonic() - t0
+    tmp = os.path.join(out, "result.json.tmp")
+    with open(tmp, "w") as f:
+        json.dump(result, f, indent=1)
+        f.write("\n")
+    os.replace(tmp, os.path.join(out, "result.json"))
+    log("liggghts-uniaxial: wrote %s (%.1f s)" % (os.path.join(out, "result.json"),
+                                                 result["wall_seconds"]))
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except RuntimeError as e:
+        sys.stderr.write("liggghts-uniaxial: %s\n" % e)
+        sys.exit(1)
