@@ -66,3 +66,15 @@ add_test(NAME peers:liggghts
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts/judge.py
           --demkit $<TARGET_FILE:demkit> --out ${PROJECT_BINARY_DIR}/peers/liggghts)
 set_tests_properties(peers:liggghts PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 600)
+# LIGGGHTS 3.8 runs SPEC §6's uniaxial test (cases/peers/liggghts-uniaxial/): the reduced check
+# (one seed, one level of the reduced case) in the default tier; the full comparison (both flow
+# functions, the verdict, the race) under peers-full. Both skipped (77) without LIGGGHTS.
+add_test(NAME peers:liggghts-uniaxial
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/test_reduced.py
+          --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial)
+set_tests_properties(peers:liggghts-uniaxial PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 900)
+add_test(NAME peers-full:liggghts-uniaxial
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/run_all.py
+          --case ${PROJECT_SOURCE_DIR}/cases/uniaxial/reduced.json --demkit $<TARGET_FILE:demkit>
+          --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial-full)
+set_tests_properties(peers-full:liggghts-uniaxial PROPERTIES LABELS "peers-full" SKIP_RETURN_CODE 77 TIMEOUT 21600)

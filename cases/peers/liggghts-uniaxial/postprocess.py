@@ -13,10 +13,13 @@ import numpy as np
 
 
 def read_liggghts_series(path):
-    """fix ave/time file: TimeStep t stage zp fz nt ke ref_z."""
+    """fix ave/time file: TimeStep t stage zp fz nt ke ref_z fbottom."""
     a = np.loadtxt(path, comments="#", ndmin=2)
-    return dict(step=a[:, 0].astype(np.int64), t=a[:, 1], stage=a[:, 2].astype(int), H=a[:, 3],
-                F=a[:, 4], touching=a[:, 5], ke=a[:, 6], ref_z=a[:, 7])
+    s = dict(step=a[:, 0].astype(np.int64), t=a[:, 1], stage=a[:, 2].astype(int), H=a[:, 3],
+             F=a[:, 4], touching=a[:, 5], ke=a[:, 6], ref_z=a[:, 7])
+    if a.shape[1] > 8:
+        s["F_bottom"] = a[:, 8]
+    return s
 
 
 def iter_local_dump(path):

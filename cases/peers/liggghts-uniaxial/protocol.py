@@ -68,33 +68,51 @@ def _get(case, *names):
 
 # kit field name(s) -> protocol key. Several spellings are accepted until the case format settles.
 FIELD_MAP = {
-    "n_bodies": ("particles", "count", "n_particles", "particles.count", "geometry.particles"),
-    "rho": ("density", "particles.density", "rho"),
-    "sigma1": ("sigma1", "levels", "sigma1_levels"),
+    "n_bodies": ("particles",),
+    "rho": ("particle.density",),
+    "d": ("particle.diameter",),
+    "centre_distance": ("particle.centre_distance",),
+    "g": ("gravity",),
+    "sigma1": ("sigma1",),
     "seeds": ("seeds",),
-    "mould_radius": ("geometry.mould_radius", "mould_radius"),
-    "rain_margin": ("geometry.rain_margin", "rain_margin"),
-    "rain_solid_fraction": ("geometry.rain_solid_fraction", "rain_solid_fraction"),
-    "platen_radius": ("geometry.platen_radius", "platen_radius"),
-    "platen_gap": ("geometry.platen_gap", "platen_gap"),
-    "mould_extra": ("geometry.mould_above_rain", "mould_above_rain"),
-    "v_consolidate": ("stages.consolidation_speed", "consolidation_speed"),
-    "v_unconfined": ("stages.unconfined_speed", "unconfined_speed"),
-    "relax_time": ("relax_time", "stages.relax_time"),
+    "mould_radius": ("geometry.mould_radius",),
+    "rain_margin": ("geometry.rain_margin",),
+    "rain_solid_fraction": ("geometry.rain_solid_fraction",),
+    "platen_radius": ("geometry.platen_radius",),
+    "platen_gap": ("geometry.platen_gap",),
+    "mould_extra": ("geometry.mould_above_rain",),
+    "v_consolidate": ("stages.consolidation_speed",),
+    "v_unconfined": ("stages.unconfined_speed",),
+    "relax_time": ("stages.relax_time",),
+    "settle_ke_pe": ("stages.settle_ke_pe",),
+    "settle_dz": ("stages.settle_z_change",),
+    "settle_window": ("stages.settle_window",),
+    "settle_max_time": ("stages.fill_max_time",),
+    "unconfined_drop": ("stages.drop_fraction",),
+    "strain_after_peak": ("stages.post_peak_strain",),
+    "strain_max": ("stages.max_strain",),
     "peak_arm_stress": ("stages.peak_arm_stress",),
+    "fill_stress": ("stages.eta_f_stress",),
+    "fill_stress_alt": ("stages.eta_f_stress_alt",),
+    "inertial_min_stress": ("stages.inertial_min_stress",),
     "dt": ("dt",),
     "dt_factor": ("dt_factor",),
-    "G_wall": ("walls.G_wall", "wall.G_wall", "hertz_mindlin.G_wall"),
-    "nu_wall": ("walls.nu_wall", "wall.nu_wall", "hertz_mindlin.nu_wall"),
-    "G_particle": ("walls.G", "wall.G", "hertz_mindlin.G"),
-    "nu_particle": ("walls.nu", "wall.nu", "hertz_mindlin.nu"),
-    "e_wall": ("walls.e", "wall.e", "hertz_mindlin.e"),
-    "mu_platen": ("walls.mu_platen", "mu_platen"),
-    "mu_mould": ("walls.mu_mould", "mu_mould"),
-    "clamp_tension": ("walls.clamp_tension", "clamp_tension"),
+    # walls: the kit has one Hertz-Mindlin block per wall; LIGGGHTS' materials are per atom type
+    # (particle G, nu shared), so the platens must agree with each other (checked in protocol())
+    "G_wall": ("walls.bottom.G_wall",),
+    "nu_wall": ("walls.bottom.nu_wall",),
+    "G_particle": ("walls.bottom.G",),
+    "nu_particle": ("walls.bottom.nu",),
+    "e_wall": ("walls.bottom.e",),
+    "mu_platen": ("walls.top.mu_wall",),
+    "mu_mould": ("walls.mould.mu_wall",),
 }
 LAW_KEYS = ("k1", "k2", "f0", "kadh", "n", "e", "kt", "mu", "mu_r", "friction_limit",
             "limit_force")
+
+
+def json_num(x):
+    return None if x is None else float(x)
 
 
 def protocol(case):
@@ -110,6 +128,16 @@ def protocol(case):
         if k in law:
             p[k] = law[k]
             p["from_case"].append("law." + k)
+    walls = case.get("walls", {})
+    for key in ("G", "nu", "G_wall", "nu_wall", "e"):
+        vals = {json_num(walls.get(w, {}).get(key)) for w in ("bottom", "mould", "top")} - {None}
+        if len(vals) > 1:
+            raise ValueError("walls.*.%s: LIGGGHTS runs one particle material and one wall "
+                             "material (%s differ)" % (key, sorted(vals)))
+    bmu = walls.get("bottom", {}).get("mu_wall")
+    if bmu is not None and bmu != p["mu_platen"]:
+        raise ValueError("walls.bottom.mu_wall: must equal walls.top.mu_wall here (one platen "
+                         "material)")
     if not isinstance(p["sigma1"], list):
         p["sigma1"] = [p["sigma1"]]
     p["sigma1"] = [float(s) for s in p["sigma1"]]
