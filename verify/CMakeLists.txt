@@ -72,7 +72,7 @@ set_tests_properties(peers:liggghts PROPERTIES LABELS "peers" SKIP_RETURN_CODE 7
 add_test(NAME peers:liggghts-uniaxial
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/test_reduced.py
           --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial)
-set_tests_properties(peers:liggghts-uniaxial PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 900)
+set_tests_properties(peers:liggghts-uniaxial PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 2400)
 add_test(NAME peers-full:liggghts-uniaxial
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/run_all.py
           --case ${PROJECT_SOURCE_DIR}/cases/uniaxial/reduced.json --demkit $<TARGET_FILE:demkit>

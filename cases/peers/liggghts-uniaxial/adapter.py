@@ -32,7 +32,9 @@ def fmt(x):
 def liggghts_vars(p, variant="matched"):
     """Every -var of fill.in/level.in/model.in/box.in from the protocol dict."""
     k1 = p["k1"]
-    box = p["platen_radius"] + 1.0e-3
+    # wide enough that bodies rolling off the free-standing sample stay on the bottom platen
+    # (the kit's floor is an infinite plane; LIGGGHTS deletes atoms that leave its box)
+    box = p["platen_radius"] + 10.0e-3
     rs = p["d"] / 2.0
     v = dict(
         xlo=fmt(-box), xhi=fmt(box), zlo=fmt(-1.0e-3), zhi=fmt(p["mould_top"] + 2.0e-3),
@@ -104,6 +106,9 @@ def mpi_env():
     return env
 
 
+CPU_SECONDS = {}  # user + system seconds of each LIGGGHTS run (children included), by run
+
+
 def run_liggghts(binary, infile, vars_, cwd, ranks=1, log="log.liggghts", nice=0):
     """Run one LIGGGHTS input in cwd; returns (wall seconds, screen text). Raises on failure."""
     cmd = []
@@ -117,9 +122,16 @@ def run_liggghts(binary, infile, vars_, cwd, ranks=1, log="log.liggghts", nice=0
     with open(os.path.join(cwd, "command.txt"), "a") as f:
         f.write(" ".join("'%s'" % c if (" " in c or c == "") else c for c in cmd) + "\n")
     t0 = time.monotonic()
-    r = subprocess.run(cmd, cwd=cwd, env=mpi_env(), stdout=subprocess.PIPE,
-                       stderr=subprocess.STDOUT, text=True, errors="replace")
+    screen_path = os.path.join(cwd, "screen.txt")
+    with open(screen_path, "w") as scr:
+        proc = subprocess.Popen(cmd, cwd=cwd, env=mpi_env(), stdout=scr, stderr=subprocess.STDOUT)
+        _, status, ru = os.wait4(proc.pid, 0)
+        proc.returncode = os.waitstatus_to_exitcode(status)
     wall = time.monotonic() - t0
+    CPU_SECONDS[cwd + "/" + log] = ru.ru_utime + ru.ru_stime  # this process tree (mpirun: all ranks)
+    stdout = open(screen_path, errors="replace").read()
+    os.remove(screen_path)
+    r = subprocess.CompletedProcess(cmd, proc.returncode, stdout)
     if r.returncode != 0 or "ERROR" in r.stdout:
         lines = r.stdout.splitlines()
         errs = [ln for ln in lines if "ERROR" in ln]

@@ -283,11 +283,13 @@ def write_report(path, out, p, lres, kres):
         L.append("")
     if "race" in out:
         L.append("### Race\n")
-        L.append("| code | parallel | wall (s) | conditions |")
-        L.append("|---|---|---|---|")
+        L.append(out["race"].get("what", "") + "\n")
+        L.append("| code | parallel | wall (s) | CPU user+sys (s) | conditions |")
+        L.append("|---|---|---|---|---|")
         for e in out["race"]["entries"]:
-            L.append("| %s | %s | %.1f | %s |" % (e["code"], e["parallel"], e["wall_seconds"],
-                                                 e.get("conditions", "")))
+            L.append("| %s | %s | %.1f | %s | %s |" % (e["code"], e["parallel"], e["wall_seconds"],
+                                                      fmt(e.get("cpu_seconds"), "%.1f"),
+                                                      e.get("conditions", "")))
         L.append("")
     for pl in out["plots"]:
         L.append("![%s](%s)\n" % (os.path.basename(pl), os.path.basename(pl)))

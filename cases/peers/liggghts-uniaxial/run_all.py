@@ -71,10 +71,16 @@ def sh(cmd, log):
     sys.stderr.write("+ " + " ".join(cmd) + "\n")
     t0 = time.monotonic()
     with open(log, "w") as f:
-        r = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT)
-    if r.returncode not in (0,):
-        raise RuntimeError("%s failed (exit %d), see %s" % (cmd[0], r.returncode, log))
+        proc = subprocess.Popen(cmd, stdout=f, stderr=subprocess.STDOUT)
+        _, status, ru = os.wait4(proc.pid, 0)
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0:
+        raise RuntimeError("%s failed (exit %d), see %s" % (cmd[0], code, log))
+    CPU[0] = ru.ru_utime + ru.ru_stime  # user + system of the whole process tree
     return time.monotonic() - t0
+
+
+CPU = [0.0]
 
 
 def main(argv=None):
@@ -132,6 +138,7 @@ def main(argv=None):
             w = sh([a.demkit, "run", rp, "--out", os.path.join(out, "race-kit-%dt" % threads),
                     "--quiet", "--jobs", "1"], os.path.join(out, "race-kit-%dt.log" % threads))
             entries.append(dict(code="demkit", parallel="%d thread(s)" % threads, wall_seconds=w,
+                                cpu_seconds=CPU[0],
                                 conditions="load average %s before, %s after" % (la0, loadavg())))
         case_file(os.path.join(out, "race-case.json"), dict(rc, threads=1))
         for ranks in (1, 2):
@@ -142,7 +149,7 @@ def main(argv=None):
                     "--kit-result", os.path.join(out, "kit-matched", "result.json"), "--quiet"],
                    os.path.join(out, "race-liggghts-%dr.log" % ranks))
             entries.append(dict(code="LIGGGHTS 3.8", parallel="%d MPI rank(s)" % ranks,
-                                wall_seconds=w,
+                                wall_seconds=w, cpu_seconds=CPU[0],
                                 conditions="load average %s before, %s after" % (la0, loadavg())))
         write_json(race_path, dict(what="fill + %d levels, one seed, %s bodies, levels in sequence"
                                    % (len(levels), rc.get("particles", 2200)),

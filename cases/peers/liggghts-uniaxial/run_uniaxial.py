@@ -54,7 +54,8 @@ def run_fill(binary, p, v, seed, wdir, ranks, nice):
         raise RuntimeError("fill did not settle (seed %s): %s" % (seed, lines[-1:] or "no output"))
     kv = dict(tok.split("=") for tok in settled[0].split()[2:])
     return dict(time=float(kv["t"]), ke_pe=float(kv["KE/PE"]), sphere_contacts=float(kv["ncont"]),
-                wall_seconds=wall, insertion_seed=adapter.insertion_seed(seed))
+                wall_seconds=wall, cpu_seconds=adapter.CPU_SECONDS.get(wdir + "/log.fill"),
+                insertion_seed=adapter.insertion_seed(seed))
 
 
 def run_level(binary, p, v, seed, sigma1, fill_dir, wdir, ranks, nice, keep_raw):
@@ -69,7 +70,12 @@ def run_level(binary, p, v, seed, sigma1, fill_dir, wdir, ranks, nice, keep_raw)
         z, fat, _ = pp.contact_frame_measures(a, p["n_bodies"])
         frames.append((step, z, fat))
     res, curves = pp.measures(series, frames, p, sigma1)
+    # sigma_a where the stop rule fired (the chunk's last step, between two series rows)
+    for ln in adapter.demkit_lines(open(os.path.join(wdir, "log.level"), errors="replace").read()):
+        if ln.startswith("demkit: loaded"):
+            res["sigma_cross"] = float(ln.split("sigma_a=")[1].split()[0])
     res["wall_seconds"] = wall
+    res["cpu_seconds"] = adapter.CPU_SECONDS.get(wdir + "/log.level")
     res["steps"] = int(series["step"][-1] - series["step"][0])
     if not keep_raw:
         for fn in ("contacts.txt", "log.level"):
@@ -153,6 +159,15 @@ def main(argv=None):
         if not a.keep_raw:
             shutil.rmtree(os.path.join(raw, "seed%d" % seed), ignore_errors=True)
 
+        write_result(out, case, binary, a, p, seeds, t0)
+    result = write_result(out, case, binary, a, p, seeds, t0)
+    log("liggghts-uniaxial: wrote %s (%.1f s)" % (os.path.join(out, "result.json"),
+                                                 result["wall_seconds"]))
+    return 0
+
+
+def write_result(out, case, binary, a, p, seeds, t0):
+    """result.json from the seeds done so far (written after every seed)."""
     result = dict(case=case.get("case"), code="LIGGGHTS-PUBLIC 3.8.0 (Debian %s)" % binary,
                   variant=a.variant, ranks=a.ranks, dt=p["dt"],
                   parameters={k: p[k] for k in sorted(p) if k != "from_case"},
@@ -169,15 +184,17 @@ def main(argv=None):
         e["peak_reached"] = [s["flow_function"][i]["peak_reached"] for s in seeds]
         ffs.append(e)
     result["flow_function"] = ffs
+    result["seeds_done"] = len(seeds)
+    result["cpu_seconds"] = sum((s["fill"].get("cpu_seconds") or 0) +
+                                sum(e.get("cpu_seconds") or 0 for e in s["flow_function"])
+                                for s in seeds)
     result["wall_seconds"] = time.monotonic() - t0
     tmp = os.path.join(out, "result.json.tmp")
     with open(tmp, "w") as f:
         json.dump(result, f, indent=1)
         f.write("\n")
     os.replace(tmp, os.path.join(out, "result.json"))
-    log("liggghts-uniaxial: wrote %s (%.1f s)" % (os.path.join(out, "result.json"),
-                                                 result["wall_seconds"]))
-    return 0
+    return result
 
 
 if __name__ == "__main__":

@@ -91,7 +91,8 @@ def main():
           "end of relaxation: bottom platen %.6g N = weight %.6g N (1 %%), top platen clear"
           % (fb, w))
     # protocol
-    check(lv["sigma1_reached"] >= a.level, "sigma_a crossed sigma1 (%.0f Pa)" % lv["sigma1_reached"])
+    check(lv.get("sigma_cross", 0) >= a.level,
+          "the loading stopped once sigma_a >= sigma1 (%.0f Pa)" % lv.get("sigma_cross", 0))
     check(lv["peak_reached"], "unconfined peak reached (eps_a at peak %.4f)" % lv["strain_at_peak"])
     finite = all(isinstance(lv[k], (int, float)) and np.isfinite(lv[k]) for k in
                  ("sigma_u", "strain_at_peak", "porosity_c", "Z_peak", "f_atp", "bulk_plasticity",
