@@ -45,7 +45,17 @@ CANDIDATES = [
 
 
 def load(path):
-    return json.load(open(os.path.join(path, "result.json")))
+    f = os.path.join(path, "result.json")
+    return json.load(open(f)) if os.path.exists(f) else None
+
+
+def kit_seed_list(kit_out):
+    """Seeds with curves in a kit output dir (result.json is absent when a seed failed)."""
+    seeds = []
+    for d in sorted(os.listdir(kit_out)):
+        if d.startswith("seed") and d[4:].isdigit():
+            seeds.append(int(d[4:]))
+    return seeds
 
 
 def welch(m1, s1, n1, m2, s2, n2):
@@ -67,8 +77,7 @@ def welch(m1, s1, n1, m2, s2, n2):
 def remeasure_kit(kit_out, kres, p):
     """The kit's runs measured by postprocess.measures (same code as LIGGGHTS')."""
     per = {}
-    for s in kres["seeds"]:
-        seed = int(s["seed"])
+    for seed in kit_seed_list(kit_out):
         for s1 in p["sigma1"]:
             got = kit_curves.kit_series(kit_out, seed, s1, p["area"])
             if got is None:
@@ -195,7 +204,7 @@ def main(argv=None):
                levels=table, candidates=CANDIDATES)
     # the kit's own numbers against the re-measured ones (same post-processing check)
     check = []
-    for e in kres["flow_function"]:
+    for e in (kres or {}).get("flow_function", []):
         s1 = float(e["sigma1"])
         for seed_i, seed in enumerate([int(s["seed"]) for s in kres["seeds"]]):
             if (seed, s1) not in kper:
@@ -204,9 +213,8 @@ def main(argv=None):
             re = kper[(seed, s1)][0]["sigma_u"]
             check.append(dict(seed=seed, sigma1=s1, kit=own, remeasured=re))
     out["remeasure_check"] = check
-    if a.kit_defaults and os.path.exists(os.path.join(a.kit_defaults, "result.json")):
-        dres = load(a.kit_defaults)
-        dper = remeasure_kit(a.kit_defaults, dres, p)
+    if a.kit_defaults and os.path.isdir(a.kit_defaults):
+        dper = remeasure_kit(a.kit_defaults, None, p)
         dseeds = sorted({k[0] for k in dper})
         out["defaults_levels"] = verdict_table(p, lper, lseeds, dper, dseeds)
     if a.race and os.path.exists(a.race):

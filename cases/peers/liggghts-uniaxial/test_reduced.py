@@ -36,26 +36,42 @@ import postprocess as pp  # noqa: E402
 import protocol  # noqa: E402
 
 
+FALLBACK_CASE = {
+    "case": "uniaxial/reduced", "kind": "uniaxial", "labels": ["uniaxial"],
+    "material": {"k1": 1000, "k2": 3500, "f0": -0.003, "kadh": 0, "e": 0.4, "mu": 0.5,
+                 "mu_r": 0.001},
+    "particles": 300, "sigma1": [16000, 36000], "seeds": [1, 2, 3],
+    "geometry": {"mould_radius": 3e-3, "platen_radius": 4e-3}, "vtk": False}
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", required=True)
     ap.add_argument("--case", default=os.path.join(ROOT, "cases", "uniaxial", "reduced.json"))
     ap.add_argument("--level", type=float, default=16e3)
+    ap.add_argument("--no-run", action="store_true",
+                    help="check an existing OUT (a kept run: raw/ is removed only on success)")
     a = ap.parse_args()
     if adapter.find_liggghts() is None:
         print("liggghts not installed: skipped")
         return 77
     if not os.path.exists(a.case):
-        # the kit's case is the uniaxial helper's file; until it is on this branch, the copy here
-        a.case = os.path.join(HERE, "reduced-case.json")
-        print("note: cases/uniaxial/reduced.json absent, using %s" % a.case)
+        # the kit's case belongs to the uniaxial case (issue 8); until it is on this branch, its
+        # content as of 2026-12-15 (no .json under cases/ here: every one becomes a case test)
+        a.case = os.path.abspath(a.out) + "-case.json"
+        os.makedirs(os.path.dirname(a.case), exist_ok=True)
+        with open(a.case, "w") as f:
+            json.dump(FALLBACK_CASE, f, indent=1)
+        print("note: cases/uniaxial/reduced.json absent, using a copy (%s)" % a.case)
     out = os.path.abspath(a.out)
-    shutil.rmtree(out, ignore_errors=True)
-    r = subprocess.run(["/usr/bin/python3", os.path.join(HERE, "run_uniaxial.py"), a.case,
-                        "--out", out, "--seeds", "1", "--levels", "%g" % a.level, "--keep-raw"])
-    if r.returncode != 0:
-        print("FAIL: run_uniaxial.py exited %d" % r.returncode)
-        return 1
+    if not a.no_run:
+        shutil.rmtree(out, ignore_errors=True)
+        r = subprocess.run(["/usr/bin/python3", os.path.join(HERE, "run_uniaxial.py"), a.case,
+                            "--out", out, "--seeds", "1", "--levels", "%g" % a.level,
+                            "--keep-raw"])
+        if r.returncode != 0:
+            print("FAIL: run_uniaxial.py exited %d" % r.returncode)
+            return 1
     p = protocol.protocol(json.load(open(a.case)))
     res = json.load(open(os.path.join(out, "result.json")))
     lv = res["seeds"][0]["flow_function"][0]
