@@ -324,6 +324,15 @@ def main():
     L += ["## 4. Instruction-count regression tracking (item 6)", ""] + perf_section(perf, run.get("status", {}).get("perf_verdict"))
     L += ["Accept a new baseline (prints the diff, then writes the file): `./kit bench --accept-baseline`.", ""]
     L += ["## 5. The limit (item 7)", ""] + limit_section(lim, peers)
+    notes = os.path.join(os.path.dirname(os.path.abspath(md)), "performance-notes.md")
+    if os.path.exists(notes):
+        # hand-written performance notes of other work (e.g. issue 11's uniaxial race), kept by
+        # every regeneration of this file
+        text = open(notes).read().strip().splitlines()
+        if text and text[0].startswith("# "):
+            text = text[1:]
+        L += ["## Appendix: hand-written performance notes (`reports/performance-notes.md`, not generated)", ""]
+        L += [("#" + l if l.startswith("## ") else l) for l in text] + [""]
     tmp = md + ".tmp"
     with open(tmp, "w") as f:
         f.write("\n".join(L) + "\n")
