@@ -236,21 +236,26 @@ void add_case_commands(CLI::App& app, Action& action) {
 
   auto* chk = app.add_subcommand("check", "Run case(s) and compare with their goldens");
   chk->add_option("cases", files, "case JSON files")->required();
+  chk->add_option("--jobs", cases::uniaxial_settings().jobs, "uniaxial cases: processes at a time (default: cores)");
+  chk->add_flag("--quiet", cases::uniaxial_settings().quiet, "uniaxial cases: no progress on stderr");
   chk->callback([&action] { action = [] { return check(files); }; });
 
   auto* run = app.add_subcommand("run", "Run a case and print its quantities");
   run->add_option("case", files, "case JSON file")->required()->expected(1);
   run->add_option("--out", out_dir,
                   "also write <DIR>/<case>.json and the loop CSV (single cases) or the scene's outputs (scene cases)");
+  run->add_option("--jobs", cases::uniaxial_settings().jobs, "uniaxial cases: processes at a time (default: cores)");
+  run->add_flag("--quiet", cases::uniaxial_settings().quiet, "uniaxial cases: no progress on stderr");
   run->callback([&action] {
     action = [] {
       const auto c = cases::load_case(files.at(0));
-      const bool scene = std::holds_alternative<cases::SceneSpec>(c.spec);
+      const bool uniaxial = std::holds_alternative<cases::UniaxialSpec>(c.spec);
+      const bool scene = uniaxial || std::holds_alternative<cases::SceneSpec>(c.spec);
       std::string name = c.id;
       std::replace(name.begin(), name.end(), '/', '_');
       cases::RunOptions o;
       o.want_loops = !out_dir.empty() && !scene;
-      if (scene && !out_dir.empty()) o.out_dir = (fs::path(out_dir) / name).string();
+      if (scene && !out_dir.empty()) o.out_dir = uniaxial ? out_dir : (fs::path(out_dir) / name).string();
       const auto r = cases::run_case(c, o);
       for (const auto& w : r.warnings) std::cerr << "demkit: warning: " << w << "\n";
       json j;
@@ -263,7 +268,7 @@ void add_case_commands(CLI::App& app, Action& action) {
         if (!r.warnings.empty()) j["warnings"] = r.warnings;
         if (!out_dir.empty()) {
           json f = json::array();
-          for (const auto& x : r.files) f.push_back(name + "/" + x);
+          for (const auto& x : r.files) f.push_back(uniaxial ? x : name + "/" + x);
           j["files"] = f;
         }
       }
@@ -282,6 +287,8 @@ void add_case_commands(CLI::App& app, Action& action) {
   gold->add_option("cases", files, "case ids (single/<name>) or files");
   gold->add_option("--cases", cases_dir, "the cases/ directory");
   gold->add_flag("--all", all, "every case (all groups)");
+  gold->add_option("--jobs", cases::uniaxial_settings().jobs, "uniaxial cases: processes at a time (default: cores)");
+  gold->add_flag("--quiet", cases::uniaxial_settings().quiet, "uniaxial cases: no progress on stderr");
   gold->callback([&action] {
     action = [] {
       std::vector<std::string> list;

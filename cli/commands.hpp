@@ -16,5 +16,6 @@ void add_oracle_commands(CLI::App& app, Action& action);
 void add_case_commands(CLI::App& app, Action& action);
 void add_verify_commands(CLI::App& app, Action& action);
 void add_bench_commands(CLI::App& app, Action& action);
+void add_uniaxial_commands(CLI::App& app, Action& action);
 
 }  // namespace demkit::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   demkit::cli::add_case_commands(app, action);
   demkit::cli::add_verify_commands(app, action);
   demkit::cli::add_bench_commands(app, action);
+  demkit::cli::add_uniaxial_commands(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

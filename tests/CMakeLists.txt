@@ -24,6 +24,9 @@ foreach(f IN LISTS demkit_case_files)
   endif()
   add_test(NAME case:${id} COMMAND demkit check ${f})
   set_tests_properties(case:${id} PROPERTIES LABELS "${labels}")
+  if(id MATCHES "^uniaxial/")  # uniaxial cases run their seeds and levels as 2 processes
+    set_tests_properties(case:${id} PROPERTIES PROCESSORS 2)
+  endif()
 endforeach()
 
 # CLI contract tests: stable output forms and bad-input handling (exit 2, nothing on stdout).

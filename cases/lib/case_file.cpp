@@ -31,6 +31,7 @@ int positive_int(ObjectReader& r, const char* key) {
 
 KindSpec read_kind(const std::string& kind, ObjectReader& r, const std::string& file) {
   if (kind == "scene") return read_scene_spec(r, file);
+  if (kind == "uniaxial") return read_uniaxial_spec(r, file);
   if (kind == "collision") {
     CollisionSpec s;
     s.body = law_block(r, true);
@@ -93,7 +94,7 @@ KindSpec read_kind(const std::string& kind, ObjectReader& r, const std::string& 
     s.dt_factor = r.has("dt_factor") ? positive(r, "dt_factor") : 0.01;
     return s;
   }
-  r.fail("kind", "must be one of collision, capture, path, tangential, rolling, hertz_impact, scene (got \"" +
+  r.fail("kind", "must be one of collision, capture, path, tangential, rolling, hertz_impact, scene, uniaxial (got \"" +
                      kind + "\")");
 }
 

@@ -2,7 +2,8 @@
 // Format (all keys checked, unknown keys are an error):
 //   { "case": "single/<name>", "description": "...", "labels": ["single", ...],
 //     "kind": "collision" | "capture" | "path" | "tangential" | "rolling" | "hertz_impact"
-//           | "scene" (multi-body; cases/lib/scene_case.hpp),
+//           | "scene" (multi-body; cases/lib/scene_case.hpp)
+//           | "uniaxial" (SPEC §6 flow function; cases/lib/uniaxial_case.hpp),
 //     "law": { SPEC §9 contact-law block + mass_star | m1, m2 [+ radius] },     (EEPA kinds)
 //     ...kind keys (see the structs below) }
 #pragma once
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "cases/lib/scene_case.hpp"
+#include "cases/lib/uniaxial_case.hpp"
 #include "input/law_block.hpp"
 
 namespace demkit::cases {
@@ -64,7 +66,7 @@ struct HertzImpactSpec {
 };
 
 using KindSpec = std::variant<CollisionSpec, CaptureSpec, PathSpec, TangentialSpec, RollingSpec,
-                              HertzImpactSpec, SceneSpec>;
+                              HertzImpactSpec, SceneSpec, UniaxialSpec>;
 
 struct Case {
   std::string id;    // "single/<name>": the path below cases/ without .json

@@ -71,7 +71,8 @@ CheckReport compare_with_golden(const Case& c, const CaseResult& r, const json& 
     bool ok_ref, ok_orc;
     std::string tol_text = "exact";
     // A scene case's regression value (seed ensemble) has no live truth: its oracle is null.
-    const bool regression = q->oracle.is_null() && std::holds_alternative<SceneSpec>(c.spec);
+    const bool regression = q->oracle.is_null() && (std::holds_alternative<SceneSpec>(c.spec) ||
+                                                    std::holds_alternative<UniaxialSpec>(c.spec));
     if (want.is_number() && q->reference.is_number() && (q->oracle.is_number() || regression) && !want.is_boolean()) {
       const double w = want.get<double>(), got = q->reference.get<double>();
       const double tol = std::max(g.value("abs_tol", 0.0), g.value("rel_tol", 0.0) * std::abs(w));
@@ -121,6 +122,7 @@ double observed_order(const ConvergencePoint& coarse, const ConvergencePoint& fi
 
 json make_golden(const Case& c) {
   if (const auto* s = std::get_if<SceneSpec>(&c.spec)) return make_scene_golden(c, *s);
+  if (const auto* s = std::get_if<UniaxialSpec>(&c.spec)) return make_uniaxial_golden(c, *s);
   const CaseResult r = run_case(c);
   json g;
   g["case"] = c.id;

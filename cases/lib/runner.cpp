@@ -209,6 +209,7 @@ CaseResult run(const Case&, const HertzImpactSpec& s, const RunOptions& opt) {
 }
 
 CaseResult run(const Case& c, const SceneSpec& s, const RunOptions& opt) { return run_scene_case(c, s, opt); }
+CaseResult run(const Case& c, const UniaxialSpec& s, const RunOptions& opt) { return run_uniaxial_case(c, s, opt); }
 
 }  // namespace
 

@@ -32,6 +32,7 @@ struct CaseResult {
   double seconds = 0;
   std::vector<std::string> files;
   std::string features;
+  nlohmann::json extra;  // uniaxial cases: the whole result.json
 };
 
 struct RunOptions {

@@ -1,0 +1,118 @@
+// The uniaxial stage program: the rain generator keeps every sphere clear of every wall and of
+// every other sphere; branching the unloading from a checkpoint taken at a sigma1 crossing of
+// the path to a higher level gives exactly (bitwise) the separate run's result.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include "reference/body/clump.hpp"
+#include "reference/protocol/uniaxial.hpp"
+
+using namespace demkit::ref;
+using namespace demkit::ref::protocol;
+
+namespace {
+
+// A small, fast set: 60 particles in a 2.5 mm mould, fast platens, short relaxation. The
+// physics self-checks are relaxed (they are exercised by the uniaxial case tier at SPEC rates).
+UniaxialParams small_params() {
+  UniaxialParams p;
+  p.particles = 60;
+  p.geometry.mould_radius = 2.5e-3;
+  p.geometry.platen_radius = 3e-3;
+  p.dt_factor = 0.2;
+  p.stages.consolidation_speed = 0.02;
+  p.stages.unconfined_speed = 0.02;
+  p.stages.relax_time = 0.01;
+  p.stages.settle_ke_pe = 1e-4;
+  p.stages.inertial_limit = 1e9;
+  p.stages.balance_rel_tol = 1e9;
+  p.stages.post_peak_strain = 0.02;
+  p.sigma1 = {4e3, 8e3};
+  return p;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same(const BranchResult& a, const BranchResult& b) {
+  for (auto [x, y] : {std::pair{a.sigma_u, b.sigma_u}, {a.strain_at_peak, b.strain_at_peak},
+                      {a.porosity_c, b.porosity_c}, {a.Z_peak, b.Z_peak}, {a.f_atp, b.f_atp},
+                      {a.bulk_plasticity, b.bulk_plasticity}, {a.inertial_number_max, b.inertial_number_max},
+                      {a.t_peak, b.t_peak}, {a.H_c, b.H_c}})
+    EXPECT_TRUE(same_bits(x, y)) << x << " vs " << y;
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.stop_reason, b.stop_reason);
+}
+
+}  // namespace
+
+TEST(UniaxialRain, EverySphereClearOfWallsAndOthers) {
+  UniaxialParams p;  // the paper's size
+  UniaxialLayout L;
+  const DemSystem s = build_uniaxial_system(p, 7, L);
+  ASSERT_EQ(s.bodies.size(), 2200u);
+  // the rain region's height: solid fraction 0.15 in r <= 6.75 mm from z = 0.75 mm
+  const double V = paired_particle().volume;
+  EXPECT_NEAR(2200 * V / (M_PI * 6.75e-3 * 6.75e-3 * (L.rain_top - 0.75e-3)), 0.15, 1e-12);
+  // sphere centres of the bodies (the solver is not built: compute from orientation)
+  const Clump c = paired_particle();
+  std::vector<Eigen::Vector3d> x;
+  for (std::size_t b = 0; b < s.bodies.size(); ++b)
+    for (const auto& off : c.offsets) x.push_back(s.bodies.position[b] + s.bodies.orientation[b] * off);
+  double min_gap = 1;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    EXPECT_LE(std::hypot(x[i].x(), x[i].y()) + 0.5e-3, 7.5e-3 + 1e-15);
+    EXPECT_GE(x[i].z() - 0.5e-3, 0.0);
+    EXPECT_LE(x[i].z() + 0.5e-3, L.mould_top);
+    for (std::size_t j = i + 1; j < x.size(); ++j)
+      if (i / 2 != j / 2) min_gap = std::min(min_gap, (x[i] - x[j]).norm() - 1e-3);
+  }
+  EXPECT_GE(min_gap, 0.0);
+}
+
+TEST(UniaxialRain, TimeStepIsThePapersRuleAndTheWallRuleWarns) {
+  UniaxialParams p;
+  UniaxialLayout L;
+  (void)build_uniaxial_system(p, 1, L);
+  const double m = paired_particle().mass;
+  EXPECT_DOUBLE_EQ(L.dt.dt, 0.1 * std::sqrt(m / 3500.0));
+  EXPECT_LT(L.dt.wall_rule_dt, L.dt.dt);  // the Hertz walls are stiffer at the rain's speed
+  ASSERT_EQ(L.dt.warnings.size(), 1u);
+  EXPECT_NE(L.dt.warnings[0].find("sqrt(m/k_wall)"), std::string::npos);
+  p.dt_factor = 1.5;
+  EXPECT_THROW((void)build_uniaxial_system(p, 1, L), std::invalid_argument);
+}
+
+TEST(Uniaxial, BranchFromCheckpointEqualsSeparateRunBitwise) {
+  const UniaxialParams p = small_params();
+  // separate: fill, load to the lower level, unload and compress in one process
+  UniaxialTest sep(p, 3);
+  const FillResult f = sep.fill();
+  EXPECT_GT(f.Z, 1.0);
+  sep.load_to(p.sigma1[0]);
+  const BranchResult a = sep.branch();
+  EXPECT_GT(a.sigma_u, 0.0);
+  EXPECT_GT(a.porosity_c, 0.2);
+  EXPECT_LT(a.porosity_c, 0.7);
+
+  // branched: one loading path to the higher level, checkpointed at each crossing
+  UniaxialTest path(p, 3);
+  path.fill();
+  std::stringstream ck0, ck1;
+  path.load_to(p.sigma1[0]);
+  path.save(ck0);
+  path.load_to(p.sigma1[1]);
+  path.save(ck1);
+  EXPECT_LT(path.loading().H_sigma1, a.H_sigma1);
+
+  UniaxialTest b0(p, 3);
+  b0.restore(ck0);
+  expect_same(a, b0.branch());
+  UniaxialTest b1(p, 3);
+  b1.restore(ck1);
+  const BranchResult hi = b1.branch();
+  EXPECT_EQ(hi.sigma1, p.sigma1[1]);
+  EXPECT_LT(hi.porosity_c, a.porosity_c);  // consolidated further
+}

@@ -1,0 +1,381 @@
+#include "reference/protocol/uniaxial.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <array>
+#include <deque>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+namespace demkit::ref::protocol {
+namespace {
+
+using V3 = Eigen::Vector3d;
+constexpr std::uint64_t kStateMagic = 0x3158414955ull;  // "UIAX1"
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string fmt(double x) {
+  std::ostringstream o;
+  o.precision(4);
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
+const char* to_string(Stage s) {
+  switch (s) {
+    case Stage::fill: return "fill";
+    case Stage::loading: return "loading";
+    case Stage::unloading: return "unloading";
+    case Stage::relax: return "relax";
+    case Stage::unconfined: return "unconfined";
+  }
+  return "?";
+}
+
+UniaxialTest::UniaxialTest(const UniaxialParams& p, std::uint64_t seed, Hooks hooks)
+    : p_(p), seed_(seed), hooks_(std::move(hooks)) {
+  DemSystem sys = build_uniaxial_system(p_, seed_, layout_);
+  SolverOptions o;
+  o.threads = p_.threads;
+  solver_ = std::make_unique<Solver>(std::move(sys), o);
+  every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(p_.stages.sample_interval / layout_.dt.dt)));
+  bal_ring_.resize(std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(p_.stages.balance_window / layout_.dt.dt))));
+}
+
+UniaxialTest::~UniaxialTest() = default;
+
+double UniaxialTest::sigma_a() const { return solver_->system().walls.normal_load(layout_.top) / layout_.area; }
+double UniaxialTest::platen_z() const { return solver_->system().walls.position(layout_.top).z(); }
+double UniaxialTest::porosity(double H) const { return 1.0 - layout_.solid_volume / (layout_.area * H); }
+
+double UniaxialTest::inertial_number(double speed) const {
+  const double s = sigma_a();
+  if (!(s >= p_.stages.inertial_min_stress)) return 0.0;
+  return speed / platen_z() * p_.particle_diameter / std::sqrt(s / p_.density);
+}
+
+CurveRow UniaxialTest::sample(Stage st, double eps_a, double inertial) const {
+  const Solver& S = *solver_;
+  const WallSet& W = S.system().walls;
+  CurveRow r;
+  r.stage = st;
+  r.t = S.time();
+  r.step = S.steps();
+  r.H = load_.platen_placed ? platen_z() : kNaN;
+  r.eps_a = eps_a;
+  r.sigma_a = load_.platen_placed ? sigma_a() : 0.0;
+  r.eta = load_.platen_placed ? porosity(r.H) : kNaN;
+  r.Z = 2.0 * static_cast<double>(S.body_contacts()) / static_cast<double>(p_.particles);
+  std::size_t n = 0;
+  S.tensile_contacts(n, r.f_at);
+  r.tensile = static_cast<double>(n);
+  r.F_top = W.normal_load(layout_.top);
+  r.F_bottom = W.normal_load(layout_.bottom);
+  r.F_side = W.active[layout_.mould] ? -W.load[layout_.mould].force.z() : 0.0;
+  r.ke = S.kinetic_energy();
+  r.pe = S.potential_energy();
+  r.inertial = inertial;
+  return r;
+}
+
+void UniaxialTest::emit(const CurveRow& r) {
+  rows_.push_back(r);
+  if (hooks_.row) hooks_.row(r);
+}
+
+void UniaxialTest::record_balance() {
+  const WallSet& W = solver_->system().walls;
+  const double top = W.normal_load(layout_.top), bottom = W.normal_load(layout_.bottom);
+  const double side = W.active[layout_.mould] ? -W.load[layout_.mould].force.z() : 0.0;
+  const std::pair<double, double> x{top + layout_.weight - bottom - side, std::max(top + layout_.weight, bottom)};
+  if (bal_count_ == bal_ring_.size()) {
+    bal_num_ -= bal_ring_[bal_next_].first;
+    bal_scale_ -= bal_ring_[bal_next_].second;
+  } else {
+    ++bal_count_;
+  }
+  bal_ring_[bal_next_] = x;
+  bal_num_ += x.first;
+  bal_scale_ += x.second;
+  bal_next_ = (bal_next_ + 1) % bal_ring_.size();
+  if (bal_next_ == 0) {  // re-sum once per window against the drift of the running sums
+    bal_num_ = bal_scale_ = 0;
+    for (std::size_t k = 0; k < bal_count_; ++k) {
+      bal_num_ += bal_ring_[k].first;
+      bal_scale_ += bal_ring_[k].second;
+    }
+  }
+}
+
+void UniaxialTest::check_balance(const std::string& moment, double num, double scale, std::size_t n,
+                                 double t_end) {
+  if (n == 0) return;
+  BalanceCheck c;
+  c.moment = moment;
+  c.t = t_end;
+  c.scale = scale / static_cast<double>(n);
+  c.residual = num / static_cast<double>(n) / c.scale;
+  c.pass = std::abs(c.residual) <= p_.stages.balance_rel_tol;
+  checks_.push_back(c);
+  if (!c.pass)
+    throw std::runtime_error("uniaxial self-check: vertical force balance fails at " + moment + " (t = " + fmt(t_end) +
+                             " s, seed " + std::to_string(seed_) + "): F_top + W - F_bottom - F_side = " +
+                             fmt(c.residual * 100) + " % of " + fmt(c.scale) + " N (tolerance " +
+                             fmt(p_.stages.balance_rel_tol * 100) + " %, mean over " + std::to_string(n) + " steps)");
+}
+
+void UniaxialTest::advance(Stage s, std::uint64_t& stage_steps, double t0) {
+  solver_->step();
+  record_balance();
+  ++stage_steps;
+  if (hooks_.progress && stage_steps % 5000 == 0) hooks_.progress(s, solver_->time() - t0, stage_steps);
+}
+
+FillResult UniaxialTest::fill() {
+  Solver& S = *solver_;
+  const auto& st = p_.stages;
+  const double dt = layout_.dt.dt, t0 = S.time();
+  const std::uint64_t check = std::max<std::uint64_t>(1, std::llround(st.settle_check_interval / dt));
+  std::deque<std::array<double, 3>> window;  // (t, Z, KE/PE)
+  rows_.clear();
+  FillResult f;
+  std::uint64_t n = 0;
+  for (;;) {
+    advance(Stage::fill, n, t0);
+    if (n % check) continue;
+    CurveRow r = sample(Stage::fill, kNaN, 0);
+    emit(r);
+    const double t = S.time() - t0;
+    f.ke_pe = r.pe > 0 ? r.ke / r.pe : kNaN;
+    window.push_back({t, r.Z, f.ke_pe});
+    while (window.front()[0] < t - st.settle_window - 0.5 * dt) window.pop_front();
+    double zmin = r.Z, zmax = r.Z, ke_pe_max = 0;
+    for (const auto& w : window) {
+      zmin = std::min(zmin, w[1]);
+      zmax = std::max(zmax, w[1]);
+      ke_pe_max = std::max(ke_pe_max, w[2]);  // NaN-free: pe > 0 once anything is above z = 0
+    }
+    f.z_change = r.Z > 0 ? (zmax - zmin) / r.Z : kNaN;
+    f.Z = r.Z;
+    // [choice] KE/PE must stay below the limit at every check of the window, not only now: a
+    // cohesive fill lands as one plug that bounces on the bottom for several periods with its
+    // contacts (Z) frozen, and KE passes near zero at every turning point (seen: KE/PE = 1e-5 at
+    // t = 0.18 s while the floor load still swung between 0.9 and 1.4 W).
+    if (t >= st.settle_window && r.Z > 0 && ke_pe_max < st.settle_ke_pe && f.z_change < st.settle_z_change) break;
+    if (t >= st.fill_max_time)
+      throw std::runtime_error("uniaxial fill (seed " + std::to_string(seed_) + "): not settled within " +
+                               fmt(st.fill_max_time) + " s (KE/PE = " + fmt(f.ke_pe) + ", Z change over " +
+                               fmt(st.settle_window) + " s = " + fmt(f.z_change * 100) + " %, Z = " + fmt(r.Z) + ")");
+  }
+  f.time = S.time() - t0;
+  f.steps = n;
+  check_balance("fill");
+  // Stage 2 set-up: the top platen goes platen_gap above the highest sphere (it waited above the
+  // mould, touching nothing; the solver relists the wall's candidates when it has moved).
+  const auto& sp = S.system().spheres;
+  double top = 0;
+  for (std::size_t i = 0; i < sp.size(); ++i) top = std::max(top, sp.position[i].z() + sp.radius[i]);
+  f.highest = top;
+  if (!(top + p_.geometry.platen_gap < layout_.mould_top))
+    throw std::runtime_error("uniaxial fill: the settled bed reaches the mould top");
+  S.system().walls.geometry[layout_.top].point = V3(0, 0, top + p_.geometry.platen_gap);
+  load_.platen_placed = 1;
+  if (hooks_.stage_end) hooks_.stage_end(Stage::fill, S);
+  return f;
+}
+
+void UniaxialTest::load_to(double sigma1) {
+  if (!load_.platen_placed) throw std::logic_error("UniaxialTest::load_to before fill()");
+  if (sigma1 < load_.sigma1) throw std::invalid_argument("UniaxialTest::load_to: levels must ascend");
+  Solver& S = *solver_;
+  auto& W = S.system().walls;
+  const auto& st = p_.stages;
+  const double v = st.consolidation_speed;
+  if (load_.sigma1 == 0) {
+    W.set_program(layout_.top, {MotionSegment::forever(V3(0, 0, -v))});
+    rows_.clear();
+  }
+  load_.sigma1 = sigma1;
+  const double t0 = S.time();
+  std::uint64_t n = 0;
+  for (;;) {
+    advance(Stage::loading, n, t0);
+    const double s = sigma_a(), H = platen_z();
+    if (!load_.contact && s > 0) {
+      load_.contact = 1;
+      load_.H_contact = H;
+    }
+    if (!load_.have_eta_f_alt && s >= st.eta_f_stress_alt) {
+      load_.have_eta_f_alt = 1;
+      load_.H_eta_f_alt = H;
+      load_.eta_f_alt = porosity(H);
+    }
+    if (!load_.have_eta_f && s >= st.eta_f_stress) {
+      load_.have_eta_f = 1;
+      load_.H_eta_f = H;
+      load_.eta_f = porosity(H);
+    }
+    const double I = inertial_number(v);
+    load_.inertial_max = std::max(load_.inertial_max, I);
+    const double eps = load_.contact ? (load_.H_contact - H) / load_.H_contact : kNaN;
+    const bool crossed = s >= sigma1;
+    if (crossed || S.steps() % every_ == 0) emit(sample(Stage::loading, eps, I));
+    if (crossed) {
+      load_.sigma_cross = s;
+      load_.H_sigma1 = H;
+      load_.eps_sigma1 = eps;
+      load_.t_sigma1 = S.time();
+      break;
+    }
+    if (load_.contact && H < 0.3 * load_.H_contact)
+      throw std::runtime_error("uniaxial loading (seed " + std::to_string(seed_) + "): sigma_a = " + fmt(s) +
+                               " Pa after 70 % strain; sigma1 = " + fmt(sigma1) + " Pa not reached");
+  }
+  if (load_.inertial_max > st.inertial_limit)
+    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(load_.inertial_max) + " > " +
+                             fmt(st.inertial_limit) + " during loading (seed " + std::to_string(seed_) + ")");
+  check_balance("sigma1");
+  if (hooks_.stage_end) hooks_.stage_end(Stage::loading, S);
+}
+
+BranchResult UniaxialTest::branch() {
+  if (load_.sigma1 == 0) throw std::logic_error("UniaxialTest::branch before load_to()");
+  Solver& S = *solver_;
+  auto& W = S.system().walls;
+  const auto& st = p_.stages;
+  BranchResult b;
+  b.sigma1 = load_.sigma1;
+  b.sigma_cross = load_.sigma_cross;
+  b.H_sigma1 = load_.H_sigma1;
+  b.H_eta_f = load_.H_eta_f;
+  b.eta_f = load_.have_eta_f ? load_.eta_f : kNaN;
+  b.eta_f_alt = load_.have_eta_f_alt ? load_.eta_f_alt : kNaN;
+  double I_max = load_.inertial_max;
+  const std::uint64_t step0 = S.steps();
+  rows_.clear();
+
+  // Stage 2, unloading: up until no sphere touches the platen.
+  const double v = st.consolidation_speed;
+  W.set_program(layout_.top, {MotionSegment::until_free(V3(0, 0, v))});
+  double t0 = S.time();
+  std::uint64_t n = 0;
+  while (!W.program_done(layout_.top)) {
+    advance(Stage::unloading, n, t0);
+    const double I = inertial_number(v);
+    I_max = std::max(I_max, I);
+    if (S.steps() % every_ == 0) emit(sample(Stage::unloading, (load_.H_contact - platen_z()) / load_.H_contact, I));
+    if (platen_z() > 2 * load_.H_sigma1)
+      throw std::runtime_error("uniaxial unloading: the platen never left the sample");
+  }
+  b.H_c = platen_z();
+  b.porosity_c = porosity(b.H_c);
+  emit(sample(Stage::unloading, (load_.H_contact - b.H_c) / load_.H_contact, 0));
+  if (hooks_.stage_end) hooks_.stage_end(Stage::unloading, S);
+
+  // Stage 3: the mould goes, the sample relaxes with the platen held, then unconfined compression.
+  W.remove(layout_.mould);
+  const std::uint64_t relax = static_cast<std::uint64_t>(std::llround(st.relax_time / layout_.dt.dt));
+  t0 = S.time();
+  n = 0;
+  for (std::uint64_t k = 0; k < relax; ++k) {
+    advance(Stage::relax, n, t0);
+    if (S.steps() % every_ == 0) emit(sample(Stage::relax, kNaN, 0));
+  }
+  emit(sample(Stage::relax, kNaN, 0));
+  check_balance("relax");
+  if (hooks_.stage_end) hooks_.stage_end(Stage::relax, S);
+
+  const double vu = st.unconfined_speed;
+  W.set_program(layout_.top, {MotionSegment::forever(V3(0, 0, -vu))});
+  t0 = S.time();
+  n = 0;
+  bool contact = false, armed = false;
+  double H0 = b.H_c, peak = 0, eps_peak = 0, eps = kNaN, peak_num = 0, peak_scale = 0;
+  std::size_t peak_n = 0;
+  std::size_t rows_before = rows_.size();
+  for (;;) {
+    advance(Stage::unconfined, n, t0);
+    const double s = sigma_a(), H = platen_z();
+    if (!contact && s > 0) {
+      contact = true;
+      H0 = H;
+      b.H_unconfined_contact = H;
+    }
+    if (contact) eps = (H0 - H) / H0;
+    const double I = inertial_number(vu);
+    I_max = std::max(I_max, I);
+    bool stop = false;
+    if (contact) {
+      if (s > peak) {
+        peak = s;
+        eps_peak = eps;
+        b.t_peak = S.time();
+        peak_num = bal_num_;
+        peak_scale = bal_scale_;
+        peak_n = bal_count_;
+      }
+      armed = armed || peak >= st.peak_arm_stress;
+      if (armed && s < st.drop_fraction * peak) {
+        b.stop_reason = "drop";
+        stop = true;
+      } else if (armed && eps >= eps_peak + st.post_peak_strain) {
+        b.stop_reason = "post_peak_strain";
+        stop = true;
+      } else if (eps >= st.max_strain) {
+        b.stop_reason = "max_strain";
+        stop = true;
+      }
+    } else if (b.H_c - H > 0.5 * b.H_c) {
+      throw std::runtime_error("uniaxial unconfined: the platen travelled half the sample height without contact");
+    }
+    if (stop || S.steps() % every_ == 0) emit(sample(Stage::unconfined, eps, I));
+    if (stop) break;
+  }
+  b.peak_reached = b.stop_reason != "max_strain";
+  b.sigma_u = peak;
+  b.strain_at_peak = eps_peak;
+  // Z and f_at at the peak: the unconfined row nearest it.
+  std::size_t ip = rows_before;
+  for (std::size_t j = rows_before; j < rows_.size(); ++j)
+    if (std::abs(rows_[j].t - b.t_peak) < std::abs(rows_[ip].t - b.t_peak)) ip = j;
+  b.Z_peak = rows_[ip].Z;
+  b.f_atp = rows_[ip].f_at;
+  b.inertial_number_max = I_max;
+  const double eps_total = (load_.H_eta_f - load_.H_sigma1) / load_.H_eta_f;
+  const double eps_plastic = (load_.H_eta_f - b.H_c) / load_.H_eta_f;
+  b.bulk_plasticity = load_.have_eta_f ? eps_plastic / eps_total : kNaN;
+  b.rumpf = b.f_atp > 0 ? b.sigma_u * st.rumpf_diameter * st.rumpf_diameter / b.f_atp : kNaN;
+  b.rumpf_x = (1 - b.porosity_c) * b.Z_peak;
+  b.steps = S.steps() - step0;
+  check_balance("peak", peak_num, peak_scale, peak_n, b.t_peak);
+  if (I_max > st.inertial_limit)
+    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(I_max) + " > " + fmt(st.inertial_limit) +
+                             " (seed " + std::to_string(seed_) + ", sigma1 = " + fmt(b.sigma1) + " Pa)");
+  if (hooks_.stage_end) hooks_.stage_end(Stage::unconfined, S);
+  return b;
+}
+
+void UniaxialTest::save(std::ostream& o) const {
+  static_assert(std::is_trivially_copyable_v<LoadingState>);
+  solver_->save_checkpoint(o);
+  o.write(reinterpret_cast<const char*>(&kStateMagic), sizeof kStateMagic);
+  o.write(reinterpret_cast<const char*>(&load_), sizeof load_);
+  if (!o) throw std::runtime_error("uniaxial checkpoint: write failed");
+}
+
+void UniaxialTest::restore(std::istream& in) {
+  solver_->load_checkpoint(in);
+  std::uint64_t magic = 0;
+  in.read(reinterpret_cast<char*>(&magic), sizeof magic);
+  in.read(reinterpret_cast<char*>(&load_), sizeof load_);
+  if (!in || magic != kStateMagic) throw std::runtime_error("uniaxial checkpoint: no protocol state after the solver's");
+  checks_.clear();
+}
+
+}  // namespace demkit::ref::protocol
