@@ -35,6 +35,12 @@ add_test(NAME cli:contract
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.cmake)
 set_tests_properties(cli:contract PROPERTIES LABELS "unit")
 
+# Uniaxial cases through the CLI: branched (child processes) == plain (one process) bitwise.
+add_test(NAME cli:uniaxial-contract
+         COMMAND ${CMAKE_COMMAND} -DDEMKIT=$<TARGET_FILE:demkit> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/uniaxial_cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/uniaxial_contract.cmake)
+set_tests_properties(cli:uniaxial-contract PROPERTIES LABELS "unit" PROCESSORS 2)
+
 # Scene cases through the CLI: run / check / goldens exit codes, --out files, bad input.
 add_test(NAME cli:scene-contract
          COMMAND ${CMAKE_COMMAND} -DDEMKIT=$<TARGET_FILE:demkit> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/scene_cli

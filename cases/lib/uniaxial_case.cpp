@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "cases/lib/adapters.hpp"
+#include "reference/scene/law_params.hpp"
 #include "cases/lib/case_file.hpp"
 #include "cases/lib/runner.hpp"
 #include "cases/lib/uniaxial_jobs.hpp"
@@ -55,7 +55,7 @@ ref::HertzMindlinParams wall_block(ObjectReader& walls, const char* key, const r
   const auto b = input::read_hertz_mindlin(r);
   r.finish();
   echo[key] = merged;
-  return to_reference(b);
+  return ref::scene::hertz_mindlin_params(b);
 }
 
 int positive_int(ObjectReader& r, const char* key, int def) {
@@ -135,7 +135,7 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
     const auto b = input::read_law(r);
     r.finish();
     if (b.n != 1.0) r.fail("n", "the uniaxial protocol runs n = 1 (the paper)");
-    p.law = to_reference(b);
+    p.law = ref::scene::eepa_params(b);
     echo["material"] = mat;
     echo["material"]["kt"] = b.kt;
   }
