@@ -38,12 +38,36 @@ def case(path):
     json.dump(c, open(path, "w"))
 
 
+# Wall-clock timings are the one thing two runs of the same case legitimately differ in: the run's
+# summary JSON carries them ("seconds", "wall_seconds"). They are dropped before comparing; every
+# other byte of every output must match.
+TIMING_KEYS = ("seconds", "wall_seconds")
+
+
+def without_timings(v):
+    if isinstance(v, dict):
+        return {k: without_timings(x) for k, x in v.items() if k not in TIMING_KEYS}
+    if isinstance(v, list):
+        return [without_timings(x) for x in v]
+    return v
+
+
+def content(name, data):
+    if name.endswith(".json"):
+        try:
+            return json.dumps(without_timings(json.loads(data)), sort_keys=True).encode()
+        except ValueError:
+            return data  # a truncated JSON stays different from the complete one
+    return data
+
+
 def files(d):
     out = {}
     for root, _, names in os.walk(d):
         for n in names:
             p = os.path.join(root, n)
-            out[os.path.relpath(p, d)] = open(p, "rb").read()
+            name = os.path.relpath(p, d)
+            out[name] = content(name, open(p, "rb").read())
     return out
 
 
