@@ -78,3 +78,7 @@ add_test(NAME peers-full:liggghts-uniaxial
           --case ${PROJECT_SOURCE_DIR}/cases/uniaxial/reduced.json --demkit $<TARGET_FILE:demkit>
           --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial-full)
 set_tests_properties(peers-full:liggghts-uniaxial PROPERTIES LABELS "peers-full" SKIP_RETURN_CODE 77 TIMEOUT 21600)
+# LIGGGHTS runs as an Open MPI singleton; two of them starting at once under `ctest -j` have
+# failed with a session-directory error on this machine, so the LIGGGHTS tests never overlap.
+set_tests_properties(peers:liggghts peers:liggghts-uniaxial peers-full:liggghts-uniaxial
+                     PROPERTIES RESOURCE_LOCK liggghts)
