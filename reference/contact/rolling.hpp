@@ -25,4 +25,18 @@ inline double rolling_stop_torque(double I_axis, double omega_mag, double dt) {
   return I_axis * omega_mag / dt;
 }
 
+// The same for a rigid body with principal moments 1/inv_inertia spinning at omega_body (its
+// spin in the principal frame): a torque tau along -omega_hat changes the spin by
+// -tau dt I^-1 omega_hat, whose component along omega_hat is -tau dt omega_hat^T I^-1 omega_hat;
+// it brings that component to zero for tau = |omega| / (dt omega_hat^T I^-1 omega_hat). For a spin
+// about a principal axis this is I_axis |omega| / dt. (The largest principal moment in its place
+// lets a spin about a smaller axis reverse and grow step after step.)
+inline double rolling_stop_torque_rigid(const Eigen::Vector3d& omega_body,
+                                        const Eigen::Vector3d& inv_inertia, double dt) {
+  const double w2 = omega_body.squaredNorm();
+  if (w2 == 0.0) return 0.0;
+  const double d = omega_body.cwiseAbs2().dot(inv_inertia);  // |omega|^2 omega_hat^T I^-1 omega_hat
+  return w2 * std::sqrt(w2) / (dt * d);
+}
+
 }  // namespace demkit::ref

@@ -80,6 +80,9 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   torque_.assign(nb, V3::Zero());
   vpred_.assign(nb, V3::Zero());
   wpred_.assign(nb, V3::Zero());
+  bool wall_rolling = false;
+  for (const WallLaw& l : sys_.walls.law) wall_rolling = wall_rolling || l.mu_r > 0;
+  if (feat_.rolling || wall_rolling || opt_.generic_kernel) roll_stop_.assign(nb, 0.0);
 
   refresh_positions();
   rebuild_if_needed(true);
@@ -270,14 +273,9 @@ void Solver::pair_forces() {
     }
     if constexpr (Rolling) {
       if (law.mu_r > 0) {
-        const V3& wi = bodies.omega[bi];
-        const V3& wj = bodies.omega[bj];
-        const double wim = wi.norm(), wjm = wj.norm();
-        const double Ii = sys_.rotation == RotationMode::rigid ? bodies.inertia[bi].maxCoeff() : bodies.inertia[bi].x();
-        const double Ij = sys_.rotation == RotationMode::rigid ? bodies.inertia[bj].maxCoeff() : bodies.inertia[bj].x();
         const double Ri = Clumps ? li.norm() : ai, Rj = Clumps ? lj.norm() : aj;
-        ti += rolling_couple(law, cf, Ri, wi, rolling_stop_torque(Ii, wim, dt));
-        tj += rolling_couple(law, cf, Rj, wj, rolling_stop_torque(Ij, wjm, dt));
+        ti += rolling_couple(law, cf, Ri, bodies.omega[bi], roll_stop_[bi]);
+        tj += rolling_couple(law, cf, Rj, bodies.omega[bj], roll_stop_[bj]);
       }
     }
     pfn_[k] = cf.f_n;
@@ -355,7 +353,7 @@ void Solver::wall_forces(bool parallel) {
   const auto& S = sys_.spheres;
   const auto& bodies = sys_.bodies;
   const double dt = sys_.dt;
-  const bool clumps = feat_.clumps, rigid = sys_.rotation == RotationMode::rigid;
+  const bool clumps = feat_.clumps;
   for (std::size_t w = 0; w < nw; ++w) {
     if (!W.active[w]) continue;
     const auto& cand = wall_cand_[w];
@@ -386,14 +384,12 @@ void Solver::wall_forces(bool parallel) {
       const V3 v_centre = vpred_[b] + wpred_[b].cross(lever);
       // Rolling: the arm is the distance from the contact point to the body's centre of mass
       // (r - delta for a lone sphere), the cap the torque that stops the body's spin in one step.
-      double arm = 0, tau_stop = 0;
-      if (law.mu_r > 0) {
+      double arm = 0;
+      if (law.mu_r > 0)
         arm = clumps ? (lever - (S.radius[s] - c.delta) * c.normal).norm() : S.radius[s] - c.delta;
-        const double I = rigid ? bodies.inertia[b].maxCoeff() : bodies.inertia[b].x();
-        tau_stop = rolling_stop_torque(I, wpred_[b].norm(), dt);
-      }
       const WallForce f = wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b],
-                                             wt_[slot], dt, arm, tau_stop);
+                                             wt_[slot], dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b],
+                                             &bodies.omega[b]);
       const V3& F = f.force;
       const V3& Tq = f.torque;
       const double fn = f.f_n;
@@ -429,6 +425,11 @@ void Solver::compute_forces() {
     wpred_[b] = iso ? V3(bodies.omega[b] + (h * bodies.inv_inertia[b].x()) * torque_[b]) : bodies.omega[b];
     force_[b] = std::isfinite(bodies.mass[b]) ? V3(bodies.mass[b] * sys_.gravity) : V3::Zero();
     torque_[b].setZero();
+    // Rolling: the torque that stops the spin in one step (the no-reversal cap, SPEC §3).
+    if (!roll_stop_.empty())
+      roll_stop_[b] = iso ? rolling_stop_torque(bodies.inertia[b].x(), bodies.omega[b].norm(), sys_.dt)
+                          : rolling_stop_torque_rigid(bodies.inv_inertia[b].cwiseProduct(bodies.angular_momentum_body[b]),
+                                                      bodies.inv_inertia[b], sys_.dt);
   }
   const bool parallel = opt_.threads > 1 && static_cast<long>(nlist_.size()) >= opt_.min_parallel;
   if (parallel) {

@@ -123,6 +123,7 @@ class Solver {
   std::vector<double> pfn_, pfhys_, pfn_scratch_;  // per pair: f_n, f_hys (0 when apart)
   std::vector<std::uint8_t> touching_, touching_scratch_;  // per pair: in contact
   std::vector<Eigen::Vector3d> vpred_, wpred_;   // predicted body velocities and spins
+  std::vector<double> roll_stop_;                // per body: rolling no-reversal cap (rolling only)
 
   // sphere-wall contacts: slot s * nwalls + w
   std::vector<TangentialState> wt_;

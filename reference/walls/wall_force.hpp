@@ -18,7 +18,9 @@
 // omega_hat of SPEC §3 with R = `rolling_arm`, the distance from the contact point to the body's
 // centre of mass (r - delta for a lone sphere, the default when rolling_arm < 0; for a clump
 // sphere |x_sphere - x_com + arm|), capped at `tau_stop` (rolling_stop_torque: the spin may not
-// reverse within a step; default no cap).
+// reverse within a step; default no cap). The couple acts along the spin `rolling_omega` (default
+// `omega`): the solver passes the body's spin at the force evaluation, as for pair contacts, while
+// the dashpots see the predicted spin.
 //
 // [choice] Viscous tension: the literal SPEC §4 formulas let the dashpot pull at the end of a
 // damped rebound (f_n < 0 while delta > 0). That is the default (as the two-body driver
@@ -55,7 +57,8 @@ template <bool Tangential = true, bool Eepa = true, bool Hertz = true>
 wall_contact_force(const WallLaw& law, double mass, double radius, const WallContact& g,
                    const Eigen::Vector3d& v_centre, const Eigen::Vector3d& omega,
                    TangentialState& history, double dt, double rolling_arm = -1.0,
-                   double tau_stop = std::numeric_limits<double>::infinity()) {
+                   double tau_stop = std::numeric_limits<double>::infinity(),
+    const Eigen::Vector3d* rolling_omega = nullptr) {
   WallForce out;
   if (!g.touching) {
     history.f_ts.setZero();
@@ -80,7 +83,7 @@ wall_contact_force(const WallLaw& law, double mass, double radius, const WallCon
   out.torque = law.kind == LawKind::hertz_mindlin ? arm.cross(f.f_t) : arm.cross(f.force);
   if (law.mu_r > 0.0) {
     const double R = rolling_arm >= 0.0 ? rolling_arm : radius - g.delta;
-    out.torque += rolling_couple(law, f, R, omega, tau_stop);
+    out.torque += rolling_couple(law, f, R, rolling_omega ? *rolling_omega : omega, tau_stop);
   }
   return out;
 }
