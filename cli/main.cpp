@@ -5,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "input/input_error.hpp"
+#include "reference/solver/numerical_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"demkit: verification kit for the EEPA adhesive elasto-plastic contact law"};
@@ -30,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const demkit::input::InputError& e) {
     std::cerr << "demkit: " << e.what() << "\n";
     return 2;
+  } catch (const demkit::ref::NumericalError& e) {  // the run diverged: a failed run, not a defect
+    std::cerr << "demkit: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "demkit: internal error: " << e.what() << "\n";
     return 3;

@@ -1,6 +1,7 @@
-target_sources(demkit_reference PRIVATE solver.cpp checkpoint.cpp builder.cpp dt_rules.cpp)
+target_sources(demkit_reference PRIVATE solver.cpp checkpoint.cpp finite_check.cpp builder.cpp dt_rules.cpp)
 
-add_executable(test_solver tests/test_solver.cpp tests/test_bed_checksum.cpp tests/test_wall_rolling.cpp)
+add_executable(test_solver tests/test_solver.cpp tests/test_bed_checksum.cpp tests/test_wall_rolling.cpp
+                           tests/test_solver_faults.cpp tests/test_finite_check.cpp)
 target_link_libraries(test_solver PRIVATE demkit_reference GTest::gtest_main)
 # The shared bed of `demkit bench bed`: ../shared beside the checkout (or beside the worktree
 # folder when the checkout is a git worktree one level down); the test skips when absent.

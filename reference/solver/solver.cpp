@@ -161,6 +161,7 @@ void Solver::build_wall_candidates() {
   const auto& S = sys_.spheres;
   const std::size_t nw = W.size(), ns = S.size();
   const double inflate = 2 * nlist_.skin();
+  ++wall_list_builds_;
   wall_cand_.resize(nw);
   wall_cand_pos_.resize(nw);
   std::vector<std::uint8_t> cand(ns * nw, 0);
@@ -451,6 +452,7 @@ void Solver::step() {
   verlet_second_half(b, force_, torque_, sys_.dt, sys_.rotation);
   time_ += sys_.dt;
   ++steps_;
+  if (opt_.finite_check_every > 0 && steps_ % opt_.finite_check_every == 0) check_finite();
 }
 
 std::size_t Solver::sphere_contacts() const {

@@ -45,6 +45,9 @@ struct SolverOptions {
   // Use the most general pair kernel (clumps + tangential + rolling) whatever the scene holds:
   // only for measuring what the specialisation saves (bench/bench_solver).
   bool generic_kernel = false;
+  // Every this many steps the bodies' state is checked for NaN/inf (one pass over the bodies);
+  // a non-finite state throws NumericalError (numerical_error.hpp). 0: never.
+  std::uint64_t finite_check_every = 64;
 };
 
 struct Features {
@@ -79,8 +82,14 @@ class Solver {
   std::size_t body_contacts() const;     // distinct touching body pairs (coordination: 2 x / N)
   double kinetic_energy() const;
   double potential_energy(double z_datum = 0) const;  // gravity, datum plane along -g
+  // Force and torque (about the centre of mass, world frame) on each body at the latest force
+  // evaluation (gravity, pairs, walls).
   const std::vector<Eigen::Vector3d>& body_force() const { return force_; }
+  const std::vector<Eigen::Vector3d>& body_torque() const { return torque_; }
   std::size_t neighbor_builds() const { return nlist_.build_count(); }
+  // Builds of the per-wall candidate lists (with every neighbour build, and when a wall has moved
+  // more than half a skin since the last one).
+  std::size_t wall_list_builds() const { return wall_list_builds_; }
   // Tensile (attractive) normal contact forces: count and mean magnitude, pairs only.
   void tensile_contacts(std::size_t& count, double& mean_magnitude) const;
 
@@ -104,6 +113,7 @@ class Solver {
   void build_wall_candidates();
   bool walls_moved_past_half_skin() const;
   void cache_pair_masses();
+  void check_finite();  // finite_check.cpp
 
   DemSystem sys_;
   SolverOptions opt_;
@@ -113,6 +123,7 @@ class Solver {
 
   double time_ = 0;
   std::uint64_t steps_ = 0;
+  std::uint64_t last_finite_step_ = 0;
 
   NeighborList nlist_;
   HistoryMap hmap_;
@@ -130,6 +141,7 @@ class Solver {
   std::vector<std::uint8_t> wtouch_;
   std::vector<std::vector<std::uint32_t>> wall_cand_;  // per wall: spheres that may touch it
   std::vector<Eigen::Vector3d> wall_cand_pos_;         // wall positions when those were listed
+  std::size_t wall_list_builds_ = 0;
   std::vector<Eigen::Vector3d> wf_, wtq_;  // force on the sphere, torque about its body centre
   std::vector<double> wfn_;                // normal force (0 when apart)
 

@@ -1,0 +1,56 @@
+// Solver::check_finite: see numerical_error.hpp.
+#include <cmath>
+#include <sstream>
+
+#include "reference/solver/numerical_error.hpp"
+#include "reference/solver/solver.hpp"
+
+namespace demkit::ref {
+
+void Solver::check_finite() {
+  const auto& B = sys_.bodies;
+  std::size_t bad = B.size();
+  for (std::size_t b = 0; b < B.size(); ++b)
+    if (!B.position[b].allFinite() || !B.velocity[b].allFinite() || !B.omega[b].allFinite()) {
+      bad = b;
+      break;
+    }
+  if (bad == B.size()) {
+    last_finite_step_ = steps_;
+    return;
+  }
+  std::ostringstream m;
+  m.precision(6);
+  m << "solver: non-finite state at step " << steps_ << " (t = " << time_ << " s; finite at step "
+    << last_finite_step_ << "): body " << bad << " position (" << B.position[bad].transpose()
+    << ") velocity (" << B.velocity[bad].transpose() << ") spin (" << B.omega[bad].transpose()
+    << ")";
+  // A contact of that body: a non-finite one first, else any touching one.
+  const auto& S = sys_.spheres;
+  const auto first = nlist_.first(), second = nlist_.second();
+  std::size_t pick = nlist_.size();
+  for (std::size_t k = 0; k < nlist_.size(); ++k) {
+    if (!touching_[k] || (S.body[first[k]] != bad && S.body[second[k]] != bad)) continue;
+    if (pick == nlist_.size() || !std::isfinite(pfn_[k])) pick = k;
+    if (!std::isfinite(pfn_[k])) break;
+  }
+  if (pick < nlist_.size()) {
+    m << "; contact: spheres " << first[pick] << " and " << second[pick] << " (bodies "
+      << S.body[first[pick]] << ", " << S.body[second[pick]] << "), f_n = " << pfn_[pick] << " N";
+  } else {
+    const std::size_t nw = sys_.walls.size();
+    for (std::size_t slot = 0; slot < wtouch_.size(); ++slot)
+      if (wtouch_[slot] && S.body[slot / nw] == bad) {
+        m << "; contact: sphere " << slot / nw << " with wall " << slot % nw << " ("
+          << sys_.walls.name[slot % nw] << "), f_n = " << wfn_[slot] << " N";
+        pick = 0;
+        break;
+      }
+    if (pick != 0) m << "; no contact of that body";
+  }
+  m << ". Likely causes: a time step above the stability limit, overlaps at the start, or a "
+       "non-finite input";
+  throw NumericalError(m.str(), steps_, bad);
+}
+
+} // namespace demkit::ref
