@@ -44,7 +44,7 @@ set_tests_properties(perf:callgrind-counts perf:slowed-kernel-caught PROPERTIES 
 
 # Rainfall fill of the scaling beds (bench/scaling.py, scenes in bench/scenes/).
 add_executable(bench_fill bench_fill.cpp)
-target_link_libraries(bench_fill PRIVATE demkit_reference nlohmann_json::nlohmann_json)
+target_link_libraries(bench_fill PRIVATE demkit_scene nlohmann_json::nlohmann_json)
 
 # Speed against error of the two-body driver (bench/fronts.py) and the machine's limits
 # (bench/limit.py).

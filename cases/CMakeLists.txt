@@ -5,5 +5,6 @@ add_library(demkit_cases STATIC
   lib/scene_case.cpp lib/scene_view.cpp lib/probes.cpp lib/truths.cpp lib/truth_collision.cpp
   lib/oblique_truth.cpp lib/scene_golden.cpp)
 target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(demkit_cases PUBLIC demkit_reference demkit_oracles demkit_input demkit_input_oracles)
+target_link_libraries(demkit_cases PUBLIC demkit_scene demkit_reference demkit_oracles demkit_input
+                                           demkit_input_oracles)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.

@@ -1,6 +1,7 @@
 // The contact-law blocks of SPEC §9, read strictly and validated against the ranges of SPEC §1–4.
 // This layer is neutral: reference/ and oracles/ each get their own parameter struct from it
-// (the adapters live in cases/), so the two derivations share no code.
+// (the conversions: reference/scene/law_params for the solver, input/oracle_law for the oracles),
+// so the two derivations share no code.
 #pragma once
 
 #include <optional>

@@ -38,10 +38,23 @@ add_test(NAME cli:scene-contract
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/scene_contract.cmake)
 set_tests_properties(cli:scene-contract PROPERTIES LABELS "unit")
 
-add_test(NAME unit:reference-does-not-use-oracles
-         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
-set_tests_properties(unit:reference-does-not-use-oracles PROPERTIES LABELS "unit")
-get_target_property(ref_links demkit_reference LINK_LIBRARIES)
-if(ref_links MATCHES "oracles")
-  message(FATAL_ERROR "demkit_reference links the oracles: ${ref_links}")
-endif()
+# The whole dependency graph (docs/architecture.md): includes by directory, links by target.
+set(demkit_graph_links "")
+foreach(t demkit_input demkit_input_oracles demkit_oracles demkit_reference demkit_scene demkit_verify demkit_cases demkit)
+  string(APPEND demkit_graph_links "|${t}=$<JOIN:$<TARGET_PROPERTY:${t},LINK_LIBRARIES>,,>")
+endforeach()
+set(demkit_graph_args -DROOT=${PROJECT_SOURCE_DIR} "-DLINKS=${demkit_graph_links}")
+add_test(NAME unit:dependency-direction
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+# Self-tests: one planted violation each must make the check fail.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/planted_include.cpp "#include \"reference/scene/scene.hpp\"\n")
+add_test(NAME unit:dependency-direction-catches-an-include
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_FILE=${CMAKE_CURRENT_BINARY_DIR}/planted_include.cpp
+                 -DPLANT_AS=reference/solver/planted.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+add_test(NAME unit:dependency-direction-catches-a-link
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_LINK=demkit_reference=nlohmann_json::nlohmann_json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+set_tests_properties(unit:dependency-direction unit:dependency-direction-catches-an-include
+                     unit:dependency-direction-catches-a-link PROPERTIES LABELS "unit")
+set_tests_properties(unit:dependency-direction-catches-an-include unit:dependency-direction-catches-a-link
+                     PROPERTIES WILL_FAIL TRUE)
