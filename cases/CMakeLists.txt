@@ -8,3 +8,4 @@ target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(demkit_cases PUBLIC demkit_scene demkit_reference demkit_oracles demkit_input
                                            demkit_input_oracles)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.
+add_subdirectory(hard)

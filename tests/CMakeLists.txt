@@ -58,3 +58,4 @@ set_tests_properties(unit:dependency-direction unit:dependency-direction-catches
                      unit:dependency-direction-catches-a-link PROPERTIES LABELS "unit")
 set_tests_properties(unit:dependency-direction-catches-an-include unit:dependency-direction-catches-a-link
                      PROPERTIES WILL_FAIL TRUE)
+add_subdirectory(mutation)
