@@ -3,7 +3,8 @@
 add_library(demkit_cases STATIC
   lib/case_file.cpp lib/runner.cpp lib/golden.cpp lib/report.cpp
   lib/scene_case.cpp lib/scene_view.cpp lib/probes.cpp lib/truths.cpp lib/truth_collision.cpp
-  lib/oblique_truth.cpp lib/scene_golden.cpp)
+  lib/oblique_truth.cpp lib/scene_golden.cpp
+  lib/uniaxial_case.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp)
 target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(demkit_cases PUBLIC demkit_scene demkit_reference demkit_oracles demkit_input
                                            demkit_input_oracles)

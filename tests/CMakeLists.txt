@@ -24,6 +24,9 @@ foreach(f IN LISTS demkit_case_files)
   endif()
   add_test(NAME case:${id} COMMAND demkit check ${f})
   set_tests_properties(case:${id} PROPERTIES LABELS "${labels}")
+  if(id MATCHES "^uniaxial/")  # uniaxial cases run their seeds and levels as 2 processes
+    set_tests_properties(case:${id} PROPERTIES PROCESSORS 2)
+  endif()
 endforeach()
 
 # CLI contract tests: stable output forms and bad-input handling (exit 2, nothing on stdout).
@@ -31,6 +34,12 @@ add_test(NAME cli:contract
          COMMAND ${CMAKE_COMMAND} -DDEMKIT=$<TARGET_FILE:demkit> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.cmake)
 set_tests_properties(cli:contract PROPERTIES LABELS "unit")
+
+# Uniaxial cases through the CLI: branched (child processes) == plain (one process) bitwise.
+add_test(NAME cli:uniaxial-contract
+         COMMAND ${CMAKE_COMMAND} -DDEMKIT=$<TARGET_FILE:demkit> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/uniaxial_cli
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/uniaxial_contract.cmake)
+set_tests_properties(cli:uniaxial-contract PROPERTIES LABELS "unit" PROCESSORS 2)
 
 # Scene cases through the CLI: run / check / goldens exit codes, --out files, bad input.
 add_test(NAME cli:scene-contract

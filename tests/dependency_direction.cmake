@@ -9,7 +9,7 @@
 # the header. Everything a node may include (itself always):
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
 set(ALLOW_core "")                                        # reference/ core: Eigen, OpenMP, GSL
-set(ALLOW_scene "core;input;json")                        # reference/scene (+ reference/protocol)
+set(ALLOW_scene "core;input;json")                        # reference/scene
 set(ALLOW_input "json")                                   # strict input, nlohmann-json
 set(ALLOW_input_oracles "input;oracles;json")             # input/oracle_law: LawBlock -> oracles
 set(ALLOW_oracles "")                                     # GSL, Boost.Odeint, Eigen
@@ -33,7 +33,7 @@ set(LINK_demkit_cases "demkit_scene;demkit_reference;demkit_oracles;demkit_input
 set(LINK_demkit "demkit_cases;demkit_verify;demkit_scene;demkit_reference;demkit_oracles;demkit_input;demkit_input_oracles")
 
 function(node_of_file rel out)
-  if(rel MATCHES "^reference/(scene|protocol)/")
+  if(rel MATCHES "^reference/scene/")
     set(n scene)
   elseif(rel MATCHES "^reference/")
     set(n core)
@@ -50,7 +50,7 @@ endfunction()
 function(node_of_include inc out)
   if(inc MATCHES "^nlohmann/")
     set(n json)
-  elseif(inc MATCHES "^reference/(scene|protocol)/")
+  elseif(inc MATCHES "^reference/scene/")
     set(n scene)
   elseif(inc MATCHES "^reference/")
     set(n core)
