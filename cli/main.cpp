@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "input/input_error.hpp"
+#include "reference/solver/numerical_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"demkit: verification kit for the EEPA adhesive elasto-plastic contact law"};
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
   } catch (const demkit::input::InputError& e) {
     std::cerr << "demkit: " << e.what() << "\n";
     return 2;
+  } catch (const demkit::ref::NumericalError& e) {  // the run diverged: a failed run, not a defect
+    std::cerr << "demkit: " << e.what() << "\n";
+    return 1;
   } catch (const std::filesystem::filesystem_error& e) {
     // a path the user gave cannot be created or written (--out on a file, a read-only folder)
     std::cerr << "demkit: " << e.path1().string() << ": cannot create or write: " << e.code().message() << "\n";
