@@ -19,7 +19,7 @@ set(ALLOW_verify "oracles;input;input_oracles;include;json")
 set(ALLOW_cases "scene;core;oracles;input;input_oracles;json")
 set(ALLOW_bench "core;scene;oracles;input;json")
 set(ALLOW_examples "oracles;include")                     # the installed package's consumer
-set(ALLOW_fuzz "input;input_oracles;oracles;verify;json")
+set(ALLOW_fuzz "core;scene;cases;input;input_oracles;oracles;verify;json")  # a leaf, like cli
 set(ALLOW_cli "core;scene;oracles;input;input_oracles;include;verify;cases;bench;json")
 # Library targets and the project libraries each may link (external ones are not restricted,
 # except nlohmann_json, which is the json node):
