@@ -4,7 +4,8 @@
 // -z, dt = 1e-6 s. Laws:
 //   hooke: k = 1000 N/m, kt = 2/7 k, damping for e = 0.4, mu = 0.5, pairs and walls (as LAMMPS);
 //   eskal: pairs EEPA n = 1, k1 = 1 kN/m, k2 = 3.5 kN/m, f0 = -3 mN, kadh = 0, e = 0.4, mu = 0.5,
-//          kt = k1 and |ft| <= mu |fn| (what LIGGGHTS' edinburgh/stiffness does); walls linear k = 1000 N/m, kt = k1.
+//          kt = k1 and |ft| <= mu |fn| (what LIGGGHTS' edinburgh/stiffness does); walls linear k =
+//          1000 N/m, kt = k1.
 // The same scene as `demkit bench bed --law hooke|eskal` (cli/cmd_bench.cpp).
 #pragma once
 
@@ -37,7 +38,8 @@ inline ref::EepaParams bed_law(const std::string& law, bool wall) {
   return p;
 }
 
-inline ref::DemSystem bed_system(const std::string& csv, const std::string& law, double radius = 7.5e-3) {
+inline ref::DemSystem bed_system(const std::string& csv, const std::string& law,
+                                 double radius = 7.5e-3) {
   ref::DemSystem s;
   ref::set_uniform_law(s, bed_law(law, false));
   std::ifstream in(csv);
@@ -50,7 +52,8 @@ inline ref::DemSystem bed_system(const std::string& csv, const std::string& law,
       ref::add_sphere_body(s, Eigen::Vector3d(x, y, z), 0.5 * d, rho);
   }
   const auto floor = ref::WallGeometry::plane(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1));
-  const auto side = ref::WallGeometry::cylinder_inside(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), radius);
+  const auto side =
+      ref::WallGeometry::cylinder_inside(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), radius);
   ref::add_linear_wall(s, floor, bed_law(law, true), "floor");
   ref::add_linear_wall(s, side, bed_law(law, true), "side");
   s.gravity = Eigen::Vector3d(0, 0, -9.81);

@@ -5,7 +5,8 @@
 // The truth (oracles, `demkit oracle collision`) is compared by bench/fronts.py.
 //
 //   bench_collision LAW V0 F1 [F2 ...]   LAW: linear (k = 1 kN/m, e = 0.4) |
-//                                        eskal-e0.9 (k1 = 1 kN/m, k2 = 3.5 kN/m, f0 = -3 mN, e = 0.9)
+//                                        eskal-e0.9 (k1 = 1 kN/m, k2 = 3.5 kN/m, f0 = -3 mN, e =
+//                                        0.9)
 // prints one JSON object: {"law", "v0", "mass_star", "params", "rows": [{"dt_factor", "dt",
 // "restitution", "max_force", "steps", "ns_per_collision"}]}
 #include <chrono>
@@ -45,7 +46,8 @@ int main(int argc, char** argv) {
   out["law"] = law;
   out["v0"] = v0;
   out["mass_star"] = mass_star;
-  out["params"] = {{"k1", p.k1}, {"k2", p.k2}, {"f0", p.f0}, {"kadh", p.kadh}, {"e", p.e}, {"mass_star", mass_star}};
+  out["params"] = {{"k1", p.k1},     {"k2", p.k2}, {"f0", p.f0},
+                   {"kadh", p.kadh}, {"e", p.e},   {"mass_star", mass_star}};
   for (int a = 3; a < argc; ++a) {
     const double f = std::atof(argv[a]);
     CollisionSetup s;
@@ -60,15 +62,21 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       double el = 0;
       do {
-        for (int k = 0; k < 16; ++k) sink += collide_eepa(c, s).restitution;
+        for (int k = 0; k < 16; ++k)
+          sink += collide_eepa(c, s).restitution;
         reps += 16;
         el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       } while (el < 0.2);
       if (sink == 12345.678) std::puts("");
       best = std::min(best, el / static_cast<double>(reps));
     }
-    out["rows"].push_back({{"dt_factor", f}, {"dt", s.dt}, {"stuck", r.stuck}, {"restitution", r.restitution},
-                           {"max_force", r.max_force}, {"steps", r.steps}, {"ns_per_collision", best * 1e9}});
+    out["rows"].push_back({{"dt_factor", f},
+                           {"dt", s.dt},
+                           {"stuck", r.stuck},
+                           {"restitution", r.restitution},
+                           {"max_force", r.max_force},
+                           {"steps", r.steps},
+                           {"ns_per_collision", best * 1e9}});
   }
   std::cout << out.dump() << "\n";
   return 0;

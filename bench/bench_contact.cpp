@@ -17,7 +17,8 @@ static void run(benchmark::State& st, EepaParams p) {
   NormalState s;
   for (auto _ : st) {
     double acc = 0;
-    for (double d : path) acc += eepa_normal(c, 1e-4, s, d, 0.01).f_n;
+    for (double d : path)
+      acc += eepa_normal(c, 1e-4, s, d, 0.01).f_n;
     benchmark::DoNotOptimize(acc);
   }
   st.SetItemsProcessed(st.iterations() * static_cast<long>(path.size()));
@@ -33,7 +34,9 @@ static EepaParams base() {
   return p;
 }
 
-static void BM_eepa_n1(benchmark::State& st) { run(st, base()); }
+static void BM_eepa_n1(benchmark::State& st) {
+  run(st, base());
+}
 static void BM_eepa_n1_kadh(benchmark::State& st) {
   auto p = base();
   p.kadh = 500;

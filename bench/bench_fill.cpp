@@ -6,7 +6,8 @@
 // The fill runs with a neighbour skin of 0.3 mm (the solver's default, 0.1 d, would rebuild the
 // list every few steps while the spheres fall); the skin does not change the physics.
 //
-//   bench_fill SCENE.json OUT.csv      prints {"spheres", "steps", "dt", "seconds", "kinetic_energy",
+//   bench_fill SCENE.json OUT.csv      prints {"spheres", "steps", "dt", "seconds",
+//   "kinetic_energy",
 //                                      "max_speed", "max_z"} on stdout
 #include <chrono>
 #include <cmath>
@@ -14,8 +15,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 
 #include "reference/scene/scene.hpp"
 #include "reference/scene/scene_run.hpp"
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
     scene::SceneRun run(std::move(sc));
     const auto t0 = std::chrono::steady_clock::now();
     run.run();
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double secs =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const DemSystem& s = run.system();
     const std::string tmp = std::string(argv[2]) + ".tmp";
     {
@@ -45,15 +47,18 @@ int main(int argc, char** argv) {
         const double r = s.spheres.radius[i];
         const double rho = s.bodies.mass[b] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
         const auto& x = s.spheres.position[i];
-        std::snprintf(line, sizeof line, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g\n", i + 1, x.x(), x.y(), x.z(), 2 * r, rho);
+        std::snprintf(line, sizeof line, "%zu,%.17g,%.17g,%.17g,%.17g,%.17g\n", i + 1, x.x(), x.y(),
+                      x.z(), 2 * r, rho);
         out << line;
       }
       if (!out) throw std::runtime_error(tmp + ": write failed");
     }
     std::filesystem::rename(tmp, argv[2]);
     double vmax = 0, zmax = 0;
-    for (const auto& v : s.bodies.velocity) vmax = std::max(vmax, v.norm());
-    for (const auto& x : s.spheres.position) zmax = std::max(zmax, x.z());
+    for (const auto& v : s.bodies.velocity)
+      vmax = std::max(vmax, v.norm());
+    for (const auto& x : s.spheres.position)
+      zmax = std::max(zmax, x.z());
     nlohmann::json j;
     j["spheres"] = s.spheres.size();
     j["steps"] = run.solver().steps();

@@ -55,11 +55,12 @@ void BM_Build(benchmark::State& st) {
     benchmark::DoNotOptimize(nl.keys().data());
   }
   st.counters["pairs"] = static_cast<double>(nl.size());
-  st.counters["pairs_per_sphere"] = static_cast<double>(nl.size()) / static_cast<double>(p.x.size());
+  st.counters["pairs_per_sphere"] =
+      static_cast<double>(nl.size()) / static_cast<double>(p.x.size());
   // Time per sphere (printed with an SI prefix, e.g. 150n = 150 ns).
-  st.counters["per_sphere"] = benchmark::Counter(
-      static_cast<double>(p.x.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  st.counters["per_sphere"] = benchmark::Counter(static_cast<double>(p.x.size()),
+                                                 benchmark::Counter::kIsIterationInvariantRate |
+                                                     benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Build)->Arg(4400)->Arg(9000)->Arg(20000)->Unit(benchmark::kMicrosecond);
 
@@ -67,7 +68,8 @@ void BM_NeedsRebuild(benchmark::State& st) {
   const Packing p = dimers(static_cast<std::size_t>(st.range(0)));
   NeighborList nl(0.1e-3);
   nl.build(p.x, p.r, p.body);
-  for (auto _ : st) benchmark::DoNotOptimize(nl.needs_rebuild(p.x));  // full pass (no move)
+  for (auto _ : st)
+    benchmark::DoNotOptimize(nl.needs_rebuild(p.x));  // full pass (no move)
 }
 BENCHMARK(BM_NeedsRebuild)->Arg(9000)->Unit(benchmark::kMicrosecond);
 
@@ -77,7 +79,8 @@ void BM_HistoryMerge(benchmark::State& st) {
   nl.build(p.x, p.r, p.body);
   std::mt19937_64 g(7);
   std::normal_distribution<double> N(0.0, 0.03e-3);
-  for (auto& x : p.x) x += Eigen::Vector3d(N(g), N(g), N(g));
+  for (auto& x : p.x)
+    x += Eigen::Vector3d(N(g), N(g), N(g));
   nl.build(p.x, p.r, p.body);
   HistoryMap map;
   std::vector<double> dp(nl.previous_keys().size(), 1.0), dp_scratch;

@@ -45,9 +45,12 @@ Solver make(const Variant& v) {
     for (int layer = 0; bodies < 1000; ++layer)
       for (int a = -4; a <= 4 && bodies < 1000; ++a)
         for (int b = -4; b <= 4 && bodies < 1000; ++b) {
-          const V3 x(a * 1.6e-3 + 2e-5 * u(rng), b * 1.6e-3 + 2e-5 * u(rng), 0.8e-3 + layer * 1.6e-3);
+          const V3 x(a * 1.6e-3 + 2e-5 * u(rng), b * 1.6e-3 + 2e-5 * u(rng),
+                     0.8e-3 + layer * 1.6e-3);
           if (std::hypot(x.x(), x.y()) > 6.4e-3) continue;
-          add_clump_body(s, pair, x, Eigen::Quaterniond(Eigen::AngleAxisd(3 * u(rng), V3(u(rng), u(rng), 1).normalized())));
+          add_clump_body(s, pair, x,
+                         Eigen::Quaterniond(
+                             Eigen::AngleAxisd(3 * u(rng), V3(u(rng), u(rng), 1).normalized())));
           ++bodies;
         }
   } else {
@@ -75,10 +78,11 @@ Solver make(const Variant& v) {
 
 void run(benchmark::State& st, Variant v) {
   Solver solver = make(v);
-  for (auto _ : st) solver.step();
+  for (auto _ : st)
+    solver.step();
   st.SetItemsProcessed(st.iterations() * static_cast<long>(solver.system().spheres.size()));
-  st.counters["contacts_per_sphere"] =
-      2.0 * static_cast<double>(solver.sphere_contacts()) / static_cast<double>(solver.system().spheres.size());
+  st.counters["contacts_per_sphere"] = 2.0 * static_cast<double>(solver.sphere_contacts()) /
+                                       static_cast<double>(solver.system().spheres.size());
   st.SetLabel(solver.features().name() + (v.generic ? " (generic kernel)" : ""));
 }
 

@@ -1,8 +1,8 @@
 // This machine's limits for bench/limit.py: memory bandwidth by a STREAM-like triad
 // a[i] = b[i] + s c[i] (3 arrays of 2^24 doubles, 384 MiB, far beyond the caches; counted as 24
 // bytes per element, no write-allocate traffic; best of 10) and the floating-point peak of this
-// build (multiply-add chains on 24 independent accumulators (12 SSE2 registers) in the portable SSE2 build, 2 flops
-// each; best of 10), on 1 and 2 OpenMP threads.
+// build (multiply-add chains on 24 independent accumulators (12 SSE2 registers) in the portable
+// SSE2 build, 2 flops each; best of 10), on 1 and 2 OpenMP threads.
 //   bench_stream     prints {"triad_GBps": {"1": .., "2": ..}, "peak_GFlops": {"1": .., "2": ..}}
 #include <omp.h>
 
@@ -14,7 +14,9 @@
 
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 double triad(int threads) {
   const long n = 1L << 24;
@@ -29,7 +31,8 @@ double triad(int threads) {
   for (int rep = 0; rep < 10; ++rep) {
     const double s = 0.5 + 1e-3 * rep, t0 = now();
 #pragma omp parallel for num_threads(threads) schedule(static)
-    for (long i = 0; i < n; ++i) a[i] = b[i] + s * c[i];
+    for (long i = 0; i < n; ++i)
+      a[i] = b[i] + s * c[i];
     best = std::min(best, now() - t0);
   }
   if (a[n / 2] == 42) std::puts("");
@@ -44,11 +47,14 @@ double peak(int threads) {
 #pragma omp parallel num_threads(threads) reduction(+ : sink)
     {
       double x[24];
-      for (int k = 0; k < 24; ++k) x[k] = 1.0 + 1e-3 * k + omp_get_thread_num();
+      for (int k = 0; k < 24; ++k)
+        x[k] = 1.0 + 1e-3 * k + omp_get_thread_num();
       const double m = 0.999999999, d = 1e-9;
       for (long i = 0; i < iters; ++i)
-        for (int k = 0; k < 24; ++k) x[k] = x[k] * m + d;
-      for (int k = 0; k < 24; ++k) sink += x[k];
+        for (int k = 0; k < 24; ++k)
+          x[k] = x[k] * m + d;
+      for (int k = 0; k < 24; ++k)
+        sink += x[k];
     }
     best = std::min(best, now() - t0);
   }

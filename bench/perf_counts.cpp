@@ -117,7 +117,8 @@ double bed(const std::string& law, int steps) {
   for (int k = 0; k < steps; ++k) {
     solver.step();
     if (slow)
-      for (const auto& x : solver.system().spheres.position) acc = pad(acc + x.z(), 15);
+      for (const auto& x : solver.system().spheres.position)
+        acc = pad(acc + x.z(), 15);
   }
   CALLGRIND_TOGGLE_COLLECT;
   return acc + solver.kinetic_energy();
@@ -125,13 +126,18 @@ double bed(const std::string& law, int steps) {
 
 const std::map<std::string, std::function<double()>>& workloads() {
   static const std::map<std::string, std::function<double()>> w = {
-      {"kernel-eepa-n1", [] { return kernel_normal(eskal(), {2, 64}); }},
-      {"kernel-eepa-n1-kadh", [] {
+      {"kernel-eepa-n1",
+       [] {
+         return kernel_normal(eskal(), {2, 64});
+       }},
+      {"kernel-eepa-n1-kadh",
+       [] {
          auto p = eskal();
          p.kadh = 500;
          return kernel_normal(p, {2, 64});
        }},
-      {"kernel-eepa-n1.5", [] {
+      {"kernel-eepa-n1.5",
+       [] {
          auto p = eskal();
          p.n = p.chi = 1.5;
          p.k1 *= std::pow(1e-5, -0.5);
@@ -149,7 +155,8 @@ const std::map<std::string, std::function<double()>>& workloads() {
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--list") {
-    for (const auto& [name, f] : workloads()) std::printf("%s\n", name.c_str());
+    for (const auto& [name, f] : workloads())
+      std::printf("%s\n", name.c_str());
     return 0;
   }
   // bed:LAW:STEPS (hooke|eskal, any step count): for bench/limit.py's cachegrind / lackey runs,

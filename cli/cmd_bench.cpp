@@ -17,9 +17,9 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "input/csv.hpp"
 #include "reference/solver/builder.hpp"
 #include "reference/solver/solver.hpp"
-#include "input/csv.hpp"
 
 namespace demkit::cli {
 namespace {
@@ -65,11 +65,13 @@ ref::DemSystem bed_scene(const std::string& csv, const std::string& law, double 
   const auto& R = t.columns[t.column("density")];
   for (std::size_t i = 0; i < t.rows(); ++i) {
     if (!(D[i] > 0) || !(R[i] > 0))
-      throw input::InputError(csv + ":" + std::to_string(t.line[i]) + ": diameter and density must be > 0");
+      throw input::InputError(csv + ":" + std::to_string(t.line[i]) +
+                              ": diameter and density must be > 0");
     ref::add_sphere_body(s, Eigen::Vector3d(X[i], Y[i], Z[i]), 0.5 * D[i], R[i]);
   }
   const auto floor = ref::WallGeometry::plane(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1));
-  const auto side = ref::WallGeometry::cylinder_inside(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), radius);
+  const auto side =
+      ref::WallGeometry::cylinder_inside(Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 1), radius);
   if (law == "hooke" || law == "eskal") {
     ref::add_linear_wall(s, floor, law == "hooke" ? hooke() : eskal(true), "floor");
     ref::add_linear_wall(s, side, law == "hooke" ? hooke() : eskal(true), "side");
@@ -91,7 +93,8 @@ ref::DemSystem bed_scene(const std::string& csv, const std::string& law, double 
 void add_bench_commands(CLI::App& app, Action& action) {
   auto* bench = app.add_subcommand("bench", "Throughput benchmarks of the reference solver");
   bench->require_subcommand(1);
-  auto* bed = bench->add_subcommand("bed", "The shared settled-bed scene (../shared/scenes/README.md)");
+  auto* bed =
+      bench->add_subcommand("bed", "The shared settled-bed scene (../shared/scenes/README.md)");
   static std::string scene, law = "hooke";
   static long long steps = 20000;
   static double radius = 7.5e-3;
@@ -123,16 +126,19 @@ void add_bench_commands(CLI::App& app, Action& action) {
           ++sampled;
         }
       }
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::size_t wall_contacts = 0;
-      for (std::size_t w = 0; w < solver.system().walls.size(); ++w) wall_contacts += solver.system().walls.load[w].contacts;
+      for (std::size_t w = 0; w < solver.system().walls.size(); ++w)
+        wall_contacts += solver.system().walls.load[w].contacts;
       nlohmann::json j;
       j["sphere_steps_per_second"] = static_cast<double>(n) * static_cast<double>(steps) / wall;
       j["steps"] = steps;
       j["threads"] = threads;
       j["spheres"] = n;
       // mean over the run of 2 x touching sphere pairs / spheres (sphere-sphere contacts only)
-      j["contacts_per_sphere"] = sampled ? 2.0 * contacts / static_cast<double>(sampled) / static_cast<double>(n) : 0.0;
+      j["contacts_per_sphere"] =
+          sampled ? 2.0 * contacts / static_cast<double>(sampled) / static_cast<double>(n) : 0.0;
       j["wall_contacts"] = wall_contacts;
       j["wall_time_s"] = wall;
       j["law"] = law;

@@ -1,10 +1,14 @@
 // Case commands:
-//   demkit check CASE.json...                 run, compare with the golden (exit 0 pass, 1 fail, 2 bad input)
-//   demkit run CASE.json [--out DIR]           run, print the quantities (JSON); --out also writes files
-//                                             (scene cases: the scene's CSV/VTK outputs in DIR/<case>/)
+//   demkit check CASE.json...                 run, compare with the golden (exit 0 pass, 1 fail, 2
+//   bad input) demkit run CASE.json [--out DIR]           run, print the quantities (JSON); --out
+//   also writes files
+//                                             (scene cases: the scene's CSV/VTK outputs in
+//                                             DIR/<case>/)
 //   demkit goldens --regenerate CASE... [--cases DIR] | --all   recompute goldens, print the diff
-//   demkit report --cases DIR --out DIR        run everything with convergence studies (for ./kit run);
-//                                             scene cases are run once each ("scene_cases" in summary.json)
+//   demkit report --cases DIR --out DIR        run everything with convergence studies (for ./kit
+//   run);
+//                                             scene cases are run once each ("scene_cases" in
+//                                             summary.json)
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -36,12 +40,16 @@ int check(const std::vector<std::string>& files) {
   for (const auto& f : files) {
     const auto c = cases::load_case(f);
     if (!fs::exists(c.golden_file()))
-      throw input::InputError(c.golden_file() + ": missing golden (create it with ./kit goldens --regenerate " + c.id + ")");
+      throw input::InputError(c.golden_file() +
+                              ": missing golden (create it with ./kit goldens --regenerate " +
+                              c.id + ")");
     const auto g = input::load_json_file(c.golden_file());
     const auto r = cases::run_case(c);
-    for (const auto& w : r.warnings) std::cerr << "demkit: warning: " << w << "\n";
+    for (const auto& w : r.warnings)
+      std::cerr << "demkit: warning: " << w << "\n";
     const auto rep = cases::compare_with_golden(c, r, g);
-    for (const auto& l : rep.lines) std::cout << (l.pass ? "PASS " : "FAIL ") << l.text << "\n";
+    for (const auto& l : rep.lines)
+      std::cout << (l.pass ? "PASS " : "FAIL ") << l.text << "\n";
     std::cout << (rep.pass ? "PASS " : "FAIL ") << c.id;
     if (r.steps) std::cout << " (" << r.steps << " steps, " << r.seconds << " s)";
     std::cout << "\n";
@@ -59,16 +67,21 @@ void add_case_commands(CLI::App& app, Action& action) {
 
   auto* chk = app.add_subcommand("check", "Run case(s) and compare with their goldens");
   chk->add_option("cases", files, "case JSON files")->required();
-  chk->add_option("--jobs", cases::uniaxial_settings().jobs, "uniaxial cases: processes at a time (default: cores)");
-  chk->add_flag("--quiet", cases::uniaxial_settings().quiet, "uniaxial cases: no progress on stderr");
+  chk->add_option("--jobs", cases::uniaxial_settings().jobs,
+                  "uniaxial cases: processes at a time (default: cores)");
+  chk->add_flag("--quiet", cases::uniaxial_settings().quiet,
+                "uniaxial cases: no progress on stderr");
   chk->callback([&action] { action = [] { return check(files); }; });
 
   auto* run = app.add_subcommand("run", "Run a case and print its quantities");
   run->add_option("case", files, "case JSON file")->required()->expected(1);
   run->add_option("--out", out_dir,
-                  "also write <DIR>/<case>.json and the loop CSV (single cases) or the scene's outputs (scene cases)");
-  run->add_option("--jobs", cases::uniaxial_settings().jobs, "uniaxial cases: processes at a time (default: cores)");
-  run->add_flag("--quiet", cases::uniaxial_settings().quiet, "uniaxial cases: no progress on stderr");
+                  "also write <DIR>/<case>.json and the loop CSV (single cases) or the scene's "
+                  "outputs (scene cases)");
+  run->add_option("--jobs", cases::uniaxial_settings().jobs,
+                  "uniaxial cases: processes at a time (default: cores)");
+  run->add_flag("--quiet", cases::uniaxial_settings().quiet,
+                "uniaxial cases: no progress on stderr");
   run->callback([&action] {
     action = [] {
       const auto c = cases::load_case(files.at(0));
@@ -78,9 +91,11 @@ void add_case_commands(CLI::App& app, Action& action) {
       std::replace(name.begin(), name.end(), '/', '_');
       cases::RunOptions o;
       o.want_loops = !out_dir.empty() && !scene;
-      if (scene && !out_dir.empty()) o.out_dir = uniaxial ? out_dir : (fs::path(out_dir) / name).string();
+      if (scene && !out_dir.empty())
+        o.out_dir = uniaxial ? out_dir : (fs::path(out_dir) / name).string();
       const auto r = cases::run_case(c, o);
-      for (const auto& w : r.warnings) std::cerr << "demkit: warning: " << w << "\n";
+      for (const auto& w : r.warnings)
+        std::cerr << "demkit: warning: " << w << "\n";
       json j;
       j["case"] = c.id;
       j["dt"] = r.dt;
@@ -91,32 +106,40 @@ void add_case_commands(CLI::App& app, Action& action) {
         if (!r.warnings.empty()) j["warnings"] = r.warnings;
         if (!out_dir.empty()) {
           json f = json::array();
-          for (const auto& x : r.files) f.push_back(uniaxial ? x : name + "/" + x);
+          for (const auto& x : r.files)
+            f.push_back(uniaxial ? x : name + "/" + x);
           j["files"] = f;
         }
       }
       j["quantities"] = cases::quantities_json(r);
       if (!out_dir.empty()) {
-        ref::io::write_file_atomically((fs::path(out_dir) / (name + ".json")).string(), j.dump(1) + "\n");
-        if (!scene) ref::io::write_file_atomically((fs::path(out_dir) / (name + ".loop.csv")).string(), cases::loop_csv(r));
+        ref::io::write_file_atomically((fs::path(out_dir) / (name + ".json")).string(),
+                                       j.dump(1) + "\n");
+        if (!scene)
+          ref::io::write_file_atomically((fs::path(out_dir) / (name + ".loop.csv")).string(),
+                                         cases::loop_csv(r));
       }
       std::cout << j.dump(1) << "\n";
       return 0;
     };
   });
 
-  auto* gold = app.add_subcommand("goldens", "Recompute goldens from the oracles (prints the diff)");
+  auto* gold =
+      app.add_subcommand("goldens", "Recompute goldens from the oracles (prints the diff)");
   gold->add_flag("--regenerate", regenerate, "write the golden files")->required();
   gold->add_option("cases", files, "case ids (single/<name>) or files");
   gold->add_option("--cases", cases_dir, "the cases/ directory");
   gold->add_flag("--all", all, "every case (all groups)");
-  gold->add_option("--jobs", cases::uniaxial_settings().jobs, "uniaxial cases: processes at a time (default: cores)");
-  gold->add_flag("--quiet", cases::uniaxial_settings().quiet, "uniaxial cases: no progress on stderr");
+  gold->add_option("--jobs", cases::uniaxial_settings().jobs,
+                   "uniaxial cases: processes at a time (default: cores)");
+  gold->add_flag("--quiet", cases::uniaxial_settings().quiet,
+                 "uniaxial cases: no progress on stderr");
   gold->callback([&action] {
     action = [] {
       std::vector<std::string> list;
       if (all) list = cases::find_cases(fs::path(cases_dir), "");
-      for (const auto& a : files) list.push_back(resolve_case(a, cases_dir));
+      for (const auto& a : files)
+        list.push_back(resolve_case(a, cases_dir));
       if (list.empty()) throw input::InputError("goldens: name at least one case, or --all");
       for (const auto& f : list) {
         const auto c = cases::load_case(f);
@@ -125,9 +148,10 @@ void add_case_commands(CLI::App& app, Action& action) {
         if (fs::exists(c.golden_file())) old = input::load_json_file(c.golden_file());
         std::cout << "== " << c.id << " -> " << c.golden_file() << "\n";
         for (auto it = g["quantities"].begin(); it != g["quantities"].end(); ++it) {
-          const json* o = old.is_object() && old.contains("quantities") && old["quantities"].contains(it.key())
-                              ? &old["quantities"][it.key()]
-                              : nullptr;
+          const json* o =
+              old.is_object() && old.contains("quantities") && old["quantities"].contains(it.key())
+                  ? &old["quantities"][it.key()]
+                  : nullptr;
           if (!o) {
             std::cout << "  + " << it.key() << " = " << it.value().dump() << "\n";
           } else if (*o != it.value()) {
@@ -137,14 +161,16 @@ void add_case_commands(CLI::App& app, Action& action) {
         }
         if (old.is_object() && old.contains("quantities"))
           for (auto it = old["quantities"].begin(); it != old["quantities"].end(); ++it)
-            if (!g["quantities"].contains(it.key())) std::cout << "  - " << it.key() << " (removed)\n";
+            if (!g["quantities"].contains(it.key()))
+              std::cout << "  - " << it.key() << " (removed)\n";
         ref::io::write_file_atomically(c.golden_file(), g.dump(2) + "\n");
       }
       return 0;
     };
   });
 
-  auto* rep = app.add_subcommand("report", "Run every single case with convergence studies; write report data");
+  auto* rep = app.add_subcommand(
+      "report", "Run every single case with convergence studies; write report data");
   rep->add_option("--cases", cases_dir, "the cases/ directory");
   rep->add_option("--out", out_dir, "output directory (reports/)")->required();
   rep->callback([&action] { action = [] { return cases::write_report(cases_dir, out_dir); }; });

@@ -6,17 +6,18 @@
 #include <iostream>
 #include <string>
 
-#include "reference/scene/law_params.hpp"
 #include "cli/commands.hpp"
-#include "reference/contact/eepa.hpp"
 #include "input/csv.hpp"
+#include "reference/contact/eepa.hpp"
+#include "reference/scene/law_params.hpp"
 
 namespace demkit::cli {
 
 void add_contact_commands(CLI::App& app, Action& action) {
   auto* contact = app.add_subcommand("contact", "Evaluate the reference contact law");
   contact->require_subcommand(1);
-  auto* path = contact->add_subcommand("path", "EEPA force along a prescribed overlap path (CSV out)");
+  auto* path =
+      contact->add_subcommand("path", "EEPA force along a prescribed overlap path (CSV out)");
   static std::string params, csv;
   path->add_option("--params", params, "contact-law block (SPEC §9 + mass_star)")->required();
   path->add_option("--path", csv, "CSV with columns t,delta[,delta_dot]")->required();
@@ -32,8 +33,8 @@ void add_contact_commands(CLI::App& app, Action& action) {
       for (std::size_t i = 0; i < p.t.size(); ++i) {
         const auto f = ref::eepa_normal(c, beta, s, p.delta[i], p.delta_dot[i]);
         std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%.17g\n", p.t[i],
-                      p.delta[i], p.delta_dot[i], f.f_hys, f.f_nd, f.f_n, ref::branch_name(f.branch),
-                      ref::delta_p_of(s, c.n));
+                      p.delta[i], p.delta_dot[i], f.f_hys, f.f_nd, f.f_n,
+                      ref::branch_name(f.branch), ref::delta_p_of(s, c.n));
         out += line;
       }
       std::cout << out;

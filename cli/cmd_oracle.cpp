@@ -3,14 +3,14 @@
 // demkit oracle capture --params P.json           -> {"capture_velocity"}
 #include <cmath>
 #include <iostream>
-#include <stdexcept>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
-#include "input/oracle_law.hpp"
-#include "reference/scene/law_params.hpp"
 #include "cli/commands.hpp"
 #include "demkit/oracles/capture.hpp"
 #include "demkit/oracles/collision.hpp"
+#include "input/oracle_law.hpp"
+#include "reference/scene/law_params.hpp"
 
 namespace demkit::cli {
 namespace {
@@ -30,7 +30,8 @@ void add_oracle_commands(CLI::App& app, Action& action) {
   col->callback([&action] {
     action = [] {
       const auto b = input::load_two_body_file(params);
-      if (!(v0 > 0) || !std::isfinite(v0)) throw input::InputError("--v0: must be a finite number > 0");
+      if (!(v0 > 0) || !std::isfinite(v0))
+        throw input::InputError("--v0: must be a finite number > 0");
       const auto r = oracles::collide(input::to_oracle_law(b.law, b.mass_star), v0);
       nlohmann::json j;
       j["restitution"] = num(r.restitution, r.stuck);

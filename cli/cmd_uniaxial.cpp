@@ -1,6 +1,7 @@
 // The hidden sub-command that runs one task of a uniaxial case in its own process (started by
 // the case runner, cases/lib/uniaxial_jobs.hpp; a batch scheduler can run the same command):
-//   demkit uniaxial-task CASE.json --task path|level --seed S [--level I] --work DIR [--out DIR] [--quiet]
+//   demkit uniaxial-task CASE.json --task path|level --seed S [--level I] --work DIR [--out DIR]
+//   [--quiet]
 // Registering the commands also tells the case runner which binary to start for its tasks.
 #include <string>
 
@@ -17,7 +18,8 @@ void add_uniaxial_commands(CLI::App& app, Action& action) {
   static std::uint64_t seed = 0;
   static int level = -1;
   static bool quiet = false;
-  auto* t = app.add_subcommand("uniaxial-task", "one task of a uniaxial case (started by run/check)");
+  auto* t =
+      app.add_subcommand("uniaxial-task", "one task of a uniaxial case (started by run/check)");
   t->group("");  // hidden from --help
   t->add_option("case", file)->required();
   t->add_option("--task", task)->required()->check(CLI::IsMember({"path", "level"}));

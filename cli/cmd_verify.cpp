@@ -84,8 +84,10 @@ int run_trace() {
   const auto in = verify::load_law(args().params);
   const auto tr = verify::load_trace(args().trace);
   const auto v = verify::judge_trace(in.law, tr, tol);
-  if (args().format == "json") std::cout << verify::trace_verdict_json(tr.source, in.law, v).dump(1) << "\n";
-  else std::cout << verify::trace_verdict_text("demkit verify trace", tr.source, in.law, v);
+  if (args().format == "json")
+    std::cout << verify::trace_verdict_json(tr.source, in.law, v).dump(1) << "\n";
+  else
+    std::cout << verify::trace_verdict_text("demkit verify trace", tr.source, in.law, v);
   return v.pass ? 0 : 1;
 }
 
@@ -103,8 +105,10 @@ int run_collision() {
   c.max_overlap = positive(args().max_overlap, "--max-overlap");
   c.dt = positive(args().dt, "--dt");
   const auto v = verify::judge_collision(in.law, c, tol);
-  if (args().format == "json") std::cout << verify::collision_verdict_json(in.law, c, tol, v).dump(1) << "\n";
-  else std::cout << verify::collision_verdict_text(in.law, c, tol, v);
+  if (args().format == "json")
+    std::cout << verify::collision_verdict_json(in.law, c, tol, v).dump(1) << "\n";
+  else
+    std::cout << verify::collision_verdict_text(in.law, c, tol, v);
   return v.pass ? 0 : 1;
 }
 
@@ -146,8 +150,8 @@ int run_plugin() {
       if (pass != v.pass) s.replace(s.find("PASS"), 4, "FAIL");
       if (path.ramp_steps > 0)
         s += ramp_fail ? "  tangential ramp: FAIL at step " + std::to_string(ramp_fail->step + 1) +
-                             ": f_t plug-in " + verify::fmt(ramp_fail->f_plugin, 9) + " N, oracle " +
-                             verify::fmt(ramp_fail->f_oracle, 9) + " N\n"
+                             ": f_t plug-in " + verify::fmt(ramp_fail->f_plugin, 9) +
+                             " N, oracle " + verify::fmt(ramp_fail->f_oracle, 9) + " N\n"
                        : "  tangential ramp: " + std::to_string(path.ramp_steps) + " steps ok\n";
       std::cout << s;
     }
@@ -156,8 +160,10 @@ int run_plugin() {
   const auto r = verify::fuzz_plugin(plugin, in, opt);
   if (r.minimal && !args().counterexample.empty())
     write_file(args().counterexample, verify::path_csv(r.minimal->path), "--counterexample");
-  if (args().format == "json") std::cout << verify::plugin_verdict_json(plugin, in, opt, r).dump(1) << "\n";
-  else std::cout << verify::plugin_verdict_text(plugin, in, opt, r);
+  if (args().format == "json")
+    std::cout << verify::plugin_verdict_json(plugin, in, opt, r).dump(1) << "\n";
+  else
+    std::cout << verify::plugin_verdict_text(plugin, in, opt, r);
   return r.pass() ? 0 : 1;
 }
 
@@ -166,21 +172,26 @@ void add_common(CLI::App* c, bool tolerances) {
   c->add_option("--params", a.params, "contact-law block (SPEC §9 [+ mass_star])")->required();
   if (tolerances) {
     c->add_option("--rtol", a.rtol, "relative force tolerance (default 1e-6)");
-    c->add_option("--atol", a.atol, "absolute force tolerance as a fraction of max|f_oracle| (default 1e-6)");
+    c->add_option("--atol", a.atol,
+                  "absolute force tolerance as a fraction of max|f_oracle| (default 1e-6)");
   }
-  c->add_option("--format", a.format, "text (default) or json")->check(CLI::IsMember({"text", "json"}));
+  c->add_option("--format", a.format, "text (default) or json")
+      ->check(CLI::IsMember({"text", "json"}));
 }
 
 }  // namespace
 
 void add_verify_commands(CLI::App& app, Action& action) {
   auto& a = args();
-  auto* verify = app.add_subcommand("verify", "Judge another EEPA implementation against the oracles");
+  auto* verify =
+      app.add_subcommand("verify", "Judge another EEPA implementation against the oracles");
   verify->require_subcommand(1);
 
   auto* trace = verify->add_subcommand("trace", "Judge a force trace t,delta,delta_dot,f_n");
   add_common(trace, true);
-  trace->add_option("--trace", a.trace, "CSV with columns t,delta,delta_dot,f_n[,f_hys,delta_p,...]")->required();
+  trace
+      ->add_option("--trace", a.trace, "CSV with columns t,delta,delta_dot,f_n[,f_hys,delta_p,...]")
+      ->required();
   trace->callback([&action] { action = run_trace; });
 
   auto* col = verify->add_subcommand("collision", "Judge a head-on collision result");
@@ -193,16 +204,20 @@ void add_verify_commands(CLI::App& app, Action& action) {
   col->add_option("--rtol", a.rtol, "relative tolerance without the dt term (default 1e-6)");
   col->callback([&action] { action = run_collision; });
 
-  auto* plug = verify->add_subcommand("plugin", "Drive a contact plug-in (include/demkit/contact_plugin.h)");
+  auto* plug =
+      verify->add_subcommand("plugin", "Drive a contact plug-in (include/demkit/contact_plugin.h)");
   plug->add_option("lib", a.lib, "the plug-in shared library")->required();
   add_common(plug, true);
   // checked as text: CLI11 would wrap "-3" into a huge unsigned seed
   plug->add_option("--paths", a.paths, "number of random paths (default 2000)");
   plug->add_option("--seed", a.seed, "random seed (default 1)")->check(CLI::NonNegativeNumber);
   plug->add_option("--delta-scale", a.delta_scale, "overlap scale of the random paths, m");
-  plug->add_option("--counterexample", a.counterexample, "write the minimal failing path here (CSV)");
-  plug->add_option("--replay", a.replay, "instead: drive the plug-in along this path CSV (t,delta[,delta_dot][,v_t])");
-  plug->add_option("--trace-out", a.trace_out, "with --replay: write the plug-in's trace here (CSV)");
+  plug->add_option("--counterexample", a.counterexample,
+                   "write the minimal failing path here (CSV)");
+  plug->add_option("--replay", a.replay,
+                   "instead: drive the plug-in along this path CSV (t,delta[,delta_dot][,v_t])");
+  plug->add_option("--trace-out", a.trace_out,
+                   "with --replay: write the plug-in's trace here (CSV)");
   plug->callback([&action] { action = run_plugin; });
 }
 

@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::filesystem::filesystem_error& e) {
     // a path the user gave cannot be created or written (--out on a file, a read-only folder)
-    std::cerr << "demkit: " << e.path1().string() << ": cannot create or write: " << e.code().message() << "\n";
+    std::cerr << "demkit: " << e.path1().string()
+              << ": cannot create or write: " << e.code().message() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "demkit: internal error: " << e.what() << "\n";

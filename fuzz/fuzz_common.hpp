@@ -20,7 +20,8 @@ namespace demkit::fuzz {
 
 // <scratch>/<rel>, its directories created; scratch is $DEMKIT_FUZZ_SCRATCH or /tmp, one folder
 // per process.
-inline std::string write_scratch(const std::uint8_t* data, std::size_t size, const std::string& rel) {
+inline std::string write_scratch(const std::uint8_t* data, std::size_t size,
+                                 const std::string& rel) {
   namespace fs = std::filesystem;
   static const fs::path root = [] {
     const char* env = std::getenv("DEMKIT_FUZZ_SCRATCH");
@@ -34,8 +35,7 @@ inline std::string write_scratch(const std::uint8_t* data, std::size_t size, con
   return file.string();
 }
 
-template <class F>
-int guarded(F&& f) {
+template <class F> int guarded(F&& f) {
   try {
     f();
   } catch (const input::InputError&) {

@@ -13,7 +13,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const auto law = [] {
     demkit::input::ObjectReader r(
         demkit::input::parse_json(R"({"k1": 1000, "k2": 5000, "f0": -1e-4, "kadh": 200,
-                                      "e": 0.5, "n": 1.5, "mass_star": 1e-6})", "law"),
+                                      "e": 0.5, "n": 1.5, "mass_star": 1e-6})",
+                                  "law"),
         "law");
     return demkit::verify::to_oracle_law(demkit::input::read_two_body(r));
   }();

@@ -23,16 +23,17 @@ std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
   std::string cell;
-  while (std::getline(ss, cell, ',')) out.push_back(trim(cell));
+  while (std::getline(ss, cell, ','))
+    out.push_back(trim(cell));
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
 
 // What a cell's text says about its precision.
 struct Printed {
-  int digits = 0;     // significant digits (leading zeros excluded)
-  int decimals = 0;   // digits after the point
-  int exponent = 0;   // the e-part, clamped to +-999
+  int digits = 0;    // significant digits (leading zeros excluded)
+  int decimals = 0;  // digits after the point
+  int exponent = 0;  // the e-part, clamped to +-999
   bool has_exponent = false;
 };
 Printed printed(const std::string& s) {
@@ -58,13 +59,16 @@ Printed printed(const std::string& s) {
     int sign = 1;
     if (i < s.size() && (s[i] == '-' || s[i] == '+')) sign = s[i++] == '-' ? -1 : 1;
     int e = 0;
-    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i) e = std::min(999, e * 10 + (s[i] - '0'));
+    for (; i < s.size() && s[i] >= '0' && s[i] <= '9'; ++i)
+      e = std::min(999, e * 10 + (s[i] - '0'));
     p.exponent = sign * e;
   }
   return p;
 }
 
-std::string at(const std::string& where, int line) { return where + ":" + std::to_string(line); }
+std::string at(const std::string& where, int line) {
+  return where + ":" + std::to_string(line);
+}
 
 }  // namespace
 
@@ -77,13 +81,15 @@ int CsvTable::column(const std::string& name) const {
 CsvTable read_csv(const std::string& path, const std::vector<std::string>& required,
                   const std::vector<std::string>& optional, bool allow_extra) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   return read_csv(in, path, required, optional, allow_extra);
 }
 
-CsvTable read_csv(std::istream& in, const std::string& path, const std::vector<std::string>& required,
+CsvTable read_csv(std::istream& in, const std::string& path,
+                  const std::vector<std::string>& required,
                   const std::vector<std::string>& optional, bool allow_extra) {
   CsvTable t;
   std::string line;
@@ -92,8 +98,10 @@ CsvTable read_csv(std::istream& in, const std::string& path, const std::vector<s
     if (!std::getline(in, line)) return false;
     ++lineno;
     if (line.size() > kMaxLine)
-      throw InputError(at(path, lineno) + ": line longer than " + std::to_string(kMaxLine) + " bytes");
-    if (line.find('\0') != std::string::npos) throw InputError(at(path, lineno) + ": NUL byte (not a text file)");
+      throw InputError(at(path, lineno) + ": line longer than " + std::to_string(kMaxLine) +
+                       " bytes");
+    if (line.find('\0') != std::string::npos)
+      throw InputError(at(path, lineno) + ": NUL byte (not a text file)");
     return true;
   };
   while (next())
@@ -103,15 +111,19 @@ CsvTable read_csv(std::istream& in, const std::string& path, const std::vector<s
   for (const auto& h : t.header) {
     if (h.empty()) throw InputError(at(path, lineno) + ": empty column name in the header");
     bool known = allow_extra;
-    for (const auto& r : required) known = known || r == h;
-    for (const auto& o : optional) known = known || o == h;
+    for (const auto& r : required)
+      known = known || r == h;
+    for (const auto& o : optional)
+      known = known || o == h;
     if (!known) throw InputError(at(path, lineno) + ": unknown column '" + h + "'");
     int count = 0;
-    for (const auto& h2 : t.header) count += h2 == h;
+    for (const auto& h2 : t.header)
+      count += h2 == h;
     if (count > 1) throw InputError(at(path, lineno) + ": duplicate column '" + h + "'");
   }
   for (const auto& r : required)
-    if (t.column(r) < 0) throw InputError(at(path, lineno) + ": missing required column '" + r + "'");
+    if (t.column(r) < 0)
+      throw InputError(at(path, lineno) + ": missing required column '" + r + "'");
   const std::size_t nc = t.header.size();
   t.columns.assign(nc, {});
   t.half_unit.assign(nc, {});
@@ -132,7 +144,8 @@ CsvTable read_csv(std::istream& in, const std::string& path, const std::vector<s
         throw InputError(at(path, lineno) + ": column '" + t.header[c] +
                          "': not a finite number: outside the double range: '" + s + "'");
       if (s.empty() || res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(x))
-        throw InputError(at(path, lineno) + ": column '" + t.header[c] + "': not a finite number: '" + s + "'");
+        throw InputError(at(path, lineno) + ": column '" + t.header[c] +
+                         "': not a finite number: '" + s + "'");
       const auto p = printed(s);
       t.precision[c].digits = std::max(t.precision[c].digits, p.digits);
       if (p.has_exponent || (decimals[c] >= 0 && decimals[c] != p.decimals)) fixed[c] = false;

@@ -24,8 +24,8 @@ struct CsvTable {
   // (a %g printer drops trailing zeros, so "0.1" in a 4-digit column is good to 5e-5)
   std::vector<std::vector<double>> half_unit;
   std::vector<ColumnPrecision> precision;
-  std::vector<int> line;                     // source line of each row
-  int column(const std::string& name) const; // -1 when absent
+  std::vector<int> line;                      // source line of each row
+  int column(const std::string& name) const;  // -1 when absent
   std::size_t rows() const { return line.size(); }
 };
 

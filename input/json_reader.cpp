@@ -44,7 +44,7 @@ std::string rule_of(const std::string& what) {
 // recurse), and numbers outside the double range (nlohmann's out_of_range.406, which is not a
 // parse_error).
 class StrictSax : public nlohmann::detail::json_sax_dom_parser<json> {
- public:
+public:
   static constexpr std::size_t kMaxDepth = 64;
   using Base = nlohmann::detail::json_sax_dom_parser<json>;
   StrictSax(json& root, const std::string& where, std::string_view text)
@@ -58,7 +58,9 @@ class StrictSax : public nlohmann::detail::json_sax_dom_parser<json> {
   bool key(std::string& k) {
     auto& f = frames_.back();
     for (const auto& seen : f.keys)
-      if (seen == k) throw InputError(where_ + ": " + path(k) + ": duplicate key (a JSON object must not repeat a key)");
+      if (seen == k)
+        throw InputError(where_ + ": " + path(k) +
+                         ": duplicate key (a JSON object must not repeat a key)");
     f.keys.push_back(k);
     f.current = k;
     return Base::key(k);
@@ -94,7 +96,7 @@ class StrictSax : public nlohmann::detail::json_sax_dom_parser<json> {
     throw InputError(position(where_, text_, offset) + ": malformed JSON: " + rule);
   }
 
- private:
+private:
   struct Frame {
     bool object;
     std::vector<std::string> keys;
@@ -103,7 +105,8 @@ class StrictSax : public nlohmann::detail::json_sax_dom_parser<json> {
   };
   void enter() const {
     if (frames_.size() >= kMaxDepth)
-      throw InputError(where_ + ": " + path("") + ": nested deeper than " + std::to_string(kMaxDepth) + " levels");
+      throw InputError(where_ + ": " + path("") + ": nested deeper than " +
+                       std::to_string(kMaxDepth) + " levels");
   }
   void advance() {
     if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
@@ -145,7 +148,8 @@ nlohmann::json parse_json(std::string_view text, const std::string& where) {
 
 nlohmann::json load_json_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::stringstream ss;
@@ -158,7 +162,9 @@ ObjectReader::ObjectReader(const nlohmann::json& j, std::string where)
     : j_(j), where_(std::move(where)) {
   if (!j_.is_object()) throw InputError(where_ + ": must be a JSON object");
 }
-bool ObjectReader::has(std::string_view key) const { return j_.contains(std::string(key)); }
+bool ObjectReader::has(std::string_view key) const {
+  return j_.contains(std::string(key));
+}
 
 void ObjectReader::fail(std::string_view key, std::string_view rule) const {
   throw InputError(field(key) + ": " + std::string(rule));

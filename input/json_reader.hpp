@@ -19,25 +19,25 @@ nlohmann::json parse_json(std::string_view text, const std::string& where);
 nlohmann::json load_json_file(const std::string& path);
 
 class ObjectReader {
- public:
+public:
   // `where` prefixes every message, e.g. "P.json" or "case.json: law".
   ObjectReader(const nlohmann::json& j, std::string where);
 
   bool has(std::string_view key) const;
-  double number(std::string_view key);                    // required, finite
-  double number_or(std::string_view key, double fallback); // optional, finite
+  double number(std::string_view key);                      // required, finite
+  double number_or(std::string_view key, double fallback);  // optional, finite
   bool boolean_or(std::string_view key, bool fallback);
   std::string string(std::string_view key);
   std::string string_or(std::string_view key, std::string fallback);
-  const nlohmann::json& value(std::string_view key);      // required, any type
-  const nlohmann::json* find(std::string_view key);       // optional, any type (marks it read)
-  void finish() const;                                    // unknown keys -> InputError
+  const nlohmann::json& value(std::string_view key);  // required, any type
+  const nlohmann::json* find(std::string_view key);   // optional, any type (marks it read)
+  void finish() const;                                // unknown keys -> InputError
 
   [[noreturn]] void fail(std::string_view key, std::string_view rule) const;
   const std::string& where() const { return where_; }
   std::string field(std::string_view key) const { return where_ + "." + std::string(key); }
 
- private:
+private:
   nlohmann::json j_;  // a copy: readers are built from temporaries too
   std::string where_;
   std::set<std::string, std::less<>> read_;

@@ -31,7 +31,8 @@ LawBlock read_law(ObjectReader& r) {
   b.n = r.number_or("n", 1.0);
   if (!(b.n > 0 && b.n <= kMaxExponent)) r.fail("n", "must be in (0, 10] (got " + num(b.n) + ")");
   b.chi = r.number_or("chi", b.n);
-  if (!(b.chi > 0 && b.chi <= kMaxExponent)) r.fail("chi", "must be in (0, 10] (got " + num(b.chi) + ")");
+  if (!(b.chi > 0 && b.chi <= kMaxExponent))
+    r.fail("chi", "must be in (0, 10] (got " + num(b.chi) + ")");
   b.e = r.number("e");
   if (!(b.e > 0 && b.e <= 1)) r.fail("e", "must be in (0, 1] (got " + num(b.e) + ")");
   b.kt = r.number_or("kt", 2.0 / 7.0 * b.k1);
@@ -52,7 +53,8 @@ TwoBodyBlock read_two_body(ObjectReader& r, bool mass_required) {
   TwoBodyBlock t;
   t.law = read_law(r);
   const bool has_ms = r.has("mass_star"), has_m1 = r.has("m1"), has_m2 = r.has("m2");
-  if (has_ms && (has_m1 || has_m2)) r.fail("mass_star", "give either mass_star or m1 and m2, not both");
+  if (has_ms && (has_m1 || has_m2))
+    r.fail("mass_star", "give either mass_star or m1 and m2, not both");
   if (has_ms) {
     t.mass_star = r.number("mass_star");
     if (!(t.mass_star > 0)) r.fail("mass_star", "must be > 0 (got " + num(t.mass_star) + ")");
@@ -73,8 +75,8 @@ TwoBodyBlock read_two_body(ObjectReader& r, bool mass_required) {
     for (const auto& [key, k] : {std::pair{"k1", t.law.k1}, {"k2", t.law.k2}, {"kt", t.law.kt}}) {
       const double w2 = k / t.mass_star;
       if (k > 0 && !(std::isfinite(w2) && w2 > 0 && std::isfinite(std::sqrt(t.mass_star / k))))
-        r.fail(key, "with mass_star = " + num(t.mass_star) + " kg gives a time scale sqrt(m*/" + key +
-                        ") outside the double range");
+        r.fail(key, "with mass_star = " + num(t.mass_star) + " kg gives a time scale sqrt(m*/" +
+                        key + ") outside the double range");
     }
   if (r.has("radius")) {
     t.radius = r.number("radius");

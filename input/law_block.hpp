@@ -21,9 +21,9 @@ struct LawBlock {
 // A two-body block: the law plus the bodies' masses and radius.
 struct TwoBodyBlock {
   LawBlock law;
-  double mass_star = 0;             // kg: given, or m1 m2/(m1 + m2)
-  std::optional<double> m1, m2;     // kg, when given
-  std::optional<double> radius;     // m, for rolling and Hertz
+  double mass_star = 0;          // kg: given, or m1 m2/(m1 + m2)
+  std::optional<double> m1, m2;  // kg, when given
+  std::optional<double> radius;  // m, for rolling and Hertz
 };
 
 struct HertzMindlinBlock {

@@ -75,4 +75,16 @@ add_test(NAME cli:bad-input
                  -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/bad_input -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_input
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_catalogue.cmake)
 set_tests_properties(cli:bad-input PROPERTIES LABELS "unit")
+# Formatting: every C/C++ file the project owns follows .clang-format (Debian's clang-format 14;
+# fix with `clang-format-14 -i FILE`). Versions format differently, so only 14 is accepted.
+find_program(DEMKIT_CLANG_FORMAT NAMES clang-format-14)
+if(DEMKIT_CLANG_FORMAT)
+  add_test(NAME unit:format
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${DEMKIT_CLANG_FORMAT}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
+else()
+  add_test(NAME unit:format COMMAND ${CMAKE_COMMAND} -E echo "clang-format-14 not found: apt-get install clang-format-14")
+  set_tests_properties(unit:format PROPERTIES WILL_FAIL TRUE)
+endif()
+set_tests_properties(unit:format PROPERTIES LABELS "unit")
 add_subdirectory(mutation)

@@ -1,20 +1,7 @@
 # Every C/C++ source the project owns follows .clang-format (Debian's clang-format 14):
 #   cmake -DROOT=<source dir> -DCLANG_FORMAT=<clang-format> -P format_check.cmake
 # Fails listing the files clang-format would change (fix: clang-format -i FILE).
-# NOT YET REGISTERED: 196 of 206 files need the one-time reformat first (issue 7 item 5). Then add
-# to tests/CMakeLists.txt:
-#   # Formatting: every C/C++ file the project owns follows .clang-format (Debian's clang-format 14).
-#   find_program(DEMKIT_CLANG_FORMAT NAMES clang-format-14 clang-format)
-#   if(DEMKIT_CLANG_FORMAT)
-#     add_test(NAME unit:format
-#              COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${DEMKIT_CLANG_FORMAT}
-#                      -P ${CMAKE_CURRENT_SOURCE_DIR}/format_check.cmake)
-#   else()
-#     add_test(NAME unit:format COMMAND ${CMAKE_COMMAND} -E echo "clang-format not found: apt-get install clang-format")
-#     set_tests_properties(unit:format PROPERTIES WILL_FAIL TRUE)
-#   endif()
-#   set_tests_properties(unit:format PROPERTIES LABELS "unit")
-set(dirs reference oracles cases/lib verify input cli bench include plugins examples fuzz)
+set(dirs reference oracles cases verify input cli bench include plugins examples fuzz tests)
 set(files "")
 foreach(d IN LISTS dirs)
   if(EXISTS ${ROOT}/${d})

@@ -35,7 +35,8 @@ std::vector<Candidate> recognise(const oracles::Law& law, const Trace& tr, const
                                  const std::vector<double>* extra) {
   std::vector<Candidate> found;
   for (std::size_t i = 0; i < fault_count; ++i) {
-    const auto c = score_variant(law, tr, bit(static_cast<Fault>(i)), tol, scale, correct_bad_rows, extra);
+    const auto c =
+        score_variant(law, tr, bit(static_cast<Fault>(i)), tol, scale, correct_bad_rows, extra);
     if (c.bad_rows < correct_bad_rows) found.push_back(c);
   }
   std::stable_sort(found.begin(), found.end(), better);
@@ -54,7 +55,8 @@ std::vector<Candidate> recognise(const oracles::Law& law, const Trace& tr, const
     std::stable_sort(found.begin(), found.end(), better);
   }
   std::size_t n_all = 0;
-  while (n_all < found.size() && found[n_all].explains_all()) ++n_all;
+  while (n_all < found.size() && found[n_all].explains_all())
+    ++n_all;
   found.resize(std::min(found.size(), std::max(keep, n_all)));
   return found;
 }

@@ -13,7 +13,8 @@ double step_rate(const oracles::Law& law, const oracles::CollisionResult& o, dou
   const double d = o.max_overlap > 0 ? o.max_overlap : 0.0;
   const double chi = oracles::chi_of(law);
   const double k2_eff = law.n == 1.0 ? law.k2 : law.n * law.k2 * std::pow(d, law.n - 1);
-  const double ka_eff = law.kadh == 0 ? 0.0 : (chi == 1.0 ? law.kadh : chi * law.kadh * std::pow(d, chi - 1));
+  const double ka_eff =
+      law.kadh == 0 ? 0.0 : (chi == 1.0 ? law.kadh : chi * law.kadh * std::pow(d, chi - 1));
   const double k_eff = std::max(k2_eff, ka_eff);
   return std::sqrt(k_eff / law.mass_star) + oracles::damping_coefficient(law) / law.mass_star +
          std::abs(law.f0) / (law.mass_star * v0);
@@ -45,8 +46,8 @@ CollisionVerdict judge_collision(const oracles::Law& law, const CollisionClaim& 
     v.notes.push_back("no --dt: compared as an exact (converged or event-driven) result; give "
                       "--dt for a time-stepped code");
   const double e_oracle = v.oracle.stuck ? 0.0 : v.oracle.restitution;
-  QuantityCheck e{"restitution", "", c.restitution, e_oracle,
-                  tol.rtol * e_oracle + tol.c_e * v.theta, false};
+  QuantityCheck e{
+      "restitution", "", c.restitution, e_oracle, tol.rtol * e_oracle + tol.c_e * v.theta, false};
   e.pass = std::abs(c.restitution - e_oracle) <= e.tol;
   if (!e.pass && v.claimed_stuck != v.oracle.stuck && c.dt) {
     // Near the capture velocity the outcome itself flips within one step's error of the impact.
@@ -72,7 +73,8 @@ CollisionVerdict judge_collision(const oracles::Law& law, const CollisionClaim& 
       v.checks.push_back(relative_check("max_overlap", "m", *c.max_overlap, v.oracle.max_overlap,
                                         tol.rtol + tol.c_d * v.theta));
   }
-  v.pass = std::all_of(v.checks.begin(), v.checks.end(), [](const QuantityCheck& q) { return q.pass; });
+  v.pass =
+      std::all_of(v.checks.begin(), v.checks.end(), [](const QuantityCheck& q) { return q.pass; });
   return v;
 }
 

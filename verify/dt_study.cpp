@@ -55,11 +55,12 @@ DtStudyResult run_dt_study(std::size_t laws, std::size_t steps_per_law, std::uin
     }
     const double rate = step_rate(law, o, v0);
     const double d = o.max_overlap;
-    const double ks = law.n == 1.0 ? std::max(law.k2, law.kadh)
-                                   : std::max(law.n * law.k2 * std::pow(d, law.n - 1),
-                                              law.kadh > 0 ? oracles::chi_of(law) * law.kadh *
-                                                                 std::pow(d, oracles::chi_of(law) - 1)
-                                                           : 0.0);
+    const double ks = law.n == 1.0
+                          ? std::max(law.k2, law.kadh)
+                          : std::max(law.n * law.k2 * std::pow(d, law.n - 1),
+                                     law.kadh > 0 ? oracles::chi_of(law) * law.kadh *
+                                                        std::pow(d, oracles::chi_of(law) - 1)
+                                                  : 0.0);
     const double omega_k = std::sqrt(ks / law.mass_star);
     for (std::size_t k = 0; k < steps_per_law; ++k) {
       const double theta_k = 0.005 * std::pow(max_stiffness_theta / 0.005, u(g));
@@ -67,8 +68,8 @@ DtStudyResult run_dt_study(std::size_t laws, std::size_t steps_per_law, std::uin
       const double theta = rate * dt;
       if (theta > 0.3) continue;  // outside the documented range of the tolerance
       const auto p = plain_dem_collision(law, v0, dt, 1.0 - u(g));
-      const std::string what = law_summary(law) + " v0=" + fmt(v0) + " dt=" + fmt(dt) +
-                               " Omega dt=" + fmt(theta, 3);
+      const std::string what =
+          law_summary(law) + " v0=" + fmt(v0) + " dt=" + fmt(dt) + " Omega dt=" + fmt(theta, 3);
       if (p.stuck) {  // a capture is a restitution of 0: scored as such
         ++r.stuck_mismatch;
         r.stuck_example = what + ": oracle e " + fmt(o.restitution);

@@ -12,12 +12,12 @@ namespace demkit::verify {
 struct DtStudyResult {
   std::size_t collisions = 0;       // compared (both rebound)
   std::size_t skipped_capture = 0;  // v0 < 1.5 v_capture or stuck in the oracle
-  std::size_t stuck_mismatch = 0;   // plain DEM stuck although the oracle rebounds (scored as e = 0)
-  double max_ratio_e = 0;           // max |de| / (Omega dt)
-  double max_ratio_tc = 0;          // max |dtc|/tc min(1, e) / (Omega dt)
-  double max_ratio_d = 0;           // max |ddmax|/dmax / (Omega dt)
-  double max_ratio_e_stiffness_only = 0;  // max |de| / (sqrt(k_eff/m*) dt), for comparison
-  double max_theta = 0;             // largest Omega dt sampled
+  std::size_t stuck_mismatch = 0;  // plain DEM stuck although the oracle rebounds (scored as e = 0)
+  double max_ratio_e = 0;          // max |de| / (Omega dt)
+  double max_ratio_tc = 0;         // max |dtc|/tc min(1, e) / (Omega dt)
+  double max_ratio_d = 0;          // max |ddmax|/dmax / (Omega dt)
+  double max_ratio_e_stiffness_only = 0;   // max |de| / (sqrt(k_eff/m*) dt), for comparison
+  double max_theta = 0;                    // largest Omega dt sampled
   std::string worst_e, worst_tc, worst_d;  // descriptions of the worst samples
   std::string stuck_example;               // one plain-DEM capture of a rebounding pair
 };

@@ -43,8 +43,12 @@ inline constexpr std::size_t fault_count = static_cast<std::size_t>(Fault::count
 
 // A set of faults (bit i = Fault i); 0 is the correct law.
 using FaultSet = std::uint32_t;
-constexpr FaultSet bit(Fault f) { return FaultSet{1} << static_cast<unsigned>(f); }
-constexpr bool has(FaultSet s, Fault f) { return (s & bit(f)) != 0; }
+constexpr FaultSet bit(Fault f) {
+  return FaultSet{1} << static_cast<unsigned>(f);
+}
+constexpr bool has(FaultSet s, Fault f) {
+  return (s & bit(f)) != 0;
+}
 
 struct FaultInfo {
   Fault id;

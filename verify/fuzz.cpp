@@ -7,7 +7,8 @@ namespace demkit::verify {
 FuzzReport fuzz_plugin(const Plugin& plugin, const LawInput& in, const FuzzOptions& opt) {
   FuzzReport r;
   r.scale = path_scale(in.law, opt.delta_scale);
-  r.standard = judge_trace(in.law, plugin_trace(plugin, standard_path(r.scale), "standard path"), opt.tol);
+  r.standard =
+      judge_trace(in.law, plugin_trace(plugin, standard_path(r.scale), "standard path"), opt.tol);
   std::mt19937_64 g(opt.seed);
   for (std::size_t i = 0; i < opt.paths; ++i) {
     const auto p = random_path(g, r.scale, opt.ramp_probability);
@@ -18,7 +19,9 @@ FuzzReport fuzz_plugin(const Plugin& plugin, const LawInput& in, const FuzzOptio
       r.failing_path = i;
       r.original = p;
       r.original_mismatch = *m;
-      const FailCheck fails = [&](const DrivePath& c) { return check_path(plugin, in, c, opt.tol); };
+      const FailCheck fails = [&](const DrivePath& c) {
+        return check_path(plugin, in, c, opt.tol);
+      };
       r.minimal = shrink(p, *m, fails, r.scale.delta_c);
       break;
     }

@@ -44,7 +44,8 @@ TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Toleran
     }
   }
   if (v.force_scale == 0)  // never in contact per the oracle: judge on the trace's own scale
-    for (double f : tr.f_n) v.force_scale = std::max(v.force_scale, std::abs(f));
+    for (double f : tr.f_n)
+      v.force_scale = std::max(v.force_scale, std::abs(f));
   // the printed precision: resolution per row, added to the tolerance when small enough
   auto& pr = v.precision;
   const auto res = force_resolution(law, tr);
@@ -86,7 +87,8 @@ TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Toleran
   }
   // faults are scored at the trace's precision too (a rounded faulty trace is still recognised)
   if (!v.pass && recognise_cause && !pr.explains)
-    v.causes = recognise(law, tr, tol, v.force_scale, bad_at_precision, 3, pr.printed ? &res : nullptr);
+    v.causes =
+        recognise(law, tr, tol, v.force_scale, bad_at_precision, 3, pr.printed ? &res : nullptr);
   return v;
 }
 

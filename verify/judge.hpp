@@ -26,15 +26,15 @@ struct RowDetail {
 
 // How the trace's printed digits bear on the verdict (verify/precision.hpp).
 struct PrecisionInfo {
-  bool printed = false;          // read from text (an in-memory trace is exact)
-  int digits = 0;                // the trace's significant digits (Trace::digits)
+  bool printed = false;  // read from text (an in-memory trace is exact)
+  int digits = 0;        // the trace's significant digits (Trace::digits)
   int digits_delta = 0, digits_delta_dot = 0, digits_f_n = 0;
-  double max_abs = 0;            // N: largest force resolution r_i
-  double max_rel = 0;            // max_abs / F
-  std::size_t rows_below = 0;    // rows where the tolerance asked for is below r_i
-  bool widened = false;          // r_i added to each row's tolerance (max_rel <= kAutoWidenRel)
-  bool explains = false;         // failing, yet the correct law is within tolerance + r_i everywhere
-  double atol_to_pass = 0;       // when explains: an --atol under which the trace passes
+  double max_abs = 0;          // N: largest force resolution r_i
+  double max_rel = 0;          // max_abs / F
+  std::size_t rows_below = 0;  // rows where the tolerance asked for is below r_i
+  bool widened = false;        // r_i added to each row's tolerance (max_rel <= kAutoWidenRel)
+  bool explains = false;       // failing, yet the correct law is within tolerance + r_i everywhere
+  double atol_to_pass = 0;     // when explains: an --atol under which the trace passes
 };
 
 struct TraceVerdict {
@@ -42,9 +42,9 @@ struct TraceVerdict {
   Tolerance tol;
   double force_scale = 0;  // F = max |f_oracle| (N)
   std::size_t rows = 0, rows_in_contact = 0, bad_rows = 0;
-  double max_abs = 0;   // N
-  double max_rel = 0;   // max_abs / F
-  RowDetail max_at;     // row of max_abs
+  double max_abs = 0;  // N
+  double max_rel = 0;  // max_abs / F
+  RowDetail max_at;    // row of max_abs
   std::optional<RowDetail> first_bad;
   std::vector<Candidate> causes;  // recogniser ranking, best first (failing traces only)
   PrecisionInfo precision;

@@ -6,7 +6,9 @@
 namespace demkit::verify {
 namespace {
 
-double delta_p_of(double p_pow_n, double n) { return p_pow_n > 0 ? std::pow(p_pow_n, 1.0 / n) : 0.0; }
+double delta_p_of(double p_pow_n, double n) {
+  return p_pow_n > 0 ? std::pow(p_pow_n, 1.0 / n) : 0.0;
+}
 
 // What a faulty code uses instead of the given parameters.
 oracles::Law apply_parameter_faults(oracles::Law l, FaultSet f) {
@@ -43,11 +45,8 @@ bool faulty_clamp(const oracles::Law& l, FaultSet f) {
 }  // namespace
 
 LawModel::LawModel(const oracles::Law& law, FaultSet faults)
-    : law_(law),
-      used_(apply_parameter_faults(law, faults)),
-      faults_(faults),
-      beta_(faulty_beta(law, faults)),
-      clamp_(faulty_clamp(law, faults)) {}
+    : law_(law), used_(apply_parameter_faults(law, faults)), faults_(faults),
+      beta_(faulty_beta(law, faults)), clamp_(faulty_clamp(law, faults)) {}
 
 StepResult LawModel::step(double delta, double delta_dot) {
   StepResult r;

@@ -19,7 +19,7 @@ struct StepResult {
 };
 
 class LawModel {
- public:
+public:
   explicit LawModel(const oracles::Law& law, FaultSet faults = 0);
 
   // One step at overlap delta moving at delta_dot (> 0 approaching). delta <= 0 ends the
@@ -31,7 +31,7 @@ class LawModel {
   FaultSet faults() const { return faults_; }
   double beta_n() const { return beta_; }
 
- private:
+private:
   oracles::Law law_;   // as given
   oracles::Law used_;  // with the parameter faults applied
   FaultSet faults_;

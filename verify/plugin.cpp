@@ -44,10 +44,11 @@ Plugin::Plugin(const std::string& path, const input::TwoBodyBlock& params) : pat
   if (!table_) fail(DEMKIT_PLUGIN_ENTRY_SYMBOL "() returned NULL");
   if (table_->abi_version != DEMKIT_PLUGIN_ABI_VERSION)
     fail("plug-in ABI version " + std::to_string(table_->abi_version) + ", this demkit supports " +
-         std::to_string(DEMKIT_PLUGIN_ABI_VERSION) + " (rebuild it against include/demkit/contact_plugin.h)");
+         std::to_string(DEMKIT_PLUGIN_ABI_VERSION) +
+         " (rebuild it against include/demkit/contact_plugin.h)");
   if (table_->struct_size < sizeof(demkit_contact_plugin))
-    fail("plug-in table has struct_size " + std::to_string(table_->struct_size) + ", expected >= " +
-         std::to_string(sizeof(demkit_contact_plugin)));
+    fail("plug-in table has struct_size " + std::to_string(table_->struct_size) +
+         ", expected >= " + std::to_string(sizeof(demkit_contact_plugin)));
   if (!table_->create || !table_->destroy || !table_->normal_force)
     fail("plug-in table lacks create, destroy or normal_force");
   const auto p = to_plugin_params(params);
@@ -60,9 +61,12 @@ Plugin::~Plugin() {
   if (lib_) dlclose(lib_);
 }
 
-std::string Plugin::name() const { return table_->name ? table_->name : "(unnamed)"; }
+std::string Plugin::name() const {
+  return table_->name ? table_->name : "(unnamed)";
+}
 
-double Plugin::normal_force(demkit_contact_state& s, double delta, double delta_dot, double dt) const {
+double Plugin::normal_force(demkit_contact_state& s, double delta, double delta_dot,
+                            double dt) const {
   return table_->normal_force(handle_, &s, delta, delta_dot, dt);
 }
 

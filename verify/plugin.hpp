@@ -13,7 +13,7 @@
 namespace demkit::verify {
 
 class Plugin {
- public:
+public:
   // Opens LIB and checks the ABI; creates a handle for `params`.
   Plugin(const std::string& path, const input::TwoBodyBlock& params);
   ~Plugin();
@@ -29,7 +29,7 @@ class Plugin {
   bool tangential_force(demkit_contact_state& s, const double normal[3], const double v_t[3],
                         double dt, double f_t[3]) const;
 
- private:
+private:
   std::string path_;
   void* lib_ = nullptr;
   const demkit_contact_plugin* table_ = nullptr;

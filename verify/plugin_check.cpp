@@ -10,8 +10,8 @@ namespace demkit::verify {
 namespace {
 
 struct RampOracle {
-  std::vector<double> f_t;          // along x, per ramp step
-  std::vector<StepResult> normal;   // the normal law at the ramp's overlap, per ramp step
+  std::vector<double> f_t;         // along x, per ramp step
+  std::vector<StepResult> normal;  // the normal law at the ramp's overlap, per ramp step
   double scale = 0;
 };
 
@@ -19,7 +19,8 @@ RampOracle ramp_oracle(const LawInput& in, LawModel& m, const DrivePath& p) {
   RampOracle r;
   const double d = p.steps.empty() ? 0.0 : p.steps.back().delta;
   const auto& b = in.block.law;
-  const auto which = b.total_normal_limit ? oracles::FrictionLimit::total_normal : oracles::FrictionLimit::eq13;
+  const auto which =
+      b.total_normal_limit ? oracles::FrictionLimit::total_normal : oracles::FrictionLimit::eq13;
   std::optional<oracles::StickSlip> ss;
   const double beta_t = oracles::tangential_damping_coefficient(in.law, b.kt);
   for (std::size_t k = 1; k <= p.ramp_steps; ++k) {
@@ -27,7 +28,8 @@ RampOracle ramp_oracle(const LawInput& in, LawModel& m, const DrivePath& p) {
     double f = 0;
     if (d > 0) {
       if (!ss) ss = oracles::stick_slip(in.law, b.kt, b.mu, n.f_hys, d, which);
-      f = oracles::stick_slip_force(*ss, b.kt, static_cast<double>(k) * p.ramp_v * p.dt, beta_t, p.ramp_v);
+      f = oracles::stick_slip_force(*ss, b.kt, static_cast<double>(k) * p.ramp_v * p.dt, beta_t,
+                                    p.ramp_v);
     }
     r.f_t.push_back(f);
     r.normal.push_back(n);
@@ -56,8 +58,9 @@ std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, con
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
     const double f = plugin.normal_force(st, p.steps[i].delta, p.steps[i].delta_dot, p.dt);
     if (!(std::abs(f - o[i].f_n) <= tol.bound(o[i].f_n, scale)))  // NaN fails too
-      return Mismatch{i, false, p.steps[i].delta, p.steps[i].delta_dot, f, o[i].f_n,
-                      tol.bound(o[i].f_n, scale), o[i], st.delta_p};
+      return Mismatch{i,         false,    p.steps[i].delta,           p.steps[i].delta_dot,
+                      f,         o[i].f_n, tol.bound(o[i].f_n, scale), o[i],
+                      st.delta_p};
   }
   if (!ramp) return std::nullopt;
   const double d = p.steps.empty() ? 0.0 : p.steps.back().delta;
@@ -69,8 +72,8 @@ std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, con
     const double bound = tol.bound(ro.f_t[k], ro.scale);
     const bool off_axis = std::abs(ft[1]) > bound || std::abs(ft[2]) > bound;
     if (!ok || off_axis || !(std::abs(ft[0] - ro.f_t[k]) <= bound)) {
-      return Mismatch{p.steps.size() + k, true, d, 0.0, ft[0], ro.f_t[k], bound, ro.normal[k],
-                      st.delta_p};
+      return Mismatch{p.steps.size() + k, true,      d, 0.0, ft[0], ro.f_t[k], bound,
+                      ro.normal[k],       st.delta_p};
     }
   }
   return std::nullopt;

@@ -7,21 +7,21 @@
 #include <optional>
 #include <string>
 
+#include "verify/drive_path.hpp"
 #include "verify/law_input.hpp"
 #include "verify/model.hpp"
 #include "verify/plugin.hpp"
-#include "verify/drive_path.hpp"
 #include "verify/tolerance.hpp"
 #include "verify/trace.hpp"
 
 namespace demkit::verify {
 
 struct Mismatch {
-  std::size_t step = 0;     // 0-based over normal steps then ramp steps
+  std::size_t step = 0;  // 0-based over normal steps then ramp steps
   bool tangential = false;
   double delta = 0, delta_dot = 0;
   double f_plugin = 0, f_oracle = 0, bound = 0;  // N (f_t along v_t for a ramp step)
-  StepResult oracle;        // normal oracle at that step
+  StepResult oracle;                             // normal oracle at that step
   double delta_p_plugin = 0;
 };
 

@@ -11,10 +11,14 @@ std::string collision_verdict_text(const oracles::Law& law, const CollisionClaim
                                    const CollisionTolerance& tol, const CollisionVerdict& v) {
   std::string s = std::string("demkit verify collision: ") + (v.pass ? "PASS" : "FAIL") + "\n";
   s += "  law        " + law_summary(law) + "\n";
-  s += "  impact     v0 = " + fmt(c.v0) + " m/s" + (c.dt ? ", dt = " + fmt(*c.dt) + " s" : "") + "\n";
-  s += "  oracle     " + std::string(v.oracle.stuck ? "stuck (captured)" :
-       "restitution " + fmt(v.oracle.restitution, 9) + ", contact time " + fmt(v.oracle.contact_time, 9) +
-       " s, max overlap " + fmt(v.oracle.max_overlap, 9) + " m") + "\n";
+  s += "  impact     v0 = " + fmt(c.v0) + " m/s" + (c.dt ? ", dt = " + fmt(*c.dt) + " s" : "") +
+       "\n";
+  s += "  oracle     " +
+       std::string(v.oracle.stuck ? "stuck (captured)"
+                                  : "restitution " + fmt(v.oracle.restitution, 9) +
+                                        ", contact time " + fmt(v.oracle.contact_time, 9) +
+                                        " s, max overlap " + fmt(v.oracle.max_overlap, 9) + " m") +
+       "\n";
   s += "  tolerance  rtol " + fmt(tol.rtol, 3) + " + C Omega dt, Omega = " + fmt(v.rate, 4) +
        " 1/s, Omega dt = " + fmt(v.theta, 4) + " (C_e " + fmt(tol.c_e, 3) + ", C_tc " +
        fmt(tol.c_tc, 3) + ", C_d " + fmt(tol.c_d, 3) + ")\n";
@@ -23,7 +27,8 @@ std::string collision_verdict_text(const oracles::Law& law, const CollisionClaim
          (q.pass ? "ok    " : "FAIL  ") + "claimed " + fmt(q.claimed, 9) + ", oracle " +
          fmt(q.oracle, 9) + ", |diff| " + fmt(std::abs(q.claimed - q.oracle), 3) +
          (q.pass ? " <= " : " > ") + fmt(q.tol, 3) + (q.unit.empty() ? "" : " " + q.unit) + "\n";
-  for (const auto& n : v.notes) s += "  note: " + n + "\n";
+  for (const auto& n : v.notes)
+    s += "  note: " + n + "\n";
   return s;
 }
 
@@ -34,15 +39,19 @@ nlohmann::json collision_verdict_json(const oracles::Law& law, const CollisionCl
   j["law"] = law_json(law);
   j["v0"] = c.v0;
   j["dt"] = c.dt ? nlohmann::json(*c.dt) : nlohmann::json(nullptr);
-  j["oracle"] = {{"stuck", v.oracle.stuck}, {"restitution", number(v.oracle.stuck ? NAN : v.oracle.restitution)},
+  j["oracle"] = {{"stuck", v.oracle.stuck},
+                 {"restitution", number(v.oracle.stuck ? NAN : v.oracle.restitution)},
                  {"contact_time", number(v.oracle.stuck ? NAN : v.oracle.contact_time)},
                  {"max_overlap", number(v.oracle.max_overlap)}};
-  j["tolerance"] = {{"rtol", tol.rtol}, {"c_e", tol.c_e}, {"c_tc", tol.c_tc}, {"c_d", tol.c_d},
-                    {"omega", v.rate}, {"omega_dt", v.theta}};
+  j["tolerance"] = {{"rtol", tol.rtol}, {"c_e", tol.c_e},  {"c_tc", tol.c_tc},
+                    {"c_d", tol.c_d},   {"omega", v.rate}, {"omega_dt", v.theta}};
   nlohmann::json checks = nlohmann::json::array();
   for (const auto& q : v.checks)
-    checks.push_back({{"quantity", q.name}, {"claimed", q.claimed}, {"oracle", q.oracle},
-                      {"tolerance", q.tol}, {"pass", q.pass}});
+    checks.push_back({{"quantity", q.name},
+                      {"claimed", q.claimed},
+                      {"oracle", q.oracle},
+                      {"tolerance", q.tol},
+                      {"pass", q.pass}});
   j["checks"] = checks;
   j["notes"] = v.notes;
   return j;

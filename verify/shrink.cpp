@@ -22,8 +22,9 @@ double round_to(double x, double unit, int decimals) {
 }
 
 class Shrinker {
- public:
-  Shrinker(const DrivePath& p, const Mismatch& m, const FailCheck& f) : cur_(truncate(p, m)), mm_(m), fails_(f) {}
+public:
+  Shrinker(const DrivePath& p, const Mismatch& m, const FailCheck& f)
+      : cur_(truncate(p, m)), mm_(m), fails_(f) {}
 
   bool attempt(const DrivePath& cand) {
     ++evaluations_;
@@ -37,13 +38,16 @@ class Shrinker {
 
   bool remove_chunks() {
     bool changed = false;
-    for (std::size_t chunk = std::max<std::size_t>(cur_.steps.size() / 2, 1); chunk >= 1; chunk /= 2) {
+    for (std::size_t chunk = std::max<std::size_t>(cur_.steps.size() / 2, 1); chunk >= 1;
+         chunk /= 2) {
       for (std::size_t i = 0; i < cur_.steps.size();) {
         DrivePath c = cur_;
         c.steps.erase(c.steps.begin() + static_cast<long>(i),
                       c.steps.begin() + static_cast<long>(std::min(i + chunk, c.steps.size())));
-        if (attempt(c)) changed = true;
-        else i += chunk;
+        if (attempt(c))
+          changed = true;
+        else
+          i += chunk;
       }
       if (chunk == 1) break;
     }
@@ -55,11 +59,14 @@ class Shrinker {
     while (cur_.ramp_steps > 1) {
       DrivePath c = cur_;  // half the steps, twice the speed: the same final displacement
       c.ramp_steps = cur_.ramp_steps / 2;
-      c.ramp_v = cur_.ramp_v * static_cast<double>(cur_.ramp_steps) / static_cast<double>(c.ramp_steps);
+      c.ramp_v =
+          cur_.ramp_v * static_cast<double>(cur_.ramp_steps) / static_cast<double>(c.ramp_steps);
       DrivePath d = cur_;
       d.ramp_steps = cur_.ramp_steps - 1;
-      if (attempt(c) || attempt(d)) changed = true;
-      else break;
+      if (attempt(c) || attempt(d))
+        changed = true;
+      else
+        break;
     }
     return changed;
   }
@@ -122,7 +129,7 @@ class Shrinker {
 
   ShrinkResult result() const { return {cur_, mm_, evaluations_}; }
 
- private:
+private:
   DrivePath cur_;
   Mismatch mm_;
   const FailCheck& fails_;
@@ -131,7 +138,8 @@ class Shrinker {
 
 }  // namespace
 
-ShrinkResult shrink(const DrivePath& failing, const Mismatch& m, const FailCheck& fails, double dc) {
+ShrinkResult shrink(const DrivePath& failing, const Mismatch& m, const FailCheck& fails,
+                    double dc) {
   Shrinker s(failing, m, fails);
   for (int round = 0; round < 30; ++round) {
     bool changed = s.remove_chunks();

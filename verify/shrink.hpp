@@ -8,8 +8,8 @@
 #include <functional>
 #include <optional>
 
-#include "verify/plugin_check.hpp"
 #include "verify/drive_path.hpp"
+#include "verify/plugin_check.hpp"
 
 namespace demkit::verify {
 

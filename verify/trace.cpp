@@ -8,7 +8,7 @@ namespace demkit::verify {
 
 Trace load_trace(const std::string& path) {
   const auto csv = input::read_csv(path, {"t", "delta", "delta_dot", "f_n"}, {"f_hys", "delta_p"},
-                                  /*allow_extra=*/true);
+                                   /*allow_extra=*/true);
   Trace tr;
   tr.source = path;
   const auto col = [&](const char* name) { return static_cast<std::size_t>(csv.column(name)); };
@@ -28,7 +28,8 @@ Trace load_trace(const std::string& path) {
   tr.line = csv.line;
   for (std::size_t i = 1; i < tr.rows(); ++i)
     if (tr.t[i] < tr.t[i - 1])
-      throw input::InputError(path + ":" + std::to_string(tr.line[i]) + ": column 't': must not decrease");
+      throw input::InputError(path + ":" + std::to_string(tr.line[i]) +
+                              ": column 't': must not decrease");
   return tr;
 }
 

@@ -24,29 +24,42 @@ constexpr double kR = 5e-4, kRho = 1e4, kG = 9.81;
 const double kMass = 4.0 / 3.0 * std::numbers::pi * kR * kR * kR * kRho;
 const double kInertia = 0.4 * kMass * kR * kR;
 
-json sphere(const std::string& name, V3 x, V3 v = V3::Zero(), V3 w = V3::Zero(), double r = kR, double rho = kRho) {
-  return {{"name", name}, {"sphere", {{"radius", r}}}, {"density", rho}, {"position", {x.x(), x.y(), x.z()}},
-          {"velocity", {v.x(), v.y(), v.z()}}, {"omega", {w.x(), w.y(), w.z()}}};
+json sphere(const std::string& name, V3 x, V3 v = V3::Zero(), V3 w = V3::Zero(), double r = kR,
+            double rho = kRho) {
+  return {{"name", name},
+          {"sphere", {{"radius", r}}},
+          {"density", rho},
+          {"position", {x.x(), x.y(), x.z()}},
+          {"velocity", {v.x(), v.y(), v.z()}},
+          {"omega", {w.x(), w.y(), w.z()}}};
 }
-json linear_law(double k, double e, double f0 = 0) { return {{"k1", k}, {"k2", k}, {"f0", f0}, {"kadh", 0}, {"e", e}}; }
+json linear_law(double k, double e, double f0 = 0) {
+  return {{"k1", k}, {"k2", k}, {"f0", f0}, {"kadh", 0}, {"e", e}};
+}
 // SPEC §6 wall values (G_p = 10 MPa, nu_p = 0.3, G_w = 10 GPa, nu_w = 0.25).
 json paper_wall(double e, double mu_wall) {
-  return {{"G", 1e7}, {"nu", 0.3}, {"G_wall", 1e10}, {"nu_wall", 0.25}, {"mu_wall", mu_wall}, {"e", e}};
+  return {{"G", 1e7},        {"nu", 0.3},          {"G_wall", 1e10},
+          {"nu_wall", 0.25}, {"mu_wall", mu_wall}, {"e", e}};
 }
 double paper_wall_E_star() {
   const double Ep = 2 * 1e7 * 1.3, Ew = 2 * 1e10 * 1.25;
   return 1 / ((1 - 0.09) / Ep + (1 - 0.0625) / Ew);
 }
 // Static Hertz overlap of a sphere of weight m g on the paper wall.
-double hertz_static_overlap() { return std::pow(3 * kMass * kG / (4 * paper_wall_E_star() * std::sqrt(kR)), 2.0 / 3.0); }
+double hertz_static_overlap() {
+  return std::pow(3 * kMass * kG / (4 * paper_wall_E_star() * std::sqrt(kR)), 2.0 / 3.0);
+}
 
 json platen(const json& law, double mu_r = 0) {
-  json w = {{"name", "platen"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}, {"law", law}};
+  json w = {
+      {"name", "platen"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}, {"law", law}};
   if (mu_r > 0) w["mu_r"] = mu_r;
   return w;
 }
 
-Scene load(const json& j) { return load_scene(j, "hard.json: scene"); }
+Scene load(const json& j) {
+  return load_scene(j, "hard.json: scene");
+}
 
 std::string refusal(const json& j) {
   try {
@@ -68,8 +81,12 @@ TEST(Hard, PullOffOneNewtonOnMilligramBodies) {
   const double m = 1e-6, r = std::cbrt(3 * m / (4 * std::numbers::pi * kRho));
   const json law = {{"k1", 1e4}, {"k2", 1e5}, {"f0", -1.0}, {"kadh", 0}, {"e", 0.5}};
   auto run = [&](double dt_factor) {
-    json j = {{"dt_factor", dt_factor}, {"duration", 2e-3}, {"materials", {{"default", law}}},
-              {"bodies", {sphere("a", V3(-r, 0, 0), V3(0.5e-6, 0, 0), V3::Zero(), r), sphere("b", V3(r, 0, 0), V3(-0.5e-6, 0, 0), V3::Zero(), r)}}};
+    json j = {{"dt_factor", dt_factor},
+              {"duration", 2e-3},
+              {"materials", {{"default", law}}},
+              {"bodies",
+               {sphere("a", V3(-r, 0, 0), V3(0.5e-6, 0, 0), V3::Zero(), r),
+                sphere("b", V3(r, 0, 0), V3(-0.5e-6, 0, 0), V3::Zero(), r)}}};
     SceneRun sr(load(j));
     double pmax = 0;
     sr.run([&](const SceneRun& s) {
@@ -77,7 +94,8 @@ TEST(Hard, PullOffOneNewtonOnMilligramBodies) {
       pmax = std::max(pmax, (B.mass[0] * B.velocity[0] + B.mass[1] * B.velocity[1]).norm());
     });
     const auto& B = sr.system().bodies;
-    EXPECT_LT(pmax, 1e-18) << "momentum: the pair forces are equal and opposite (round-off of m v ~ 1e-6 kg m/s)";
+    EXPECT_LT(pmax, 1e-18)
+        << "momentum: the pair forces are equal and opposite (round-off of m v ~ 1e-6 kg m/s)";
     EXPECT_TRUE(std::isfinite(B.position[0].x()));
     return 2 * r - (B.position[1] - B.position[0]).norm();
   };
@@ -99,19 +117,28 @@ TEST(Hard, PullOffOneNewtonOnMilligramBodies) {
   // dt-derived: the error halves with dt (first order: the peak of the first loading, which sets
   // delta_p, is missed by O(dt)), so the error at 0.05 is about half that at 0.1; allow 0.7.
   EXPECT_LT(std::abs(d2 - truth), 0.7 * std::abs(d1 - truth) + 1e-12 * truth);
-  EXPECT_LT(std::abs(d1 - truth), 1e-2 * truth) << "settled overlap " << d1 << " vs oracle " << truth;
+  EXPECT_LT(std::abs(d1 - truth), 1e-2 * truth)
+      << "settled overlap " << d1 << " vs oracle " << truth;
 }
 
 // ---- an overlap beyond a radius at the start ---------------------------------------------------
 TEST(Hard, OverlapBeyondARadiusAtStartIsRefused) {
-  json j = {{"dt_factor", 0.1}, {"duration", 1e-3}, {"materials", {{"default", linear_law(1000, 0.4)}}},
+  json j = {{"dt_factor", 0.1},
+            {"duration", 1e-3},
+            {"materials", {{"default", linear_law(1000, 0.4)}}},
             {"bodies", {sphere("a", V3(-1e-4, 0, 0)), sphere("b", V3(1e-4, 0, 0))}}};
   const std::string e = refusal(j);
-  EXPECT_NE(e.find("bodies: body \"a\" and body \"b\" overlap by 0.0008 m at the start, more than the smaller sphere radius 0.0005 m"), std::string::npos) << e;
+  EXPECT_NE(e.find("bodies: body \"a\" and body \"b\" overlap by 0.0008 m at the start, more than "
+                   "the smaller sphere radius 0.0005 m"),
+            std::string::npos)
+      << e;
   j["bodies"] = {sphere("a", V3(0, 0, -1e-4))};
   j["walls"] = {platen({{"linear", linear_law(1000, 0.4)}})};
   const std::string w = refusal(j);
-  EXPECT_NE(w.find("body \"a\" overlaps walls[0] (platen) linear by 0.0006 m at the start, more than its sphere radius 0.0005 m"), std::string::npos) << w;
+  EXPECT_NE(w.find("body \"a\" overlaps walls[0] (platen) linear by 0.0006 m at the start, more "
+                   "than its sphere radius 0.0005 m"),
+            std::string::npos)
+      << w;
   // an overlap below the radius is a (hard but legal) start: accepted
   j["bodies"] = {sphere("a", V3(0, 0, 4e-4))};
   EXPECT_EQ(refusal(j), "");
@@ -126,7 +153,8 @@ namespace {
 struct Sweep {
   double dt_critical, dt_unstable, dt_warn;
 };
-Sweep sweep(const json& base, double two_over_omega, const std::function<double(const DemSystem&)>& excursion, double a0) {
+Sweep sweep(const json& base, double two_over_omega,
+            const std::function<double(const DemSystem&)>& excursion, double a0) {
   const Scene s0 = load(base);
   auto stable = [&](double dt) {
     Scene s = load(base);
@@ -155,10 +183,13 @@ Sweep sweep(const json& base, double two_over_omega, const std::function<double(
 
 TEST(Hard, StabilityLimitLinearWall) {
   const double k = 1000, ds = kMass * kG / k, a0 = 0.01 * ds, omega = std::sqrt(k / kMass);
-  const json j = {{"dt_factor", 0.1}, {"steps", 10}, {"gravity", {0, 0, -kG}},
+  const json j = {{"dt_factor", 0.1},
+                  {"steps", 10},
+                  {"gravity", {0, 0, -kG}},
                   {"bodies", {sphere("s", V3(0, 0, kR - ds), V3(0, 0, a0 * omega))}},
                   {"walls", {platen({{"linear", linear_law(k, 1.0)}})}}};
-  const auto r = sweep(j, 2 / omega, [&](const DemSystem& s) { return s.bodies.position[0].z() - (kR - ds); }, a0);
+  const auto r = sweep(
+      j, 2 / omega, [&](const DemSystem& s) { return s.bodies.position[0].z() - (kR - ds); }, a0);
   EXPECT_NEAR(r.dt_critical, 2 / omega, 0.01 * 2 / omega) << "velocity Verlet: omega dt_c = 2";
   EXPECT_LT(r.dt_unstable, r.dt_critical);
   EXPECT_LT(r.dt_warn, r.dt_unstable);
@@ -170,11 +201,18 @@ TEST(Hard, StabilityLimitEepaPairHeldByPullOff) {
   // a linear oscillator of m* = m/2 (the adhesive branch is never reached with k1 = k2).
   const double k = 1000, f0 = -0.003, d0 = -f0 / k, ms = kMass / 2, omega = std::sqrt(k / ms);
   const double a0 = 0.01 * d0, v = a0 * omega;
-  const json j = {{"dt_factor", 0.1}, {"steps", 10}, {"materials", {{"default", linear_law(k, 1.0, f0)}}},
-                  {"bodies", {sphere("a", V3(-(kR - d0 / 2), 0, 0), V3(0.5 * v, 0, 0)), sphere("b", V3(kR - d0 / 2, 0, 0), V3(-0.5 * v, 0, 0))}}};
-  const auto r = sweep(j, 2 / omega, [&](const DemSystem& s) {
-    return 2 * kR - (s.bodies.position[1] - s.bodies.position[0]).norm() - d0;
-  }, a0);
+  const json j = {{"dt_factor", 0.1},
+                  {"steps", 10},
+                  {"materials", {{"default", linear_law(k, 1.0, f0)}}},
+                  {"bodies",
+                   {sphere("a", V3(-(kR - d0 / 2), 0, 0), V3(0.5 * v, 0, 0)),
+                    sphere("b", V3(kR - d0 / 2, 0, 0), V3(-0.5 * v, 0, 0))}}};
+  const auto r = sweep(
+      j, 2 / omega,
+      [&](const DemSystem& s) {
+        return 2 * kR - (s.bodies.position[1] - s.bodies.position[0]).norm() - d0;
+      },
+      a0);
   EXPECT_NEAR(r.dt_critical, 2 / omega, 0.01 * 2 / omega);
   EXPECT_LT(r.dt_unstable, r.dt_critical);
   EXPECT_LT(r.dt_warn, r.dt_unstable);
@@ -182,12 +220,16 @@ TEST(Hard, StabilityLimitEepaPairHeldByPullOff) {
 
 TEST(Hard, StabilityLimitHertzWall) {
   // Sphere at rest on the paper's Hertz wall: k = dF/d delta = 2 E* sqrt(R delta_s).
-  const double ds = hertz_static_overlap(), k = 2 * paper_wall_E_star() * std::sqrt(kR * ds), omega = std::sqrt(k / kMass);
+  const double ds = hertz_static_overlap(), k = 2 * paper_wall_E_star() * std::sqrt(kR * ds),
+               omega = std::sqrt(k / kMass);
   const double a0 = 1e-3 * ds;
-  const json j = {{"dt_factor", 0.1}, {"steps", 10}, {"gravity", {0, 0, -kG}},
+  const json j = {{"dt_factor", 0.1},
+                  {"steps", 10},
+                  {"gravity", {0, 0, -kG}},
                   {"bodies", {sphere("s", V3(0, 0, kR - ds), V3(0, 0, a0 * omega))}},
                   {"walls", {platen({{"hertz_mindlin", paper_wall(1.0, 0.0)}})}}};
-  const auto r = sweep(j, 2 / omega, [&](const DemSystem& s) { return s.bodies.position[0].z() - (kR - ds); }, a0);
+  const auto r = sweep(
+      j, 2 / omega, [&](const DemSystem& s) { return s.bodies.position[0].z() - (kR - ds); }, a0);
   EXPECT_NEAR(r.dt_critical, 2 / omega, 0.02 * 2 / omega) << "linearised at the static overlap";
   EXPECT_LT(r.dt_unstable, r.dt_critical) << "the refusal rule must refuse every unstable dt";
   EXPECT_LT(r.dt_warn, r.dt_unstable);

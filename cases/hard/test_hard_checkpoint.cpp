@@ -22,18 +22,40 @@ namespace {
 // 30 paired particles with friction and rolling friction rain onto a floor, pressed by a platen
 // that moves down and back up (wall program state, contact and wall history all in play).
 json busy_scene(int count = 30) {
-  const json law = {{"k1", 1000}, {"k2", 3500}, {"f0", -0.001}, {"kadh", 0}, {"e", 0.4}, {"mu", 0.5}, {"mu_r", 0.001}};
-  const json hm = {{"G", 1e7}, {"nu", 0.3}, {"G_wall", 1e10}, {"nu_wall", 0.25}, {"mu_wall", 0.1}, {"e", 0.4}};
-  return {{"dt_factor", 0.1}, {"duration", 0.03}, {"gravity", {0, 0, -9.81}}, {"seed", 5},
-          {"materials", {{"default", law}}}, {"templates", {{"pair", {{"paired_particle", {{"diameter", 1e-3}, {"centre_distance", 5e-4}}}}}}},
-          {"bodies", {{{"generate", {{"count", count}, {"clump", "pair"}, {"density", 1e4},
-                                     {"region", {{"box", {{"min", {-3e-3, -3e-3, 0}}, {"max", {3e-3, 3e-3, 6e-3}}}}}}}}}}},
-          {"walls", {{{"name", "floor"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}, {"law", {{"hertz_mindlin", hm}}}},
-                     {{"name", "top"}, {"disk", {{"centre", {0, 0, 7e-3}}, {"normal", {0, 0, -1}}, {"radius", 5e-3}}}, {"law", {{"hertz_mindlin", hm}}},
-                      {"program", {{{"hold", 0.01}}, {{"move", {0, 0, -0.2}}, {"until", {{"time", 0.01}}}}, {{"move", {0, 0, 0.2}}, {"until", {{"time", 0.005}}}}}}}}}};
+  const json law = {{"k1", 1000}, {"k2", 3500}, {"f0", -0.001}, {"kadh", 0},
+                    {"e", 0.4},   {"mu", 0.5},  {"mu_r", 0.001}};
+  const json hm = {{"G", 1e7},        {"nu", 0.3},      {"G_wall", 1e10},
+                   {"nu_wall", 0.25}, {"mu_wall", 0.1}, {"e", 0.4}};
+  return {
+      {"dt_factor", 0.1},
+      {"duration", 0.03},
+      {"gravity", {0, 0, -9.81}},
+      {"seed", 5},
+      {"materials", {{"default", law}}},
+      {"templates",
+       {{"pair", {{"paired_particle", {{"diameter", 1e-3}, {"centre_distance", 5e-4}}}}}}},
+      {"bodies",
+       {{{"generate",
+          {{"count", count},
+           {"clump", "pair"},
+           {"density", 1e4},
+           {"region", {{"box", {{"min", {-3e-3, -3e-3, 0}}, {"max", {3e-3, 3e-3, 6e-3}}}}}}}}}}},
+      {"walls",
+       {{{"name", "floor"},
+         {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}},
+         {"law", {{"hertz_mindlin", hm}}}},
+        {{"name", "top"},
+         {"disk", {{"centre", {0, 0, 7e-3}}, {"normal", {0, 0, -1}}, {"radius", 5e-3}}},
+         {"law", {{"hertz_mindlin", hm}}},
+         {"program",
+          {{{"hold", 0.01}},
+           {{"move", {0, 0, -0.2}}, {"until", {{"time", 0.01}}}},
+           {{"move", {0, 0, 0.2}}, {"until", {{"time", 0.005}}}}}}}}}};
 }
 
-Scene load(const json& j) { return load_scene(j, "ckpt.json: scene"); }
+Scene load(const json& j) {
+  return load_scene(j, "ckpt.json: scene");
+}
 
 void expect_same(const SceneRun& a, const SceneRun& b) {
   const auto &A = a.system().bodies, &B = b.system().bodies;
@@ -64,9 +86,11 @@ TEST(HardCheckpoint, StopAnywhereAndContinueIsBitwise) {
   SceneRun whole(load(busy_scene()));
   whole.run();
   const std::uint64_t n = whole.total_steps();
-  for (std::uint64_t k : {n / 7, n / 2, n - 3}) {  // during the fall, the press, just before the end
+  for (std::uint64_t k :
+       {n / 7, n / 2, n - 3}) {  // during the fall, the press, just before the end
     SceneRun first(load(busy_scene()));
-    while (first.solver().steps() < k) first.step();
+    while (first.solver().steps() < k)
+      first.step();
     std::stringstream ck;
     first.solver().save_checkpoint(ck);
     SceneRun second(load(busy_scene()));  // a fresh start, as after a killed process
@@ -79,16 +103,21 @@ TEST(HardCheckpoint, StopAnywhereAndContinueIsBitwise) {
 
 TEST(HardCheckpoint, TruncatedForeignOrGarbageIsRefused) {
   SceneRun r(load(busy_scene()));
-  for (int i = 0; i < 200; ++i) r.step();
+  for (int i = 0; i < 200; ++i)
+    r.step();
   std::stringstream ck;
   r.solver().save_checkpoint(ck);
   const std::string full = ck.str();
   ASSERT_EQ(refusal(full, busy_scene()), "");
   for (double f : {0.0, 0.001, 0.2, 0.5, 0.9, 0.999}) {
-    const std::string cut = full.substr(0, static_cast<std::size_t>(f * static_cast<double>(full.size())));
+    const std::string cut =
+        full.substr(0, static_cast<std::size_t>(f * static_cast<double>(full.size())));
     const std::string e = refusal(cut, busy_scene());
-    EXPECT_TRUE(e == "checkpoint: truncated" || e == "checkpoint: not a demkit checkpoint") << f << ": " << e;
+    EXPECT_TRUE(e == "checkpoint: truncated" || e == "checkpoint: not a demkit checkpoint")
+        << f << ": " << e;
   }
-  EXPECT_EQ(refusal(full, busy_scene(31)), "checkpoint: scene does not match (bodies, spheres or walls differ)");
-  EXPECT_EQ(refusal(std::string(full.size(), 'x'), busy_scene()), "checkpoint: not a demkit checkpoint");
+  EXPECT_EQ(refusal(full, busy_scene(31)),
+            "checkpoint: scene does not match (bodies, spheres or walls differ)");
+  EXPECT_EQ(refusal(std::string(full.size(), 'x'), busy_scene()),
+            "checkpoint: not a demkit checkpoint");
 }

@@ -21,23 +21,33 @@ const double kMass = 4.0 / 3.0 * std::numbers::pi * kR * kR * kR * kRho;
 const double kInertia = 0.4 * kMass * kR * kR;
 
 json sphere(const std::string& name, V3 x, V3 v = V3::Zero(), V3 w = V3::Zero()) {
-  return {{"name", name}, {"sphere", {{"radius", kR}}}, {"density", kRho}, {"position", {x.x(), x.y(), x.z()}},
-          {"velocity", {v.x(), v.y(), v.z()}}, {"omega", {w.x(), w.y(), w.z()}}};
+  return {{"name", name},
+          {"sphere", {{"radius", kR}}},
+          {"density", kRho},
+          {"position", {x.x(), x.y(), x.z()}},
+          {"velocity", {v.x(), v.y(), v.z()}},
+          {"omega", {w.x(), w.y(), w.z()}}};
 }
 json paper_wall(double e, double mu_wall) {
-  return {{"G", 1e7}, {"nu", 0.3}, {"G_wall", 1e10}, {"nu_wall", 0.25}, {"mu_wall", mu_wall}, {"e", e}};
+  return {{"G", 1e7},        {"nu", 0.3},          {"G_wall", 1e10},
+          {"nu_wall", 0.25}, {"mu_wall", mu_wall}, {"e", e}};
 }
 double paper_wall_E_star() {
   const double Ep = 2 * 1e7 * 1.3, Ew = 2 * 1e10 * 1.25;
   return 1 / ((1 - 0.09) / Ep + (1 - 0.0625) / Ew);
 }
-double hertz_static_overlap() { return std::pow(3 * kMass * kG / (4 * paper_wall_E_star() * std::sqrt(kR)), 2.0 / 3.0); }
+double hertz_static_overlap() {
+  return std::pow(3 * kMass * kG / (4 * paper_wall_E_star() * std::sqrt(kR)), 2.0 / 3.0);
+}
 json platen(const json& law, double mu_r = 0) {
-  json w = {{"name", "platen"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}, {"law", law}};
+  json w = {
+      {"name", "platen"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}, {"law", law}};
   if (mu_r > 0) w["mu_r"] = mu_r;
   return w;
 }
-Scene load(const json& j) { return load_scene(j, "hard.json: scene"); }
+Scene load(const json& j) {
+  return load_scene(j, "hard.json: scene");
+}
 
 }  // namespace
 
@@ -48,8 +58,11 @@ Scene load(const json& j) { return load_scene(j, "hard.json: scene"); }
 // chatter), its kinetic energy stays below 1e-12 of m g delta_s, x and y stay exactly 0.
 TEST(HardLong, SphereRestsOnPlatenForAMillionSteps) {
   const double ds = hertz_static_overlap();
-  const json j = {{"dt_factor", 0.1}, {"steps", 1000000}, {"gravity", {0, 0, -kG}},
-                  {"bodies", {sphere("s", V3(0, 0, kR - ds))}}, {"walls", {platen({{"hertz_mindlin", paper_wall(0.4, 0.1)}})}}};
+  const json j = {{"dt_factor", 0.1},
+                  {"steps", 1000000},
+                  {"gravity", {0, 0, -kG}},
+                  {"bodies", {sphere("s", V3(0, 0, kR - ds))}},
+                  {"walls", {platen({{"hertz_mindlin", paper_wall(0.4, 0.1)}})}}};
   SceneRun run(load(j));
   double dz = 0, ke = 0;
   bool left = false;
@@ -76,9 +89,13 @@ TEST(HardLong, SphereRestsOnPlatenForAMillionSteps) {
 // exactly 0 (the rolling torque has no direction at zero spin) and the centre of mass is fixed.
 TEST(HardLong, AdhesivePairRestsForAMillionSteps) {
   const double f0 = -0.003, k1 = 1000, d0 = -f0 / k1;
-  const json law = {{"k1", k1}, {"k2", 3500}, {"f0", f0}, {"kadh", 0}, {"e", 0.4}, {"mu", 0.5}, {"mu_r", 0.001}};
-  const json j = {{"dt_factor", 0.1}, {"steps", 1000000}, {"materials", {{"default", law}}},
-                  {"bodies", {sphere("a", V3(-(kR - d0 / 2), 0, 0)), sphere("b", V3(kR - d0 / 2, 0, 0))}}};
+  const json law = {{"k1", k1}, {"k2", 3500}, {"f0", f0},     {"kadh", 0},
+                    {"e", 0.4}, {"mu", 0.5},  {"mu_r", 0.001}};
+  const json j = {
+      {"dt_factor", 0.1},
+      {"steps", 1000000},
+      {"materials", {{"default", law}}},
+      {"bodies", {sphere("a", V3(-(kR - d0 / 2), 0, 0)), sphere("b", V3(kR - d0 / 2, 0, 0))}}};
   SceneRun run(load(j));
   double dd = 0, ke = 0, com = 0;
   bool apart = false;
@@ -100,25 +117,37 @@ TEST(HardLong, AdhesivePairRestsForAMillionSteps) {
 }
 
 // ---- an elastic frictionless bed --------------------------------------------------------------
-// 27 spheres rain into a box of linear walls (k = 1 kN/m) under gravity, linear pair law k = 1 kN/m,
-// e = 1, mu = 0: the total energy (kinetic + gravity + the springs' k delta^2/2 of pairs and walls)
-// is conserved by the dynamics. Velocity Verlet keeps it within an O((omega dt)^2) band plus the
-// error of contacts that start and end inside a step, both O((omega dt)^2) with omega = sqrt(k/m*),
-// m* = m/2: at dt = 0.05 sqrt(m/k), (omega dt)^2 = 5e-3. Bound: |E - E0| < (omega dt)^2 E0 over the
-// 1e6 steps, and the mean over the last tenth within the same of the mean over the first tenth (no
-// secular drift). Measured (this machine): 1.2e-3 and 5.8e-4.
+// 27 spheres rain into a box of linear walls (k = 1 kN/m) under gravity, linear pair law k = 1
+// kN/m, e = 1, mu = 0: the total energy (kinetic + gravity + the springs' k delta^2/2 of pairs and
+// walls) is conserved by the dynamics. Velocity Verlet keeps it within an O((omega dt)^2) band plus
+// the error of contacts that start and end inside a step, both O((omega dt)^2) with omega =
+// sqrt(k/m*), m* = m/2: at dt = 0.05 sqrt(m/k), (omega dt)^2 = 5e-3. Bound: |E - E0| < (omega dt)^2
+// E0 over the 1e6 steps, and the mean over the last tenth within the same of the mean over the
+// first tenth (no secular drift). Measured (this machine): 1.2e-3 and 5.8e-4.
 TEST(HardLong, ElasticFrictionlessBedEnergy) {
   const double k = 1000, L = 3e-3;
   const json lin = {{"linear", {{"k1", k}, {"k2", k}, {"f0", 0}, {"kadh", 0}, {"e", 1}}}};
   auto wall = [&](const std::string& n, V3 p, V3 nn) {
-    return json{{"name", n}, {"plane", {{"point", {p.x(), p.y(), p.z()}}, {"normal", {nn.x(), nn.y(), nn.z()}}}}, {"law", lin}};
+    return json{{"name", n},
+                {"plane", {{"point", {p.x(), p.y(), p.z()}}, {"normal", {nn.x(), nn.y(), nn.z()}}}},
+                {"law", lin}};
   };
-  const json j = {{"dt_factor", 0.05}, {"steps", 1000000}, {"gravity", {0, 0, -kG}}, {"seed", 7},
-                  {"materials", {{"default", {{"k1", k}, {"k2", k}, {"f0", 0}, {"kadh", 0}, {"e", 1}}}}},
-                  {"bodies", {{{"generate", {{"count", 27}, {"sphere", {{"radius", kR}}}, {"density", kRho},
-                                              {"region", {{"box", {{"min", {-L, -L, 0}}, {"max", {L, L, 4 * L}}}}}}}}}}},
-                  {"walls", {wall("floor", V3(0, 0, 0), V3(0, 0, 1)), wall("x0", V3(-L, 0, 0), V3(1, 0, 0)), wall("x1", V3(L, 0, 0), V3(-1, 0, 0)),
-                             wall("y0", V3(0, -L, 0), V3(0, 1, 0)), wall("y1", V3(0, L, 0), V3(0, -1, 0))}}};
+  const json j = {
+      {"dt_factor", 0.05},
+      {"steps", 1000000},
+      {"gravity", {0, 0, -kG}},
+      {"seed", 7},
+      {"materials", {{"default", {{"k1", k}, {"k2", k}, {"f0", 0}, {"kadh", 0}, {"e", 1}}}}},
+      {"bodies",
+       {{{"generate",
+          {{"count", 27},
+           {"sphere", {{"radius", kR}}},
+           {"density", kRho},
+           {"region", {{"box", {{"min", {-L, -L, 0}}, {"max", {L, L, 4 * L}}}}}}}}}}},
+      {"walls",
+       {wall("floor", V3(0, 0, 0), V3(0, 0, 1)), wall("x0", V3(-L, 0, 0), V3(1, 0, 0)),
+        wall("x1", V3(L, 0, 0), V3(-1, 0, 0)), wall("y0", V3(0, -L, 0), V3(0, 1, 0)),
+        wall("y1", V3(0, L, 0), V3(0, -1, 0))}}};
   SceneRun run(load(j));
   auto energy = [&](const SceneRun& r) {
     const auto& sys = r.system();
@@ -149,7 +178,8 @@ TEST(HardLong, ElasticFrictionlessBedEnergy) {
   });
   first /= static_cast<double>(n);
   last /= static_cast<double>(n);
-  std::printf("bed: e0 %.6g J, max |E - e0| / e0 = %.3g, (last tenth - first tenth) / e0 = %.3g\n", e0, worst / e0, (last - first) / e0);
+  std::printf("bed: e0 %.6g J, max |E - e0| / e0 = %.3g, (last tenth - first tenth) / e0 = %.3g\n",
+              e0, worst / e0, (last - first) / e0);
   const double band = 2 * 0.05 * 0.05;  // (omega dt)^2 = (dt_factor sqrt(2))^2
   EXPECT_LT(worst, band * std::abs(e0)) << "e0 = " << e0;
   EXPECT_LT(std::abs(last - first), band * std::abs(e0));
@@ -164,8 +194,11 @@ TEST(HardLong, ElasticFrictionlessBedEnergy) {
 // spring's transient after sticking, amplitude mu g / omega_t ~ 1e-4 v0, has decayed by 50 ms).
 TEST(HardLong, SlidingSphereStartsRollingAtTheClosedFormSpeed) {
   const double ds = hertz_static_overlap(), v0 = 0.05, a = kR - ds;
-  const json j = {{"dt_factor", 0.1}, {"duration", 0.05}, {"gravity", {0, 0, -kG}},
-                  {"bodies", {sphere("s", V3(0, 0, kR - ds), V3(v0, 0, 0))}}, {"walls", {platen({{"hertz_mindlin", paper_wall(0.4, 0.1)}})}}};
+  const json j = {{"dt_factor", 0.1},
+                  {"duration", 0.05},
+                  {"gravity", {0, 0, -kG}},
+                  {"bodies", {sphere("s", V3(0, 0, kR - ds), V3(v0, 0, 0))}},
+                  {"walls", {platen({{"hertz_mindlin", paper_wall(0.4, 0.1)}})}}};
   SceneRun run(load(j));
   run.run();
   const auto& B = run.system().bodies;
@@ -182,7 +215,9 @@ TEST(HardLong, SlidingSphereStartsRollingAtTheClosedFormSpeed) {
 // stays exactly 0.
 TEST(HardLong, RollingFrictionStopsSpinExactly) {
   const double ds = hertz_static_overlap(), w0 = 20, a = kR - ds, mu_r = 0.05;
-  const json j = {{"dt_factor", 0.1}, {"duration", 0.05}, {"gravity", {0, 0, -kG}},
+  const json j = {{"dt_factor", 0.1},
+                  {"duration", 0.05},
+                  {"gravity", {0, 0, -kG}},
                   {"bodies", {sphere("s", V3(0, 0, kR - ds), V3::Zero(), V3(0, 0, w0))}},
                   {"walls", {platen({{"hertz_mindlin", paper_wall(0.4, 0.1)}}, mu_r)}}};
   SceneRun run(load(j));
@@ -195,7 +230,8 @@ TEST(HardLong, RollingFrictionStopsSpinExactly) {
     const V3& w = r.system().bodies.omega[0];
     if (w_half < 0 && r.solver().time() >= 0.5 * t_rest) {
       w_half = w.z();
-      EXPECT_NEAR(w_half, w0 - w0 / t_rest * r.solver().time(), 1e-9 * w0) << "constant resisting torque mu_r m g a";
+      EXPECT_NEAR(w_half, w0 - w0 / t_rest * r.solver().time(), 1e-9 * w0)
+          << "constant resisting torque mu_r m g a";
     }
     reversed = reversed || w.z() < 0;
     if (t_zero < 0 && w.norm() == 0) t_zero = r.solver().time();
@@ -203,7 +239,8 @@ TEST(HardLong, RollingFrictionStopsSpinExactly) {
   });
   EXPECT_FALSE(reversed);
   EXPECT_FALSE(restarted) << "the spin must stay exactly zero once stopped";
-  ASSERT_GE(t_zero, 0) << "never exactly zero; final spin " << run.system().bodies.omega[0].transpose();
+  ASSERT_GE(t_zero, 0) << "never exactly zero; final spin "
+                       << run.system().bodies.omega[0].transpose();
   // The spin falls linearly at the closed-form rate (checked to 1e-9 here at t_rest / 2) and then
   // reaches exactly 0 after a short tail: the cap I |omega_pred| / dt is applied in velocity
   // Verlet's two half-kicks, so the last steps shrink the spin geometrically instead of zeroing it
@@ -222,13 +259,20 @@ TEST(HardLong, BodyLeavingDoesNotDisturbTheOthers) {
     for (int i = 0; i < 10; ++i) {
       std::string name = "s";  // (name += , not "s" + ...: GCC 12 -Wrestrict false positive)
       name += std::to_string(i);
-      bodies.push_back(sphere(name, V3(1.1e-3 * (i % 3), 1.1e-3 * (i / 3 % 3), kR + 1e-3 * (1 + i))));
+      bodies.push_back(
+          sphere(name, V3(1.1e-3 * (i % 3), 1.1e-3 * (i / 3 % 3), kR + 1e-3 * (1 + i))));
     }
     if (leaver) bodies.push_back(sphere("away", V3(-5e-3, 0, 5e-3), V3(-1000, 0, 0)));
     // dt fixed: a 1 km/s body raises the reference impact speed of the automatic dt rule.
-    return json{{"dt", 2e-6}, {"duration", 0.025}, {"gravity", {0, 0, -kG}}, {"seed", 1},
-                {"materials", {{"default", {{"k1", 1000}, {"k2", 3500}, {"f0", 0}, {"kadh", 0}, {"e", 0.4}, {"mu", 0.5}}}}},
-                {"bodies", bodies}, {"walls", {platen({{"hertz_mindlin", paper_wall(0.4, 0.1)}})}}};
+    return json{{"dt", 2e-6},
+                {"duration", 0.025},
+                {"gravity", {0, 0, -kG}},
+                {"seed", 1},
+                {"materials",
+                 {{"default",
+                   {{"k1", 1000}, {"k2", 3500}, {"f0", 0}, {"kadh", 0}, {"e", 0.4}, {"mu", 0.5}}}}},
+                {"bodies", bodies},
+                {"walls", {platen({{"hertz_mindlin", paper_wall(0.4, 0.1)}})}}};
   };
   SceneRun with(load(scene(true))), without(load(scene(false)));
   ASSERT_EQ(with.system().dt, without.system().dt);
@@ -243,4 +287,3 @@ TEST(HardLong, BodyLeavingDoesNotDisturbTheOthers) {
   EXPECT_NEAR(A.position[10].x(), -5e-3 - 1000 * t, 1e-9 * 1000 * t);
   EXPECT_NEAR(A.position[10].z(), 5e-3 - 0.5 * kG * t * t, 1e-9);
 }
-

@@ -94,7 +94,8 @@ KindSpec read_kind(const std::string& kind, ObjectReader& r, const std::string& 
     s.dt_factor = r.has("dt_factor") ? positive(r, "dt_factor") : 0.01;
     return s;
   }
-  r.fail("kind", "must be one of collision, capture, path, tangential, rolling, hertz_impact, scene, uniaxial (got \"" +
+  r.fail("kind", "must be one of collision, capture, path, tangential, rolling, hertz_impact, "
+                 "scene, uniaxial (got \"" +
                      kind + "\")");
 }
 
@@ -134,7 +135,8 @@ Case load_case(const std::string& file) {
 }
 
 bool has_time_step(const Case& c) {
-  return std::holds_alternative<CollisionSpec>(c.spec) || std::holds_alternative<CaptureSpec>(c.spec) ||
+  return std::holds_alternative<CollisionSpec>(c.spec) ||
+         std::holds_alternative<CaptureSpec>(c.spec) ||
          std::holds_alternative<HertzImpactSpec>(c.spec);
 }
 

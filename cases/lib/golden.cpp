@@ -98,7 +98,8 @@ CheckReport compare_with_golden(const Case& c, const CaseResult& r, const json& 
     // A scene case's regression value (seed ensemble) has no live truth: its oracle is null.
     const bool regression = q->oracle.is_null() && (std::holds_alternative<SceneSpec>(c.spec) ||
                                                     std::holds_alternative<UniaxialSpec>(c.spec));
-    if (want.is_number() && q->reference.is_number() && (q->oracle.is_number() || regression) && !want.is_boolean()) {
+    if (want.is_number() && q->reference.is_number() && (q->oracle.is_number() || regression) &&
+        !want.is_boolean()) {
       const double w = want.get<double>(), got = q->reference.get<double>();
       const double tol = std::max(g.value("abs_tol", 0.0), g.value("rel_tol", 0.0) * std::abs(w));
       ok_ref = std::abs(got - w) <= tol;
@@ -117,8 +118,9 @@ CheckReport compare_with_golden(const Case& c, const CaseResult& r, const json& 
       ok_orc = q->oracle == want;
     }
     add(ok_ref && ok_orc, c.id + " " + it.key() + ": expected " + fmt(want) + ", reference " +
-                              fmt(q->reference) + ", oracle " + fmt(q->oracle) + ", tol " + tol_text +
-                              (ok_orc ? "" : " (ORACLE DRIFT)") + (why.empty() ? "" : " [" + why + "]"));
+                              fmt(q->reference) + ", oracle " + fmt(q->oracle) + ", tol " +
+                              tol_text + (ok_orc ? "" : " (ORACLE DRIFT)") +
+                              (why.empty() ? "" : " [" + why + "]"));
   }
   for (const auto& q : r.quantities)
     if (!gq.contains(q.name))
@@ -136,7 +138,8 @@ std::vector<ConvergencePoint> convergence_study(const Case& c, const std::vector
   return pts;
 }
 
-double observed_order(const ConvergencePoint& coarse, const ConvergencePoint& fine, const std::string& q) {
+double observed_order(const ConvergencePoint& coarse, const ConvergencePoint& fine,
+                      const std::string& q) {
   const Quantity* a = find_quantity(coarse.result, q);
   const Quantity* b = find_quantity(fine.result, q);
   if (!a || !b) return NAN;
@@ -179,7 +182,8 @@ json make_golden(const Case& c) {
       if (n.rfind("delta_p@", 0) == 0) {
         e["rel_tol"] = 1e-10;
         e["abs_tol"] = 1e-22;
-        e["why"] = "round-off: the same algebra in double on both sides (pow, roots); 1e-10 relative";
+        e["why"] =
+            "round-off: the same algebra in double on both sides (pow, roots); 1e-10 relative";
       } else if (n == "force_scale") {
         e["rel_tol"] = 1e-10;
         e["why"] = "round-off; 1e-10 relative";
@@ -191,17 +195,21 @@ json make_golden(const Case& c) {
       const auto& s = std::get<TangentialSpec>(c.spec);
       if (n == "slip_onset_displacement") {
         e["abs_tol"] = s.v_t * s.dt * (1 + 1e-9);
-        e["why"] = "quantisation: the reference slides at the first step past the onset, so it can be up to one step of displacement v_t dt late";
+        e["why"] = "quantisation: the reference slides at the first step past the onset, so it can "
+                   "be up to one step of displacement v_t dt late";
       } else {
         e["rel_tol"] = 1e-12;
         e["abs_tol"] = 1e-15;
-        e["why"] = "round-off: the sliding force is the Coulomb limit evaluated exactly (1e-15 N absolute for the cancellation f_hys + kadh delta^chi - f0 on the adhesive branch)";
+        e["why"] =
+            "round-off: the sliding force is the Coulomb limit evaluated exactly (1e-15 N absolute "
+            "for the cancellation f_hys + kadh delta^chi - f0 on the adhesive branch)";
       }
     } else if (c.kind == "rolling") {
       const auto& s = std::get<RollingSpec>(c.spec);
       if (n == "time_to_rest") {
         e["abs_tol"] = s.dt * (1 + 1e-9);
-        e["why"] = "quantisation: the capped last step ends the spin within one step dt of the exact time";
+        e["why"] =
+            "quantisation: the capped last step ends the spin within one step dt of the exact time";
       } else {
         e["abs_tol"] = 0.0;
         e["why"] = "exact: the no-reversal cap leaves the spin at exactly zero";
@@ -211,7 +219,8 @@ json make_golden(const Case& c) {
       const double err = fine ? abs_err(*fine) : NAN;
       const double order = observed_order(conv[0], conv[1], n);
       const json t = stepped_tolerance(n, q, std::isfinite(err) ? err : 0.0, order, factor);
-      for (auto it = t.begin(); it != t.end(); ++it) e[it.key()] = it.value();
+      for (auto it = t.begin(); it != t.end(); ++it)
+        e[it.key()] = it.value();
     } else {
       e["rel_tol"] = 1e-9;
       e["why"] = "round-off";

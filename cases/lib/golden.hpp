@@ -42,7 +42,8 @@ struct ConvergencePoint {
 };
 std::vector<ConvergencePoint> convergence_study(const Case& c, const std::vector<double>& factors);
 // Observed order between two points for quantity q (NaN if not measurable).
-double observed_order(const ConvergencePoint& coarse, const ConvergencePoint& fine, const std::string& q);
+double observed_order(const ConvergencePoint& coarse, const ConvergencePoint& fine,
+                      const std::string& q);
 
 // Builds the golden of a case (oracle values, tolerances with their reasons).
 nlohmann::json make_golden(const Case& c);

@@ -33,6 +33,7 @@ struct ObliqueAnswer {
 };
 
 /// Throws InputError (naming `where`) when the motion is not planar or has no tangential part.
-ObliqueAnswer oblique_truth(const ObliqueSetupIn& in, const ObliqueQuery& q, const std::string& where);
+ObliqueAnswer oblique_truth(const ObliqueSetupIn& in, const ObliqueQuery& q,
+                            const std::string& where);
 
 }  // namespace demkit::cases

@@ -20,7 +20,7 @@ constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 // ---- two bodies, or a body and a wall -------------------------------------------------------
 
 class BetweenProbe : public Probe {
- public:
+public:
   BetweenProbe(ObjectReader& r, const Scene& s) : t_(between_of(r, s)) {}
   void start(const SceneRun& run) override {
     const auto& sys = run.system();
@@ -29,7 +29,7 @@ class BetweenProbe : public Probe {
     ap_ = approach(sys, t_);
   }
 
- protected:
+protected:
   // The largest overlap of a sphere of A with B (0 when apart).
   double overlap(const ref::DemSystem& sys) const {
     const auto& S = sys.spheres;
@@ -53,7 +53,7 @@ class BetweenProbe : public Probe {
 
 // (v_A - v_B).n at the end / -v0
 class Restitution : public BetweenProbe {
- public:
+public:
   using BetweenProbe::BetweenProbe;
   double value(const SceneRun& run) const override {
     const auto& sys = run.system();
@@ -64,7 +64,7 @@ class Restitution : public BetweenProbe {
 
 // steps with A and B touching x dt
 class ContactTime : public BetweenProbe {
- public:
+public:
   using BetweenProbe::BetweenProbe;
   void observe(const SceneRun& run) override {
     if (overlap(run.system()) > 0) ++touching_;
@@ -73,13 +73,13 @@ class ContactTime : public BetweenProbe {
     return static_cast<double>(touching_) * run.system().dt;
   }
 
- private:
+private:
   std::uint64_t touching_ = 0;
 };
 
 // largest sphere overlap between A and B (geometric)
 class MaxOverlap : public BetweenProbe {
- public:
+public:
   using BetweenProbe::BetweenProbe;
   void observe(const SceneRun& run) override {
     const double d = overlap(run.system());
@@ -87,20 +87,20 @@ class MaxOverlap : public BetweenProbe {
   }
   double value(const SceneRun&) const override { return best_; }
 
- private:
+private:
   double best_ = kNegInf;
 };
 
 // largest contact force on A along n
 class MaxNormalForce : public BetweenProbe {
- public:
+public:
   using BetweenProbe::BetweenProbe;
   void observe(const SceneRun& run) override {
     best_ = std::max(best_, run.contact_force(t_.a).dot(ap_.n));
   }
   double value(const SceneRun&) const override { return best_; }
 
- private:
+private:
   double best_ = kNegInf;
 };
 
@@ -112,7 +112,7 @@ const V3& body_vector(const ref::BodyArrays& B, std::uint32_t b, const std::stri
 
 // value at the end, projected
 class Final : public Probe {
- public:
+public:
   Final(ObjectReader& r, const Scene& s) : body_(body_of(r, "body", s)), of_(r.string("of")) {
     if (of_ != "velocity" && of_ != "omega" && of_ != "position")
       r.fail("of", "must be velocity, omega or position");
@@ -122,7 +122,7 @@ class Final : public Probe {
     return body_vector(run.system().bodies, body_, of_).dot(along_);
   }
 
- private:
+private:
   std::uint32_t body_;
   std::string of_;
   V3 along_;
@@ -130,9 +130,8 @@ class Final : public Probe {
 
 // end / start, projected
 class FinalRatio : public Probe {
- public:
-  FinalRatio(ObjectReader& r, const Scene& s)
-      : body_(body_of(r, "body", s)), of_(r.string("of")) {
+public:
+  FinalRatio(ObjectReader& r, const Scene& s) : body_(body_of(r, "body", s)), of_(r.string("of")) {
     if (of_ != "velocity" && of_ != "omega") r.fail("of", "must be velocity or omega");
     along_ = unit_vector(r, "along");
   }
@@ -143,7 +142,7 @@ class FinalRatio : public Probe {
     return body_vector(run.system().bodies, body_, of_).dot(along_) / init_;
   }
 
- private:
+private:
   std::uint32_t body_;
   std::string of_;
   V3 along_;
@@ -152,7 +151,7 @@ class FinalRatio : public Probe {
 
 // A one-sphere body's surface point at -R normal: its velocity v_c.
 class SurfacePointProbe : public Probe {
- public:
+public:
   SurfacePointProbe(ObjectReader& r, const Scene& s) : body_(body_of(r, "body", s)) {
     normal_ = unit_vector(r, "normal");
     tangent_ = unit_vector(r, "tangent");
@@ -160,7 +159,7 @@ class SurfacePointProbe : public Probe {
       r.fail("body", "rebound_angle and slip_beta need a one-sphere body");
   }
 
- protected:
+protected:
   V3 contact_velocity(const ref::DemSystem& sys) const {
     const double R = sphere_radius(sys, body_);
     return sys.bodies.velocity[body_] + sys.bodies.omega[body_].cross(-R * normal_);
@@ -171,7 +170,7 @@ class SurfacePointProbe : public Probe {
 
 // atan2(v_c.t, v_c.n) in degrees at the end
 class ReboundAngle : public SurfacePointProbe {
- public:
+public:
   using SurfacePointProbe::SurfacePointProbe;
   double value(const SceneRun& run) const override {
     const V3 vc = contact_velocity(run.system());
@@ -181,24 +180,25 @@ class ReboundAngle : public SurfacePointProbe {
 
 // Chung & Ooi's beta = -final / initial tangential velocity of the surface point
 class SlipBeta : public SurfacePointProbe {
- public:
+public:
   using SurfacePointProbe::SurfacePointProbe;
   void start(const SceneRun& run) override {
     init_ = contact_velocity(run.system()).dot(tangent_);
     if (!(std::abs(init_) > 0))
-      throw InputError("slip_beta: the contact point of the body has no initial tangential velocity");
+      throw InputError(
+          "slip_beta: the contact point of the body has no initial tangential velocity");
   }
   double value(const SceneRun& run) const override {
     return -contact_velocity(run.system()).dot(tangent_) / init_;
   }
 
- private:
+private:
   double init_ = 0;
 };
 
 // overlap of the body's spheres with the wall at the end (max)
 class Overlap : public Probe {
- public:
+public:
   Overlap(ObjectReader& r, const Scene& s)
       : body_(body_of(r, "body", s)), wall_(wall_of(r, "wall", s)) {}
   void start(const SceneRun& run) override { spheres_ = spheres_of(run.system(), body_); }
@@ -212,7 +212,7 @@ class Overlap : public Probe {
     return d;
   }
 
- private:
+private:
   std::uint32_t body_;
   std::size_t wall_;
   std::vector<std::uint32_t> spheres_;
@@ -235,7 +235,7 @@ struct Window {
 
 // (v(to) - v(from)).along / (to - from)
 class Acceleration : public Probe {
- public:
+public:
   Acceleration(ObjectReader& r, const Scene& s)
       : body_(body_of(r, "body", s)), along_(unit_vector(r, "along")), w_(r) {}
   void validate(const Scene& s, const std::string& where) const override { w_.check_end(s, where); }
@@ -257,7 +257,7 @@ class Acceleration : public Probe {
     return have_from_ && have_to_ ? (v_to_ - v_from_) / (t_to_ - t_from_) : kNaN;
   }
 
- private:
+private:
   std::uint32_t body_;
   V3 along_;
   Window w_;
@@ -267,7 +267,7 @@ class Acceleration : public Probe {
 
 // mean normal load over the steps in [from, to]
 class MeanWallLoad : public Probe {
- public:
+public:
   MeanWallLoad(ObjectReader& r, const Scene& s) : wall_(wall_of(r, "wall", s)), w_(r) {}
   void validate(const Scene& s, const std::string& where) const override { w_.check_end(s, where); }
   void observe(const SceneRun& run) override {
@@ -281,7 +281,7 @@ class MeanWallLoad : public Probe {
     return count_ ? sum_ / static_cast<double>(count_) : kNaN;
   }
 
- private:
+private:
   std::size_t wall_;
   Window w_;
   double sum_ = 0;
@@ -290,19 +290,17 @@ class MeanWallLoad : public Probe {
 
 // normal load at the end
 class WallLoad : public Probe {
- public:
+public:
   WallLoad(ObjectReader& r, const Scene& s) : wall_(wall_of(r, "wall", s)) {}
-  double value(const SceneRun& run) const override {
-    return run.system().walls.normal_load(wall_);
-  }
+  double value(const SceneRun& run) const override { return run.system().walls.normal_load(wall_); }
 
- private:
+private:
   std::size_t wall_;
 };
 
 // The largest contact force on a body along a direction, and when (fixed bodies too).
 class MaxForceOn : public Probe {
- public:
+public:
   MaxForceOn(ObjectReader& r, const Scene& s, bool want_time)
       : body_(body_of(r, "body", s)), along_(unit_vector(r, "along")), want_time_(want_time) {}
   void observe(const SceneRun& run) override {
@@ -314,7 +312,7 @@ class MaxForceOn : public Probe {
   }
   double value(const SceneRun&) const override { return want_time_ ? t_best_ : best_; }
 
- private:
+private:
   std::uint32_t body_;
   V3 along_;
   bool want_time_;
@@ -341,40 +339,40 @@ V3 angular_momentum(const SceneRun& run) {
 
 // max over steps of a drift measure
 class Drift : public Probe {
- public:
+public:
   double value(const SceneRun&) const override { return best_; }
 
- protected:
+protected:
   double best_ = kNegInf;
 };
 
 // max over steps |E(t) - E(0)| / |E(0)|, E = kinetic + gravity
 class EnergyDrift : public Drift {
- public:
+public:
   void start(const SceneRun& run) override { e0_ = energy(run); }
   void observe(const SceneRun& run) override {
     best_ = std::max(best_, std::abs(energy(run) - e0_) / std::abs(e0_));
   }
 
- private:
+private:
   double e0_ = 0;
 };
 
 // max over steps |L(t) - L(0)| / |L(0)|, L about the origin
 class AngularMomentumDrift : public Drift {
- public:
+public:
   void start(const SceneRun& run) override { L0_ = angular_momentum(run); }
   void observe(const SceneRun& run) override {
     best_ = std::max(best_, (angular_momentum(run) - L0_).norm() / L0_.norm());
   }
 
- private:
+private:
   V3 L0_ = V3::Zero();
 };
 
 // max over steps and bodies ||q| - 1|
 class QuaternionNormDrift : public Drift {
- public:
+public:
   void observe(const SceneRun& run) override {
     const auto& B = run.system().bodies;
     for (std::size_t b = 0; b < B.size(); ++b)
@@ -384,7 +382,7 @@ class QuaternionNormDrift : public Drift {
 
 // Z = 2 N_pairs / N over the free bodies at time `at` (end if omitted)
 class Coordination : public Probe {
- public:
+public:
   explicit Coordination(ObjectReader& r) : at_(r.number_or("at", -1)) {}
   void observe(const SceneRun& run) override {
     if (at_ >= 0 && !have_ && Window::reached(run.solver().time(), at_, run.system().dt)) {
@@ -396,7 +394,7 @@ class Coordination : public Probe {
     return at_ >= 0 ? (have_ ? z_ : kNaN) : run.coordination().z();
   }
 
- private:
+private:
   double at_;
   bool have_ = false;
   double z_ = 0;
@@ -404,7 +402,7 @@ class Coordination : public Probe {
 
 // KE / PE at the end
 class KineticToPotential : public Probe {
- public:
+public:
   double value(const SceneRun& run) const override {
     return run.solver().kinetic_energy() / run.solver().potential_energy();
   }
@@ -414,12 +412,10 @@ class KineticToPotential : public Probe {
 
 using Factory = std::function<std::unique_ptr<Probe>(ObjectReader&, const Scene&)>;
 
-template <class P>
-Factory plain() {
+template <class P> Factory plain() {
   return [](ObjectReader&, const Scene&) { return std::make_unique<P>(); };
 }
-template <class P>
-Factory with_scene() {
+template <class P> Factory with_scene() {
   return [](ObjectReader& r, const Scene& s) { return std::make_unique<P>(r, s); };
 }
 
@@ -441,17 +437,11 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
       {"mean_wall_load", with_scene<MeanWallLoad>()},
       {"wall_load", with_scene<WallLoad>()},
       {"max_force_on",
-       [](ObjectReader& r, const Scene& s) {
-         return std::make_unique<MaxForceOn>(r, s, false);
-       }},
+       [](ObjectReader& r, const Scene& s) { return std::make_unique<MaxForceOn>(r, s, false); }},
       {"time_of_max_force_on",
-       [](ObjectReader& r, const Scene& s) {
-         return std::make_unique<MaxForceOn>(r, s, true);
-       }},
+       [](ObjectReader& r, const Scene& s) { return std::make_unique<MaxForceOn>(r, s, true); }},
       {"coordination",
-       [](ObjectReader& r, const Scene&) {
-         return std::make_unique<Coordination>(r);
-       }},
+       [](ObjectReader& r, const Scene&) { return std::make_unique<Coordination>(r); }},
       {"kinetic_to_potential", plain<KineticToPotential>()},
   };
   return r;
@@ -476,7 +466,8 @@ std::unique_ptr<Probe> make_probe(const nlohmann::json& j, const Scene& s,
 
 std::vector<std::string> probe_kinds() {
   std::vector<std::string> out;
-  for (const auto& e : registry()) out.push_back(e.first);
+  for (const auto& e : registry())
+    out.push_back(e.first);
   return out;
 }
 

@@ -14,7 +14,7 @@
 namespace demkit::cases {
 
 class Probe {
- public:
+public:
   virtual ~Probe() = default;
   virtual void start(const ref::scene::SceneRun&) {}
   virtual void observe(const ref::scene::SceneRun&) {}

@@ -22,7 +22,8 @@ std::vector<std::string> find_cases(const fs::path& root, const std::string& gro
   if (!fs::is_directory(root)) throw input::InputError(root.string() + ": not a directory");
   for (const auto& e : fs::recursive_directory_iterator(root)) {
     const auto name = e.path().filename().string();
-    if (e.is_regular_file() && e.path().extension() == ".json" && name.find(".golden.") == std::string::npos &&
+    if (e.is_regular_file() && e.path().extension() == ".json" &&
+        name.find(".golden.") == std::string::npos &&
         (group.empty() || e.path().parent_path().filename() == group))
       files.push_back(e.path().string());
   }
@@ -32,7 +33,8 @@ std::vector<std::string> find_cases(const fs::path& root, const std::string& gro
 
 json quantities_json(const CaseResult& r) {
   json q = json::object();
-  for (const auto& x : r.quantities) q[x.name] = {{"reference", x.reference}, {"oracle", x.oracle}};
+  for (const auto& x : r.quantities)
+    q[x.name] = {{"reference", x.reference}, {"oracle", x.oracle}};
   return q;
 }
 
@@ -59,7 +61,8 @@ bool check_against_golden(const Case& c, const CaseResult& r, json& entry) {
     const auto rep = compare_with_golden(c, r, input::load_json_file(c.golden_file()));
     pass = rep.pass;
     json lines = json::array();
-    for (const auto& l : rep.lines) lines.push_back(l.text);
+    for (const auto& l : rep.lines)
+      lines.push_back(l.text);
     entry["check"] = lines;
   }
   entry["pass"] = pass;
@@ -91,7 +94,8 @@ json restitution_sweep(std::string& csv) {
         char line[160];
         std::snprintf(line, sizeof line, "%g,%g,%d,%.10g,%.10g\n", k2, e, lf ? 1 : 0, ro, rr);
         csv += line;
-        rows.push_back({{"k2", k2}, {"e", e}, {"limit_force", lf}, {"oracle", ro}, {"reference", rr}});
+        rows.push_back(
+            {{"k2", k2}, {"e", e}, {"limit_force", lf}, {"oracle", ro}, {"reference", rr}});
       }
     }
   }
@@ -176,8 +180,9 @@ int write_report(const std::string& root, const std::string& out_dir) {
   summary["restitution_vs_e"] = restitution_sweep(csv);
   ref::io::write_file_atomically((out / "data" / "restitution_vs_e.csv").string(), csv);
   ref::io::write_file_atomically((out / "summary.json").string(), summary.dump(1));
-  std::cerr << files.size() - failed << "/" << files.size() << " single cases and " << scene_total - scene_failed << "/"
-            << scene_total << " scene cases pass; wrote " << (out / "summary.json").string() << "\n";
+  std::cerr << files.size() - failed << "/" << files.size() << " single cases and "
+            << scene_total - scene_failed << "/" << scene_total << " scene cases pass; wrote "
+            << (out / "summary.json").string() << "\n";
   return failed == 0 && scene_failed == 0 ? 0 : 1;
 }
 

@@ -4,13 +4,13 @@
 #include <limits>
 #include <stdexcept>
 
-#include "input/oracle_law.hpp"
-#include "reference/scene/law_params.hpp"
 #include "demkit/oracles/capture.hpp"
 #include "demkit/oracles/closed_forms.hpp"
 #include "demkit/oracles/collision.hpp"
 #include "demkit/oracles/path.hpp"
+#include "input/oracle_law.hpp"
 #include "reference/contact/eepa.hpp"
+#include "reference/scene/law_params.hpp"
 #include "reference/single/two_body.hpp"
 
 namespace demkit::cases {
@@ -18,14 +18,14 @@ namespace {
 
 using nlohmann::json;
 
-
 // Peak-overlap estimate on the k1 curve without damping or adhesion: 1/2 m v^2 = k1 d^(n+1)/(n+1).
 double energy_overlap(const input::LawBlock& l, double m, double v0) {
   return std::pow((l.n + 1) * m * v0 * v0 / (2 * l.k1), 1.0 / (l.n + 1));
 }
 
 double eepa_time_scale(const input::LawBlock& l, double m, double v0) {
-  const double k2_eff = l.n == 1.0 ? l.k2 : l.n * l.k2 * std::pow(energy_overlap(l, m, v0), l.n - 1);
+  const double k2_eff =
+      l.n == 1.0 ? l.k2 : l.n * l.k2 * std::pow(energy_overlap(l, m, v0), l.n - 1);
   return std::sqrt(m / k2_eff);
 }
 
@@ -42,9 +42,12 @@ void add_collision_quantities(CaseResult& r, const ref::CollisionOutcome& ref_ou
     r.quantities.push_back({"max_force", ref_out.max_force, orc.max_force});
 }
 
-void loops(CaseResult& r, const ref::CollisionOutcome& ref_out, const oracles::CollisionResult& orc) {
-  for (const auto& s : ref_out.trace) r.reference_loop.push_back({s.delta, s.f_n});
-  for (const auto& s : orc.trajectory) r.oracle_loop.push_back({s[0], s[2]});
+void loops(CaseResult& r, const ref::CollisionOutcome& ref_out,
+           const oracles::CollisionResult& orc) {
+  for (const auto& s : ref_out.trace)
+    r.reference_loop.push_back({s.delta, s.f_n});
+  for (const auto& s : orc.trajectory)
+    r.oracle_loop.push_back({s[0], s[2]});
 }
 
 CaseResult run(const Case& c, const CollisionSpec& s, const RunOptions& opt) {
@@ -61,7 +64,8 @@ CaseResult run(const Case& c, const CollisionSpec& s, const RunOptions& opt) {
   cs.v0 = v0;
   cs.dt = r.dt;
   cs.want_trace = opt.want_loops;
-  const auto out = ref::collide_eepa(ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law)), cs);
+  const auto out =
+      ref::collide_eepa(ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law)), cs);
   r.quantities.push_back({"v0", v0, v0});
   add_collision_quantities(r, out, orc);
   if (opt.want_loops) loops(r, out, orc);
@@ -75,8 +79,8 @@ CaseResult run(const Case&, const CaptureSpec& s, const RunOptions& opt) {
   const double vc = oracles::capture_velocity(law);
   r.time_scale = std::sqrt(s.body.mass_star / s.body.law.k2);
   r.dt = opt.dt_factor.value_or(s.dt_factor) * r.time_scale;
-  const double vr = ref::capture_velocity_eepa(ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law)),
-                                               s.body.mass_star, r.dt, 1e-10);
+  const double vr = ref::capture_velocity_eepa(
+      ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law)), s.body.mass_star, r.dt, 1e-10);
   r.quantities.push_back({"capture_velocity", vr, vc});
   if (const auto cf = oracles::capture_velocity_closed_form(law))
     r.quantities.push_back({"capture_velocity_closed_form", vr, *cf});
@@ -90,7 +94,8 @@ CaseResult run(const Case&, const PathSpec& s, const RunOptions& opt) {
   path.push_back(s.waypoints[0]);
   for (std::size_t k = 1; k < s.waypoints.size(); ++k) {
     for (int i = 1; i <= s.steps_per_segment; ++i)
-      path.push_back(s.waypoints[k - 1] + (s.waypoints[k] - s.waypoints[k - 1]) * i / s.steps_per_segment);
+      path.push_back(s.waypoints[k - 1] +
+                     (s.waypoints[k] - s.waypoints[k - 1]) * i / s.steps_per_segment);
     ends.push_back(path.size() - 1);
   }
   const auto orc = oracles::path_oracle(input::to_oracle_law(s.body.law, s.body.mass_star), path);
@@ -108,8 +113,10 @@ CaseResult run(const Case&, const PathSpec& s, const RunOptions& opt) {
     ref_dp[i] = ref::delta_p_of(st, c.n);
     max_err = std::max(max_err, std::abs(f.f_hys - orc[i].f_hys));
     fscale = std::max(fscale, std::abs(orc[i].f_hys));
-    if (std::string(ref::branch_name(f.branch)) != oracles::branch_name(orc[i].branch)) ++mismatches;
-    if (i == 0 || f.branch != last_ref) ref_seq += std::string(ref_seq.empty() ? "" : ",") + ref::branch_name(f.branch);
+    if (std::string(ref::branch_name(f.branch)) != oracles::branch_name(orc[i].branch))
+      ++mismatches;
+    if (i == 0 || f.branch != last_ref)
+      ref_seq += std::string(ref_seq.empty() ? "" : ",") + ref::branch_name(f.branch);
     if (i == 0 || orc[i].branch != last_orc)
       orc_seq += std::string(orc_seq.empty() ? "" : ",") + oracles::branch_name(orc[i].branch);
     last_ref = f.branch;
@@ -135,7 +142,8 @@ CaseResult run(const Case&, const TangentialSpec& s, const RunOptions& opt) {
   CaseResult r;
   r.dt = s.dt;
   std::vector<double> load;
-  for (int i = 1; i <= 200; ++i) load.push_back(s.load_to * i / 200.0);
+  for (int i = 1; i <= 200; ++i)
+    load.push_back(s.load_to * i / 200.0);
   const auto c = ref::make_eepa_coeffs(ref::scene::eepa_params(s.body.law));
   const auto out = ref::tangential_ramp(c, s.body.mass_star, load, s.hold, s.v_t, s.dt,
                                         static_cast<std::size_t>(s.steps));
@@ -144,9 +152,10 @@ CaseResult run(const Case&, const TangentialSpec& s, const RunOptions& opt) {
   std::vector<double> hold_path = load;
   hold_path.push_back(s.hold);
   const auto np = oracles::path_oracle(law, hold_path).back();
-  const auto ss = oracles::stick_slip(law, s.body.law.kt, s.body.law.mu, np.f_hys, s.hold,
-                                      s.body.law.total_normal_limit ? oracles::FrictionLimit::total_normal
-                                                                    : oracles::FrictionLimit::eq13);
+  const auto ss =
+      oracles::stick_slip(law, s.body.law.kt, s.body.law.mu, np.f_hys, s.hold,
+                          s.body.law.total_normal_limit ? oracles::FrictionLimit::total_normal
+                                                        : oracles::FrictionLimit::eq13);
   r.quantities.push_back({"slip_onset_displacement", out.slip_onset_displacement, ss.slip_onset});
   r.quantities.push_back({"sliding_force", out.sliding_force, ss.sliding_force});
   if (opt.want_loops)
@@ -168,7 +177,8 @@ CaseResult run(const Case&, const RollingSpec& s, const RunOptions& opt) {
   const auto p = oracles::path_oracle(law, {s.delta});
   const double lever = *s.body.radius - 0.5 * s.delta;
   const double t_rest =
-      oracles::rolling_spin_down(s.body.law.mu_r, p[0].f_hys, lever, s.inertia, s.omega0).time_to_rest;
+      oracles::rolling_spin_down(s.body.law.mu_r, p[0].f_hys, lever, s.inertia, s.omega0)
+          .time_to_rest;
   r.quantities.push_back({"time_to_rest", out.time_to_rest, t_rest});
   r.quantities.push_back({"final_spin", out.final_spin, 0.0});
   if (opt.want_loops)
@@ -183,7 +193,8 @@ CaseResult run(const Case&, const HertzImpactSpec& s, const RunOptions& opt) {
   CaseResult r;
   const auto hc = ref::make_hertz_mindlin_coeffs(ref::scene::hertz_mindlin_params(s.hm));
   // time scale from the normal stiffness 2 E* sqrt(R d) at the Hertz peak overlap
-  const double dmax = std::pow(15 * s.mass * s.v0 * s.v0 / (16 * hc.E_star * std::sqrt(s.radius)), 0.4);
+  const double dmax =
+      std::pow(15 * s.mass * s.v0 * s.v0 / (16 * hc.E_star * std::sqrt(s.radius)), 0.4);
   r.time_scale = std::sqrt(s.mass / (2 * hc.E_star * std::sqrt(s.radius * dmax)));
   r.dt = opt.dt_factor.value_or(s.dt_factor) * r.time_scale;
   ref::CollisionSetup cs;
@@ -209,8 +220,12 @@ CaseResult run(const Case&, const HertzImpactSpec& s, const RunOptions& opt) {
   return r;
 }
 
-CaseResult run(const Case& c, const SceneSpec& s, const RunOptions& opt) { return run_scene_case(c, s, opt); }
-CaseResult run(const Case& c, const UniaxialSpec& s, const RunOptions& opt) { return run_uniaxial_case(c, s, opt); }
+CaseResult run(const Case& c, const SceneSpec& s, const RunOptions& opt) {
+  return run_scene_case(c, s, opt);
+}
+CaseResult run(const Case& c, const UniaxialSpec& s, const RunOptions& opt) {
+  return run_uniaxial_case(c, s, opt);
+}
 
 }  // namespace
 

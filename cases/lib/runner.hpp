@@ -39,9 +39,9 @@ struct RunOptions {
   std::optional<double> dt_factor;  // overrides the case's
   bool want_loops = false;
   // Scene cases:
-  double dt_scale = 1;                 // multiplies the scene's dt
-  std::optional<std::uint64_t> seed;   // replaces the scene's seed
-  std::string out_dir;                 // where the scene's outputs go ("" = none)
+  double dt_scale = 1;                // multiplies the scene's dt
+  std::optional<std::uint64_t> seed;  // replaces the scene's seed
+  std::string out_dir;                // where the scene's outputs go ("" = none)
 };
 
 CaseResult run_case(const Case& c, const RunOptions& opt = {});

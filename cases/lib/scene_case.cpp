@@ -28,7 +28,8 @@ std::vector<Measure> measures_of(const json& m) {
   return out;
 }
 
-RunOutput run_once(const SceneSpec& sp, const ref::scene::LoadOptions& lo, bool with_truth, const std::string& out_dir) {
+RunOutput run_once(const SceneSpec& sp, const ref::scene::LoadOptions& lo, bool with_truth,
+                   const std::string& out_dir) {
   Scene scene = ref::scene::load_scene(sp.scene, sp.where, lo);
   const auto ms = measures_of(sp.measure);
   RunOutput out;
@@ -39,7 +40,8 @@ RunOutput run_once(const SceneSpec& sp, const ref::scene::LoadOptions& lo, bool 
   for (const auto& m : ms)
     truths.push_back(make_truth(m.truth, scene, sp.where + ": measure." + m.name + ".truth"));
   if (with_truth)
-    for (const auto& t : truths) out.truths.push_back(t->evaluate(scene));
+    for (const auto& t : truths)
+      out.truths.push_back(t->evaluate(scene));
   std::vector<std::unique_ptr<Probe>> probes;
   for (const auto& m : ms)
     probes.push_back(make_probe(m.probe, scene, sp.where + ": measure." + m.name + ".probe"));
@@ -51,23 +53,28 @@ RunOutput run_once(const SceneSpec& sp, const ref::scene::LoadOptions& lo, bool 
     p->observe(run);  // t = 0
   }
   run.run([&](const SceneRun& r) {
-    for (auto& p : probes) p->observe(r);
+    for (auto& p : probes)
+      p->observe(r);
   });
   run.finish();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  for (const auto& p : probes) out.values.push_back(p->value(run));
+  for (const auto& p : probes)
+    out.values.push_back(p->value(run));
   out.files = run.written();
   return out;
 }
 
-json number_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json number_or_null(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
 
 SceneSpec read_scene_spec(ObjectReader& top, const std::string& file) {
   SceneSpec s;
   s.scene = top.value("scene");
   s.where = file + ": scene";
   s.measure = top.value("measure");
-  if (!s.measure.is_object() || s.measure.empty()) top.fail("measure", "must be a non-empty object of quantities");
+  if (!s.measure.is_object() || s.measure.empty())
+    top.fail("measure", "must be a non-empty object of quantities");
   // Validate: the scene loads, every probe / truth / tolerance parses against it.
   const Scene scene = ref::scene::load_scene(s.scene, s.where);
   for (auto it = s.measure.begin(); it != s.measure.end(); ++it) {
@@ -100,7 +107,8 @@ CaseResult run_scene_case(const Case& c, const SceneSpec& s, const RunOptions& o
   r.features = o.features;
   const auto ms = measures_of(s.measure);
   for (std::size_t i = 0; i < ms.size(); ++i)
-    r.quantities.push_back({ms[i].name, number_or_null(o.values[i]), o.truths[i].live ? number_or_null(o.truths[i].value) : json(nullptr)});
+    r.quantities.push_back({ms[i].name, number_or_null(o.values[i]),
+                            o.truths[i].live ? number_or_null(o.truths[i].value) : json(nullptr)});
   return r;
 }
 

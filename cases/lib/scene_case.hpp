@@ -31,8 +31,8 @@
 //   wall_load {wall}             normal load at the end
 //   max_force_on {body, along}   largest contact force on the body along `along` (fixed bodies too)
 //   time_of_max_force_on {body, along}
-//   coordination {at}            Z = 2 N_pairs / N over the free bodies at time `at` (end if omitted)
-//   kinetic_to_potential {}      KE / PE at the end (PE datum z = 0 along -g)
+//   coordination {at}            Z = 2 N_pairs / N over the free bodies at time `at` (end if
+//   omitted) kinetic_to_potential {}      KE / PE at the end (PE datum z = 0 along -g)
 // TRUTH (one key):
 //   oracle_collision {between, output: restitution|contact_time|max_overlap|max_force, contacts: 1}
 //        oracles::collide with the pair's law block and m* of the two bodies (k identical
@@ -48,12 +48,11 @@
 //        1/2 between spheres, integrated along the oracle's trajectory); refuses a case whose
 //        slip would stop (then the answer depends on the tangential stiffness)
 //   static_overlap {body, wall}  Hertz (3 m g_n / (4 E* sqrt(R)))^(2/3), linear m g_n / k
-//   rolling_incline {body, wall, along}   a = (g_t - mu_r g_n) / (1 + I / (m rho^2)), rho = R - delta
-//   initial {body, of: velocity|omega, along}   the value at t = 0 (a quantity that must not change)
-//   weight {}                    sum of m |g| over the free bodies
-//   zero {}                      0 (a conservation law)
-//   published {value, source}    a number from the literature
-//   ensemble {seeds: [..]}       regression: mean of the probe over the seeds (golden only)
+//   rolling_incline {body, wall, along}   a = (g_t - mu_r g_n) / (1 + I / (m rho^2)), rho = R -
+//   delta initial {body, of: velocity|omega, along}   the value at t = 0 (a quantity that must not
+//   change) weight {}                    sum of m |g| over the free bodies zero {} 0 (a
+//   conservation law) published {value, source}    a number from the literature ensemble {seeds:
+//   [..]}       regression: mean of the probe over the seeds (golden only)
 // TOLERANCE:
 //   {abs_tol | rel_tol, why}     stated
 //   {dt_study: {scale: 2, safety: 10, floor_rel: 1e-8, floor_abs: 0, expected_order: 1}}

@@ -41,7 +41,8 @@ Tolerance read_tolerance(const json& j, const std::string& where) {
     t.floor_rel = d.number_or("floor_rel", 0);
     d.finish();
   } else {
-    if (!r.has("abs_tol") && !r.has("rel_tol")) r.fail("abs_tol", "give abs_tol and/or rel_tol with why, or dt_study, or ensemble");
+    if (!r.has("abs_tol") && !r.has("rel_tol"))
+      r.fail("abs_tol", "give abs_tol and/or rel_tol with why, or dt_study, or ensemble");
     t.abs_tol = r.number_or("abs_tol", 0);
     t.rel_tol = r.number_or("rel_tol", 0);
     if (!(t.abs_tol >= 0 && t.rel_tol >= 0)) r.fail("abs_tol", "tolerances must be >= 0");
@@ -63,12 +64,14 @@ json make_scene_golden(const Case& c, const SceneSpec& s) {
     truths.push_back(make_truth(m.truth, scene, s.where + ": measure." + m.name + ".truth"));
     if (tols.back().kind == Tolerance::Kind::dt_study) {
       if (scale != 0 && scale != tols.back().scale)
-        throw InputError(s.where + ": measure." + m.name + ": all dt studies of a case use the same scale");
+        throw InputError(s.where + ": measure." + m.name +
+                         ": all dt studies of a case use the same scale");
       scale = tols.back().scale;
     }
     if (const auto* ts = truths.back()->ensemble_seeds()) {
       if (!seeds.empty() && seeds != *ts)
-        throw InputError(s.where + ": measure." + m.name + ": all ensembles of a case use the same seeds");
+        throw InputError(s.where + ": measure." + m.name +
+                         ": all ensembles of a case use the same seeds");
       seeds = *ts;
     }
   }
@@ -94,17 +97,22 @@ json make_scene_golden(const Case& c, const SceneSpec& s) {
     why.precision(3);
     if (t.kind == Tolerance::Kind::ensemble) {
       double mean = 0, var = 0;
-      for (const auto& r : ens) mean += r.values[i];
+      for (const auto& r : ens)
+        mean += r.values[i];
       mean /= static_cast<double>(ens.size());
-      for (const auto& r : ens) var += (r.values[i] - mean) * (r.values[i] - mean);
+      for (const auto& r : ens)
+        var += (r.values[i] - mean) * (r.values[i] - mean);
       const double sd = std::sqrt(var / static_cast<double>(ens.size() - 1));
       const double tol = std::max({t.k * sd, t.floor_abs, t.floor_rel * std::abs(mean)});
       e["value"] = mean;
       e["abs_tol"] = tol;
-      why << "regression value (the solver's own output, not an independent truth): mean over seeds [";
-      for (std::size_t k = 0; k < seeds.size(); ++k) why << (k ? ", " : "") << seeds[k];
+      why << "regression value (the solver's own output, not an independent truth): mean over "
+             "seeds [";
+      for (std::size_t k = 0; k < seeds.size(); ++k)
+        why << (k ? ", " : "") << seeds[k];
       why << "] = " << mean << ", sample standard deviation " << sd << " (values";
-      for (const auto& r : ens) why << ' ' << r.values[i];
+      for (const auto& r : ens)
+        why << ' ' << r.values[i];
       why << "); tolerance " << t.k << " sd";
       if (tol > t.k * sd) why << " (floor " << tol << ")";
     } else {
@@ -115,22 +123,28 @@ json make_scene_golden(const Case& c, const SceneSpec& s) {
         if (t.rel_tol > 0) e["rel_tol"] = t.rel_tol;
         why << "tolerance: " << t.why;
       } else {
-        const double err = std::abs(nominal.values[i] - tv.value), err_c = std::abs(coarse->values[i] - tv.value);
-        const double order = (err > 0 && err_c > 0) ? std::log(err_c / err) / std::log(t.scale) : kNaN;
+        const double err = std::abs(nominal.values[i] - tv.value),
+                     err_c = std::abs(coarse->values[i] - tv.value);
+        const double order =
+            (err > 0 && err_c > 0) ? std::log(err_c / err) / std::log(t.scale) : kNaN;
         // The error of a contact that starts and ends inside a step depends on where in the step
         // it does; a lucky phase can make the error at dt small. So the bound at dt is the larger
         // of the measured error and the coarse error scaled down by the expected order.
         const double bound = std::max(err, err_c / std::pow(t.scale, t.expected_order));
-        const double tol = std::max({t.safety * bound, t.floor_abs, t.floor_rel * std::abs(tv.value)});
+        const double tol =
+            std::max({t.safety * bound, t.floor_abs, t.floor_rel * std::abs(tv.value)});
         e["abs_tol"] = tol;
-        why << "dt study: |reference - truth| = " << err << " at dt = " << nominal.dt << " s and " << err_c << " at "
-            << t.scale << " dt";
+        why << "dt study: |reference - truth| = " << err << " at dt = " << nominal.dt << " s and "
+            << err_c << " at " << t.scale << " dt";
         if (std::isfinite(order)) why << ", observed order " << order;
         why << " (expected " << t.expected_order
-            << (t.expected_order == 1 ? ": the solver has no event handling, the contact starts and ends inside a step, "
-                                        "and where in the step it does changes with dt, so a two-point order is noisy" : "")
-            << "); tolerance " << t.safety << "x max(error at dt, error at " << t.scale << " dt / " << t.scale << "^"
-            << t.expected_order << ")";
+            << (t.expected_order == 1
+                    ? ": the solver has no event handling, the contact starts and ends inside a "
+                      "step, "
+                      "and where in the step it does changes with dt, so a two-point order is noisy"
+                    : "")
+            << "); tolerance " << t.safety << "x max(error at dt, error at " << t.scale << " dt / "
+            << t.scale << "^" << t.expected_order << ")";
         if (tol > t.safety * bound) why << " (floor " << tol << ")";
       }
     }

@@ -18,8 +18,7 @@ std::string num(double x, int digits) {
 
 V3 unit_vector(ObjectReader& r, const char* key) {
   const auto& v = r.value(key);
-  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
-      !v[2].is_number())
+  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() || !v[2].is_number())
     r.fail(key, "must be an array of 3 numbers");
   const V3 x(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
   if (!(x.norm() > 0) || !x.allFinite()) r.fail(key, "must be a finite non-zero vector");
@@ -28,9 +27,12 @@ V3 unit_vector(ObjectReader& r, const char* key) {
 
 std::uint32_t body_ref(const json& j, const Scene& s, const std::string& where) {
   std::string name;
-  if (j.is_string()) name = j.get<std::string>();
-  else if (j.is_number_integer()) name = std::to_string(j.get<long long>());
-  else throw InputError(where + ": must name a body (its name or index)");
+  if (j.is_string())
+    name = j.get<std::string>();
+  else if (j.is_number_integer())
+    name = std::to_string(j.get<long long>());
+  else
+    throw InputError(where + ": must name a body (its name or index)");
   const auto b = s.find_body(name);
   if (!b) throw InputError(where + ": no body \"" + name + "\" in the scene");
   return *b;

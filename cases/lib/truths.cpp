@@ -19,16 +19,16 @@ using nlohmann::json;
 using namespace scene_view;
 
 class Based : public Truth {
- public:
+public:
   explicit Based(std::string where) : where_(std::move(where)) {}
 
- protected:
+protected:
   std::string where_;
 };
 
 // oracles::collide / oracles::hertz_mindlin_collision of the pair's (or the wall's) law
 class OracleCollision : public Based {
- public:
+public:
   OracleCollision(ObjectReader& r, const Scene& s, std::string where)
       : Based(std::move(where)), between_(between_of(r, s)), output_(r.string("output")) {
     const bool ok = output_ == "restitution" || output_ == "contact_time" ||
@@ -37,8 +37,7 @@ class OracleCollision : public Based {
     if (r.has("contacts")) {
       const auto& c = r.value("contacts");
       if (!c.is_number_integer() || c.get<int>() < 1 || c.get<int>() > kMaxParallelContacts)
-        r.fail("contacts",
-               "must be an integer 1 ... " + std::to_string(kMaxParallelContacts));
+        r.fail("contacts", "must be an integer 1 ... " + std::to_string(kMaxParallelContacts));
       contacts_ = c.get<int>();
     }
   }
@@ -53,12 +52,12 @@ class OracleCollision : public Based {
               : output_ == "max_overlap"  ? r.max_overlap
                                           : c.contacts * r.max_force;
     t.why = "oracle: " +
-            std::string(c.hertz ? "oracles::hertz_mindlin_collision" : "oracles::collide") +
-            " (" + c.law_text + ", v0 = " + num(c.v0) + " m/s)";
+            std::string(c.hertz ? "oracles::hertz_mindlin_collision" : "oracles::collide") + " (" +
+            c.law_text + ", v0 = " + num(c.v0) + " m/s)";
     return t;
   }
 
- private:
+private:
   Between between_;
   std::string output_;
   int contacts_ = 1;
@@ -66,7 +65,7 @@ class OracleCollision : public Based {
 
 // undamped Hertz closed form (walls: E* from the block; pairs: Hertz–Mindlin or n = 1.5 EEPA)
 class HertzImpact : public Based {
- public:
+public:
   HertzImpact(ObjectReader& r, const Scene& s, std::string where)
       : Based(std::move(where)), between_(between_of(r, s)), output_(r.string("output")) {
     if (output_ != "contact_time" && output_ != "max_overlap" && output_ != "max_force")
@@ -74,8 +73,7 @@ class HertzImpact : public Based {
     if (r.has("contacts")) {
       const auto& c = r.value("contacts");
       if (!c.is_number_integer() || c.get<int>() < 1 || c.get<int>() > kMaxParallelContacts)
-        r.fail("contacts",
-               "must be an integer 1 ... " + std::to_string(kMaxParallelContacts));
+        r.fail("contacts", "must be an integer 1 ... " + std::to_string(kMaxParallelContacts));
     }
   }
   TruthValue evaluate(const Scene& s) const override {
@@ -123,14 +121,14 @@ class HertzImpact : public Based {
     return t;
   }
 
- private:
+private:
   Between between_;
   std::string output_;
 };
 
 // A body and what it hits ("against": a body or "wall:NAME"), and what is asked about it.
 class ImpactOf : public Based {
- public:
+public:
   ImpactOf(ObjectReader& r, const Scene& s, std::string where, bool oblique)
       : Based(std::move(where)) {
     const std::uint32_t body = body_of(r, "body", s);
@@ -152,14 +150,14 @@ class ImpactOf : public Based {
     }
   }
 
- protected:
+protected:
   Between between_;
   SlidingQuery q_;
 };
 
 // rigid-body impulses of a collision that slides throughout
 class SlidingImpact : public ImpactOf {
- public:
+public:
   SlidingImpact(ObjectReader& r, const Scene& s, std::string where)
       : ImpactOf(r, s, std::move(where), false) {}
   TruthValue evaluate(const Scene& s) const override {
@@ -173,7 +171,7 @@ class SlidingImpact : public ImpactOf {
 
 // oracles::oblique_impact (stick–slip events, spin) on a plane wall or a fixed sphere
 class ObliqueImpact : public ImpactOf {
- public:
+public:
   ObliqueImpact(ObjectReader& r, const Scene& s, std::string where)
       : ImpactOf(r, s, std::move(where), true) {}
   TruthValue evaluate(const Scene& s) const override {
@@ -235,7 +233,7 @@ class ObliqueImpact : public ImpactOf {
 // static_overlap: Hertz (3 m g_n / (4 E* sqrt(R)))^(2/3), linear m g_n / k; rolling_incline:
 // a = (g_t - mu_r g_n) / (1 + I / (m rho^2)), rho = R - delta
 class OnWall : public Based {
- public:
+public:
   OnWall(ObjectReader& r, const Scene& s, std::string where, bool rolling)
       : Based(std::move(where)), rolling_(rolling) {
     body_ = body_of(r, "body", s);
@@ -258,8 +256,8 @@ class OnWall : public Based {
     if (w.hertz_mindlin) {
       const double E = e_star_of(*w.hertz_mindlin);
       delta = std::pow(3 * m * gn / (4 * E * std::sqrt(R)), 2.0 / 3.0);
-      t.why = "closed form: Hertz static overlap (3 m g_n / (4 E* sqrt(R)))^(2/3), E* = " +
-              num(E) + " Pa";
+      t.why = "closed form: Hertz static overlap (3 m g_n / (4 E* sqrt(R)))^(2/3), E* = " + num(E) +
+              " Pa";
     } else {
       delta = m * gn / w.linear->k1;
       t.why = "closed form: linear static overlap m g_n / k";
@@ -282,7 +280,7 @@ class OnWall : public Based {
     return t;
   }
 
- private:
+private:
   bool rolling_;
   std::uint32_t body_ = 0;
   std::size_t wall_ = 0;
@@ -291,7 +289,7 @@ class OnWall : public Based {
 
 // the value at t = 0 (a quantity that must not change)
 class Initial : public Based {
- public:
+public:
   Initial(ObjectReader& r, const Scene& s, std::string where)
       : Based(std::move(where)), body_(body_of(r, "body", s)), of_(r.string("of")) {
     if (of_ != "velocity" && of_ != "omega") r.fail("of", "must be velocity or omega");
@@ -305,7 +303,7 @@ class Initial : public Based {
     return t;
   }
 
- private:
+private:
   std::uint32_t body_;
   std::string of_;
   V3 along_;
@@ -313,7 +311,7 @@ class Initial : public Based {
 
 // sum of m |g| over the free bodies
 class Weight : public Truth {
- public:
+public:
   TruthValue evaluate(const Scene& s) const override {
     const auto& B = s.system.bodies;
     double W = 0;
@@ -328,7 +326,7 @@ class Weight : public Truth {
 
 // 0 (a conservation law)
 class Zero : public Truth {
- public:
+public:
   TruthValue evaluate(const Scene&) const override {
     TruthValue t;
     t.value = 0;
@@ -339,7 +337,7 @@ class Zero : public Truth {
 
 // a number from the literature
 class Published : public Truth {
- public:
+public:
   explicit Published(ObjectReader& r) : value_(r.number("value")), source_(r.string("source")) {}
   TruthValue evaluate(const Scene&) const override {
     TruthValue t;
@@ -348,14 +346,14 @@ class Published : public Truth {
     return t;
   }
 
- private:
+private:
   double value_;
   std::string source_;
 };
 
 // regression: mean of the probe over the seeds (golden only)
 class Ensemble : public Truth {
- public:
+public:
   explicit Ensemble(ObjectReader& r) {
     const auto& a = r.value("seeds");
     if (!a.is_array() || a.size() < 3)
@@ -374,15 +372,14 @@ class Ensemble : public Truth {
   }
   const std::vector<std::uint64_t>* ensemble_seeds() const override { return &seeds_; }
 
- private:
+private:
   std::vector<std::uint64_t> seeds_;
 };
 
 using Factory =
     std::function<std::unique_ptr<Truth>(ObjectReader&, const Scene&, const std::string&)>;
 
-template <class T>
-Factory located() {
+template <class T> Factory located() {
   return [](ObjectReader& r, const Scene& s, const std::string& w) {
     return std::make_unique<T>(r, s, w);
   };
@@ -403,16 +400,14 @@ const std::vector<std::pair<std::string, Factory>>& registry() {
          return std::make_unique<OnWall>(r, s, w, true);
        }},
       {"initial", located<Initial>()},
-      {"weight", [](ObjectReader&, const Scene&, const std::string&) { return std::make_unique<Weight>(); }},
-      {"zero", [](ObjectReader&, const Scene&, const std::string&) { return std::make_unique<Zero>(); }},
-      {"published",
-       [](ObjectReader& r, const Scene&, const std::string&) {
-         return std::make_unique<Published>(r);
-       }},
-      {"ensemble",
-       [](ObjectReader& r, const Scene&, const std::string&) {
-         return std::make_unique<Ensemble>(r);
-       }},
+      {"weight",
+       [](ObjectReader&, const Scene&, const std::string&) { return std::make_unique<Weight>(); }},
+      {"zero",
+       [](ObjectReader&, const Scene&, const std::string&) { return std::make_unique<Zero>(); }},
+      {"published", [](ObjectReader& r, const Scene&,
+                       const std::string&) { return std::make_unique<Published>(r); }},
+      {"ensemble", [](ObjectReader& r, const Scene&,
+                      const std::string&) { return std::make_unique<Ensemble>(r); }},
   };
   return r;
 }
@@ -429,7 +424,8 @@ std::unique_ptr<Truth> make_truth(const json& j, const Scene& s, const std::stri
       std::find_if(reg.begin(), reg.end(), [&](const auto& e) { return e.first == kind; });
   if (it == reg.end()) {
     std::string kinds;
-    for (const auto& e : reg) kinds += (kinds.empty() ? "" : ", ") + e.first;
+    for (const auto& e : reg)
+      kinds += (kinds.empty() ? "" : ", ") + e.first;
     throw InputError(where + ": unknown truth \"" + kind + "\" (" + kinds + ")");
   }
   auto t = it->second(r, s, where);

@@ -22,7 +22,7 @@ struct TruthValue {
 };
 
 class Truth {
- public:
+public:
   virtual ~Truth() = default;
   virtual TruthValue evaluate(const ref::scene::Scene& s) const = 0;
   // The seeds of an ensemble truth; nullptr for every other kind.

@@ -8,18 +8,18 @@
 #include <filesystem>
 #include <iostream>
 
-#include "reference/scene/law_params.hpp"
 #include "cases/lib/case_file.hpp"
 #include "cases/lib/runner.hpp"
 #include "cases/lib/uniaxial_jobs.hpp"
 #include "input/law_block.hpp"
 #include "reference/io/atomic_file.hpp"
 #include "reference/protocol/uniaxial_setup.hpp"
+#include "reference/scene/law_params.hpp"
 
 namespace demkit::cases {
 namespace fs = std::filesystem;
-using nlohmann::json;
 using input::ObjectReader;
+using nlohmann::json;
 
 namespace {
 
@@ -44,12 +44,18 @@ ObjectReader sub(ObjectReader& top, const char* key) {
   return ObjectReader(j ? *j : empty, top.field(key));
 }
 
-ref::HertzMindlinParams wall_block(ObjectReader& walls, const char* key, const ref::HertzMindlinParams& def, json& echo) {
-  json merged = {{"G", def.G}, {"nu", def.nu}, {"G_wall", def.G_wall}, {"nu_wall", def.nu_wall},
-                 {"mu_wall", def.mu_wall}, {"e", def.e}};
+ref::HertzMindlinParams wall_block(ObjectReader& walls, const char* key,
+                                   const ref::HertzMindlinParams& def, json& echo) {
+  json merged = {{"G", def.G},
+                 {"nu", def.nu},
+                 {"G_wall", def.G_wall},
+                 {"nu_wall", def.nu_wall},
+                 {"mu_wall", def.mu_wall},
+                 {"e", def.e}};
   if (const json* j = walls.find(key)) {
     if (!j->is_object()) walls.fail(key, "must be a Hertz–Mindlin block");
-    for (auto it = j->begin(); it != j->end(); ++it) merged[it.key()] = it.value();
+    for (auto it = j->begin(); it != j->end(); ++it)
+      merged[it.key()] = it.value();
   }
   ObjectReader r(merged, walls.field(key));
   const auto b = input::read_hertz_mindlin(r);
@@ -92,7 +98,9 @@ Stat stat(const std::vector<double>& v) {
   return s;
 }
 
-json num_or_null(double x) { return std::isfinite(x) ? json(x) : json(nullptr); }
+json num_or_null(double x) {
+  return std::isfinite(x) ? json(x) : json(nullptr);
+}
 
 json stat_json(const Stat& s) {
   json j = {{"mean", num_or_null(s.mean)}, {"sd", num_or_null(s.sd)}, {"per_seed", s.per_seed}};
@@ -111,9 +119,18 @@ std::string kpa_name(double sigma) {
   return b;
 }
 
-const char* const kLevelFields[] = {"sigma_u", "strain_at_peak", "porosity_c", "Z_peak", "f_atp",
-                                    "bulk_plasticity", "inertial_number_max", "rumpf", "rumpf_x",
-                                    "sigma_cross", "H_c", "H_sigma1"};
+const char* const kLevelFields[] = {"sigma_u",
+                                    "strain_at_peak",
+                                    "porosity_c",
+                                    "Z_peak",
+                                    "f_atp",
+                                    "bulk_plasticity",
+                                    "inertial_number_max",
+                                    "rumpf",
+                                    "rumpf_x",
+                                    "sigma_cross",
+                                    "H_c",
+                                    "H_sigma1"};
 // The quantities a golden holds (regression values with the seeds' scatter).
 const char* const kGoldenFields[] = {"sigma_u", "strain_at_peak", "porosity_c", "Z_peak"};
 
@@ -125,10 +142,12 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
   auto& p = s.params;
   json& echo = s.resolved;
   // material: SPEC §6 values for the keys the case leaves out
-  json mat = {{"k1", 1000.0}, {"k2", 3500.0}, {"f0", -0.003}, {"kadh", 0.0}, {"e", 0.4}, {"mu", 0.5}, {"mu_r", 0.001}};
+  json mat = {{"k1", 1000.0}, {"k2", 3500.0}, {"f0", -0.003}, {"kadh", 0.0},
+              {"e", 0.4},     {"mu", 0.5},    {"mu_r", 0.001}};
   if (const json* m = top.find("material")) {
     if (!m->is_object()) top.fail("material", "must be a SPEC §9 law block");
-    for (auto it = m->begin(); it != m->end(); ++it) mat[it.key()] = it.value();
+    for (auto it = m->begin(); it != m->end(); ++it)
+      mat[it.key()] = it.value();
   }
   {
     ObjectReader r(mat, top.field("material"));
@@ -142,11 +161,14 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
   p.particles = positive_int(top, "particles", p.particles);
   echo["particles"] = p.particles;
   if (const json* v = top.find("sigma1")) {
-    if (!v->is_array() || v->empty()) top.fail("sigma1", "must be a non-empty array of stresses (Pa)");
+    if (!v->is_array() || v->empty())
+      top.fail("sigma1", "must be a non-empty array of stresses (Pa)");
     p.sigma1.clear();
     for (const auto& x : *v) {
-      if (!x.is_number() || !(x.get<double>() > 0)) top.fail("sigma1", "must hold positive numbers (Pa)");
-      if (!p.sigma1.empty() && !(x.get<double>() > p.sigma1.back())) top.fail("sigma1", "must ascend strictly");
+      if (!x.is_number() || !(x.get<double>() > 0))
+        top.fail("sigma1", "must hold positive numbers (Pa)");
+      if (!p.sigma1.empty() && !(x.get<double>() > p.sigma1.back()))
+        top.fail("sigma1", "must ascend strictly");
       p.sigma1.push_back(x.get<double>());
     }
   }
@@ -298,11 +320,19 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
   result["description"] = c.description;
   result["parameters"] = s.resolved;
   result["dt"] = L.dt.dt;
-  result["dt_report"] = {{"pair_scale_sqrt_m_over_k2", L.dt.pair_scale}, {"wall_scale_sqrt_m_over_k_wall", L.dt.wall_scale},
-                         {"k_wall", L.dt.k_wall}, {"v_impact", L.dt.v_impact}, {"wall_rule_dt", L.dt.wall_rule_dt},
-                         {"dt_over_wall_scale", L.dt.dt / L.dt.wall_scale}, {"warnings", L.dt.warnings}};
-  result["geometry"] = {{"area", L.area}, {"rain_top", L.rain_top}, {"mould_top", L.mould_top},
-                        {"body_volume", L.body_volume}, {"solid_volume", L.solid_volume}, {"weight", L.weight},
+  result["dt_report"] = {{"pair_scale_sqrt_m_over_k2", L.dt.pair_scale},
+                         {"wall_scale_sqrt_m_over_k_wall", L.dt.wall_scale},
+                         {"k_wall", L.dt.k_wall},
+                         {"v_impact", L.dt.v_impact},
+                         {"wall_rule_dt", L.dt.wall_rule_dt},
+                         {"dt_over_wall_scale", L.dt.dt / L.dt.wall_scale},
+                         {"warnings", L.dt.warnings}};
+  result["geometry"] = {{"area", L.area},
+                        {"rain_top", L.rain_top},
+                        {"mould_top", L.mould_top},
+                        {"body_volume", L.body_volume},
+                        {"solid_volume", L.solid_volume},
+                        {"weight", L.weight},
                         {"spheres", L.spheres}};
   result["branching"] = s.branching;
   result["jobs"] = jo.jobs;
@@ -316,25 +346,30 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
     json entry;
     entry["seed"] = seed;
     entry["fill"] = path["fill"];
-    entry["path"] = {{"steps", path["steps"]}, {"wall_seconds", path["wall_seconds"]}, {"levels", path["levels"]},
+    entry["path"] = {{"steps", path["steps"]},
+                     {"wall_seconds", path["wall_seconds"]},
+                     {"levels", path["levels"]},
                      {"balance", path["balance"]}};
     const double ss = get(path, "sphere_steps");
     sphere_steps += ss;
     task_seconds += get(path, "wall_seconds");
     fill_ss += get(path, "fill_steps") * get(path, "spheres");
     path_ss += ss;
-    tasks.push_back({{"task", "seed " + std::to_string(seed) + " path"}, {"wall_seconds", path["wall_seconds"]},
+    tasks.push_back({{"task", "seed " + std::to_string(seed) + " path"},
+                     {"wall_seconds", path["wall_seconds"]},
                      {"sphere_steps", ss}});
     json ff = json::array();
     for (std::size_t i = 0; i < p.sigma1.size(); ++i) {
-      const json lv = input::load_json_file(uniaxial::level_result_file(jo.ctx, seed, static_cast<int>(i)));
+      const json lv =
+          input::load_json_file(uniaxial::level_result_file(jo.ctx, seed, static_cast<int>(i)));
       ff.push_back(lv);
       per_level[i].push_back(lv);
       sphere_steps += get(lv, "sphere_steps");
       level_ss += get(lv, "sphere_steps");
       task_seconds += get(lv, "wall_seconds");
       tasks.push_back({{"task", "seed " + std::to_string(seed) + " level " + kpa_name(p.sigma1[i])},
-                       {"wall_seconds", lv["wall_seconds"]}, {"sphere_steps", lv["sphere_steps"]}});
+                       {"wall_seconds", lv["wall_seconds"]},
+                       {"sphere_steps", lv["sphere_steps"]}});
     }
     entry["flow_function"] = ff;
     fill_por.push_back(get(ff[0], "fill_porosity"));
@@ -359,7 +394,8 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
     e["sigma1"] = p.sigma1[i];
     for (const char* f : kLevelFields) {
       std::vector<double> v;
-      for (const auto& lv : per_level[i]) v.push_back(get(lv, f));
+      for (const auto& lv : per_level[i])
+        v.push_back(get(lv, f));
       e[f] = stat_json(stat(v));
     }
     json reached = json::array(), reasons = json::array();
@@ -374,26 +410,29 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
     ffs.push_back(e);
   }
   result["flow_function"] = ffs;
-  if (p.sigma1.size() > 1 && ffs.front()["sigma_u"]["mean"].is_number() && ffs.back()["sigma_u"]["mean"].is_number())
+  if (p.sigma1.size() > 1 && ffs.front()["sigma_u"]["mean"].is_number() &&
+      ffs.back()["sigma_u"]["mean"].is_number())
     result["sigma_u_ratio_last_first"] =
         ffs.back()["sigma_u"]["mean"].get<double>() / ffs.front()["sigma_u"]["mean"].get<double>();
   result["seeds"] = seeds;
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   result["wall_seconds"] = wall;
-  result["timing"] = {{"sphere_steps", sphere_steps},
-                      {"fill_sphere_steps", fill_ss},
-                      {"loading_sphere_steps", path_ss - fill_ss},
-                      {"level_sphere_steps", level_ss},
-                      {"task_seconds", task_seconds},
-                      {"sphere_steps_per_second_per_process", task_seconds > 0 ? sphere_steps / task_seconds : 0.0},
-                      {"sphere_steps_per_second_wall", sphere_steps / wall},
-                      {"tasks", tasks},
-                      {"machine_cores", uniaxial::default_jobs()}};
+  result["timing"] = {
+      {"sphere_steps", sphere_steps},
+      {"fill_sphere_steps", fill_ss},
+      {"loading_sphere_steps", path_ss - fill_ss},
+      {"level_sphere_steps", level_ss},
+      {"task_seconds", task_seconds},
+      {"sphere_steps_per_second_per_process", task_seconds > 0 ? sphere_steps / task_seconds : 0.0},
+      {"sphere_steps_per_second_wall", sphere_steps / wall},
+      {"tasks", tasks},
+      {"machine_cores", uniaxial::default_jobs()}};
   r.steps = static_cast<std::uint64_t>(sphere_steps / static_cast<double>(L.spheres));
   r.seconds = wall;
   r.features = "uniaxial";
   if (!opt.out_dir.empty()) {
-    ref::io::write_file_atomically((fs::path(opt.out_dir) / "result.json").string(), result.dump(1) + "\n");
+    ref::io::write_file_atomically((fs::path(opt.out_dir) / "result.json").string(),
+                                   result.dump(1) + "\n");
     r.files.push_back("result.json");
   }
   r.extra = result;
@@ -412,8 +451,10 @@ json make_uniaxial_golden(const Case& c, const UniaxialSpec& s) {
       e["abs_tol"] = s.golden_k * st["sd"].get<double>();
       char why[400];
       std::snprintf(why, sizeof why,
-                    "regression value: mean over %zu seeds (per seed %s); tolerance %g x their sample standard "
-                    "deviation %.4g (a change of the code that moves the mean by more than that is a change of "
+                    "regression value: mean over %zu seeds (per seed %s); tolerance %g x their "
+                    "sample standard "
+                    "deviation %.4g (a change of the code that moves the mean by more than that is "
+                    "a change of "
                     "the physics, not of the packing)",
                     n, st["per_seed"].dump().c_str(), s.golden_k, st["sd"].get<double>());
       e["why"] = why;
@@ -426,7 +467,8 @@ json make_uniaxial_golden(const Case& c, const UniaxialSpec& s) {
   };
   add("fill_porosity", res["fill_porosity"]);
   for (const auto& e : res["flow_function"])
-    for (const char* f : kGoldenFields) add(std::string(f) + "@" + kpa_name(e["sigma1"].get<double>()), e[f]);
+    for (const char* f : kGoldenFields)
+      add(std::string(f) + "@" + kpa_name(e["sigma1"].get<double>()), e[f]);
   json g;
   g["case"] = c.id;
   g["quantities"] = qs;

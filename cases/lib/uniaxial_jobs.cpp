@@ -31,8 +31,9 @@ struct Task {
 };
 
 pid_t spawn(const JobOptions& o, const Task& t) {
-  std::vector<std::string> args = {o.exe, "uniaxial-task", o.case_file, "--task", t.path ? "path" : "level",
-                                   "--seed", std::to_string(t.seed), "--work", o.ctx.work};
+  std::vector<std::string> args = {
+      o.exe,    "uniaxial-task",        o.case_file, "--task",  t.path ? "path" : "level",
+      "--seed", std::to_string(t.seed), "--work",    o.ctx.work};
   if (!t.path) {
     args.push_back("--level");
     args.push_back(std::to_string(t.level));
@@ -43,7 +44,8 @@ pid_t spawn(const JobOptions& o, const Task& t) {
   }
   if (o.ctx.quiet) args.push_back("--quiet");
   std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
+  for (auto& a : args)
+    argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, o.exe.c_str(), nullptr, nullptr, argv.data(), environ);
@@ -69,16 +71,19 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
   const auto& seeds = s.params.seeds;
   const int levels = static_cast<int>(s.params.sigma1.size());
   fs::create_directories(o.ctx.work);
-  for (auto seed : seeds) fs::create_directories(fs::path(o.ctx.work) / ("seed" + std::to_string(seed)));
+  for (auto seed : seeds)
+    fs::create_directories(fs::path(o.ctx.work) / ("seed" + std::to_string(seed)));
   if (o.exe.empty() || o.jobs <= 1) {
     for (auto seed : seeds) {
       run_here(s, {true, seed, -1}, o.ctx);
-      for (int i = 0; i < levels; ++i) run_here(s, {false, seed, i}, o.ctx);
+      for (int i = 0; i < levels; ++i)
+        run_here(s, {false, seed, i}, o.ctx);
     }
     return;
   }
   std::deque<Task> ready;
-  for (auto seed : seeds) ready.push_back({true, seed, -1});
+  for (auto seed : seeds)
+    ready.push_back({true, seed, -1});
   std::set<std::pair<std::uint64_t, int>> queued;
   std::set<std::uint64_t> paths_done;  // exited, successfully or not
   std::map<pid_t, Task> running;
@@ -127,14 +132,17 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
       bool more = false;
       for (auto seed : seeds)
         for (int i = 0; i < levels; ++i)
-          if (!queued.count({seed, i}) && fs::exists(checkpoint_file(o.ctx, seed, s.branching ? i : -1))) more = true;
+          if (!queued.count({seed, i}) &&
+              fs::exists(checkpoint_file(o.ctx, seed, s.branching ? i : -1)))
+            more = true;
       if (!more) break;
     }
     if (!progress) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   if (!failed.empty()) {
     std::string m = "uniaxial: " + std::to_string(failed.size()) + " task(s) failed:";
-    for (const auto& f : failed) m += " [" + f + "]";
+    for (const auto& f : failed)
+      m += " [" + f + "]";
     throw std::runtime_error(m + " (their messages are above)");
   }
 }

@@ -14,9 +14,9 @@
 namespace demkit::cases::uniaxial {
 
 struct JobOptions {
-  int jobs = 1;            // processes at a time
-  std::string exe;         // the demkit binary; "" runs every task in this process
-  std::string case_file;   // what the children load
+  int jobs = 1;           // processes at a time
+  std::string exe;        // the demkit binary; "" runs every task in this process
+  std::string case_file;  // what the children load
   TaskContext ctx;
 };
 

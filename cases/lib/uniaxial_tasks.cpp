@@ -34,20 +34,48 @@ std::string kpa(double sigma) {
 }
 
 const std::vector<std::string>& curve_columns() {
-  static const std::vector<std::string> c = {"stage", "t", "step", "H", "eps_a", "sigma_a", "eta", "Z",
-                                             "f_at", "tensile_contacts", "F_top", "F_bottom", "F_side",
-                                             "kinetic_energy", "potential_energy", "inertial_number"};
+  static const std::vector<std::string> c = {"stage",
+                                             "t",
+                                             "step",
+                                             "H",
+                                             "eps_a",
+                                             "sigma_a",
+                                             "eta",
+                                             "Z",
+                                             "f_at",
+                                             "tensile_contacts",
+                                             "F_top",
+                                             "F_bottom",
+                                             "F_side",
+                                             "kinetic_energy",
+                                             "potential_energy",
+                                             "inertial_number"};
   return c;
 }
 
 std::vector<double> curve_values(const CurveRow& r) {
-  return {static_cast<double>(static_cast<int>(r.stage)), r.t, static_cast<double>(r.step), r.H, r.eps_a,
-          r.sigma_a, r.eta, r.Z, r.f_at, r.tensile, r.F_top, r.F_bottom, r.F_side, r.ke, r.pe, r.inertial};
+  return {static_cast<double>(static_cast<int>(r.stage)),
+          r.t,
+          static_cast<double>(r.step),
+          r.H,
+          r.eps_a,
+          r.sigma_a,
+          r.eta,
+          r.Z,
+          r.f_at,
+          r.tensile,
+          r.F_top,
+          r.F_bottom,
+          r.F_side,
+          r.ke,
+          r.pe,
+          r.inertial};
 }
 
 void write_curve(const std::string& path, const std::vector<CurveRow>& rows) {
   ref::io::CsvSeries csv(path, curve_columns());
-  for (const auto& r : rows) csv.row(curve_values(r));
+  for (const auto& r : rows)
+    csv.row(curve_values(r));
   csv.finish();
 }
 
@@ -70,8 +98,8 @@ struct Progress {
     last_steps = steps;
     std::ostringstream o;
     o.precision(3);
-    o << "[" << label << "] " << to_string(s) << " t = " << t_stage << " s simulated, " << std::lround(rate)
-      << " steps/s";
+    o << "[" << label << "] " << to_string(s) << " t = " << t_stage << " s simulated, "
+      << std::lround(rate) << " steps/s";
     if (stage_estimate > t_stage && rate > 0)
       o << ", stage ETA ~" << std::lround((stage_estimate - t_stage) / dt / rate) << " s";
     std::cerr << o.str() << "\n";
@@ -81,7 +109,11 @@ struct Progress {
 json checks_json(const std::vector<BalanceCheck>& v) {
   json a = json::array();
   for (const auto& c : v)
-    a.push_back({{"moment", c.moment}, {"t", c.t}, {"residual", c.residual}, {"scale", c.scale}, {"pass", c.pass}});
+    a.push_back({{"moment", c.moment},
+                 {"t", c.t},
+                 {"residual", c.residual},
+                 {"scale", c.scale},
+                 {"pass", c.pass}});
   return a;
 }
 
@@ -109,7 +141,9 @@ json branch_json(const BranchResult& b) {
           {"branch_steps", b.steps}};
 }
 
-void write_json(const std::string& path, const json& j) { ref::io::write_file_atomically(path, j.dump(1) + "\n"); }
+void write_json(const std::string& path, const json& j) {
+  ref::io::write_file_atomically(path, j.dump(1) + "\n");
+}
 
 void save_checkpoint(const UniaxialTest& t, const std::string& path) {
   ref::io::AtomicFile f(path);
@@ -135,19 +169,23 @@ struct Recorder {
     h.row = [this](const CurveRow& r) { rows.push_back(r); };
     h.stage_end = [this](Stage s, const ref::Solver& S) {
       if (ctx.out.empty() || !spec.vtk || dir.empty()) return;
-      ref::io::write_vtk_spheres((fs::path(ctx.out) / dir / "vtk" / (std::string(to_string(s)) + ".vtk")).string(),
-                                 S.system(), S.time(), S.steps());
+      ref::io::write_vtk_spheres(
+          (fs::path(ctx.out) / dir / "vtk" / (std::string(to_string(s)) + ".vtk")).string(),
+          S.system(), S.time(), S.steps());
     };
     h.progress = [this](Stage s, double t, std::uint64_t n) { progress(s, t, n); };
     return h;
   }
   void write(const std::string& rel, std::size_t from = 0) {
     if (ctx.out.empty()) return;
-    write_curve((fs::path(ctx.out) / rel).string(), std::vector<CurveRow>(rows.begin() + static_cast<long>(from), rows.end()));
+    write_curve((fs::path(ctx.out) / rel).string(),
+                std::vector<CurveRow>(rows.begin() + static_cast<long>(from), rows.end()));
   }
 };
 
-std::uint64_t sphere_steps(const UniaxialTest& t, std::uint64_t steps) { return steps * t.layout().spheres; }
+std::uint64_t sphere_steps(const UniaxialTest& t, std::uint64_t steps) {
+  return steps * t.layout().spheres;
+}
 
 }  // namespace
 
@@ -160,10 +198,16 @@ std::string path_result_file(const TaskContext& ctx, std::uint64_t seed) {
   return (fs::path(ctx.work) / ("seed" + std::to_string(seed)) / "path.json").string();
 }
 std::string level_result_file(const TaskContext& ctx, std::uint64_t seed, int level) {
-  return (fs::path(ctx.work) / ("seed" + std::to_string(seed)) / ("level" + std::to_string(level) + ".json")).string();
+  return (fs::path(ctx.work) / ("seed" + std::to_string(seed)) /
+          ("level" + std::to_string(level) + ".json"))
+      .string();
 }
-std::string seed_dir(std::uint64_t seed) { return "seed" + std::to_string(seed); }
-std::string level_dir(std::uint64_t seed, double sigma1) { return seed_dir(seed) + "/sigma" + kpa(sigma1) + "kPa"; }
+std::string seed_dir(std::uint64_t seed) {
+  return "seed" + std::to_string(seed);
+}
+std::string level_dir(std::uint64_t seed, double sigma1) {
+  return seed_dir(seed) + "/sigma" + kpa(sigma1) + "kPa";
+}
 
 void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext& ctx) {
   const auto t0 = Clock::now();
@@ -178,8 +222,13 @@ void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext&
   rec.write(seed_dir(seed) + "/fill.csv");
   json r;
   r["seed"] = seed;
-  r["fill"] = {{"time", f.time}, {"Z", f.Z}, {"ke_pe", f.ke_pe}, {"z_change", f.z_change},
-               {"highest", f.highest}, {"steps", f.steps}, {"rain_top", t.layout().rain_top},
+  r["fill"] = {{"time", f.time},
+               {"Z", f.Z},
+               {"ke_pe", f.ke_pe},
+               {"z_change", f.z_change},
+               {"highest", f.highest},
+               {"steps", f.steps},
+               {"rain_top", t.layout().rain_top},
                {"mould_top", t.layout().mould_top}};
   const std::uint64_t fill_steps = t.solver().steps();
   json levels = json::array();
@@ -195,8 +244,12 @@ void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext&
       save_checkpoint(t, checkpoint_file(ctx, seed, static_cast<int>(i)));
       rec.write(rec.dir + "/confined.csv");
       const auto& L = t.loading();
-      levels.push_back({{"sigma1", p.sigma1[i]}, {"sigma_cross", L.sigma_cross}, {"H_sigma1", L.H_sigma1},
-                        {"eps_sigma1", L.eps_sigma1}, {"t_sigma1", L.t_sigma1}, {"steps", t.solver().steps()}});
+      levels.push_back({{"sigma1", p.sigma1[i]},
+                        {"sigma_cross", L.sigma_cross},
+                        {"H_sigma1", L.H_sigma1},
+                        {"eps_sigma1", L.eps_sigma1},
+                        {"t_sigma1", L.t_sigma1},
+                        {"steps", t.solver().steps()}});
     }
     const auto& L = t.loading();
     r["fill_porosity"] = L.have_eta_f ? json(L.eta_f) : json(nullptr);
@@ -243,10 +296,12 @@ void run_level_task(const UniaxialSpec& s, std::uint64_t seed, int level, const 
   const BranchResult b = t.branch();
   // rows: unloading, then relax + unconfined
   std::size_t split = 0;
-  while (split < rec.rows.size() && rec.rows[split].stage == Stage::unloading) ++split;
+  while (split < rec.rows.size() && rec.rows[split].stage == Stage::unloading)
+    ++split;
   if (!ctx.out.empty()) {
-    write_curve((fs::path(ctx.out) / rec.dir / "unloading.csv").string(),
-                std::vector<CurveRow>(rec.rows.begin(), rec.rows.begin() + static_cast<long>(split)));
+    write_curve(
+        (fs::path(ctx.out) / rec.dir / "unloading.csv").string(),
+        std::vector<CurveRow>(rec.rows.begin(), rec.rows.begin() + static_cast<long>(split)));
     rec.write(rec.dir + "/unconfined.csv", split);
   }
   r.update(branch_json(b));

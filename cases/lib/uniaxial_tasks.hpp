@@ -17,9 +17,9 @@
 namespace demkit::cases::uniaxial {
 
 struct TaskContext {
-  std::string work;   // checkpoints and task results
-  std::string out;    // CSV/VTK outputs ("" = none)
-  bool quiet = false; // no progress on stderr
+  std::string work;    // checkpoints and task results
+  std::string out;     // CSV/VTK outputs ("" = none)
+  bool quiet = false;  // no progress on stderr
 };
 
 void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext& ctx);

@@ -15,8 +15,8 @@ int main() {
   law.mass_star = 2.618e-6;
   const auto r = demkit::oracles::collide(law, 0.1);
   const auto c = demkit::oracles::linear_impact(1000, 2.618e-6, 0.4, 0.1);
-  std::printf("restitution %.10g contact_time %.10g max_overlap %.10g plugin_abi %d\n", r.restitution,
-              r.contact_time, r.max_overlap, consumer_plugin_abi_version());
+  std::printf("restitution %.10g contact_time %.10g max_overlap %.10g plugin_abi %d\n",
+              r.restitution, r.contact_time, r.max_overlap, consumer_plugin_abi_version());
   const bool ok = std::abs(r.restitution - c.restitution) < 1e-9 &&
                   std::abs(r.contact_time - c.contact_time) < 1e-9 * c.contact_time &&
                   std::abs(r.max_overlap - c.max_overlap) < 1e-9 * c.max_overlap;

@@ -41,19 +41,19 @@ extern "C" {
 
 /* The SPEC §9 contact-law block, already validated by demkit (k2 >= k1 > 0, f0 <= 0, ...). */
 typedef struct demkit_law_params {
-  double k1;            /* virgin loading stiffness, N/m^n */
-  double k2;            /* unloading/reloading stiffness, N/m^n */
-  double f0;            /* constant pull-off force, N, <= 0 (negative = attractive) */
-  double kadh;          /* adhesive stiffness, N/m^chi, >= 0 */
-  double n;             /* overlap exponent, > 0 */
-  double chi;           /* adhesive exponent, > 0 (= n unless given) */
-  double e;             /* restitution parameter of the dashpots, (0, 1] */
-  double kt;            /* tangential stiffness, N/m */
-  double mu;            /* sliding friction coefficient */
-  double mu_r;          /* rolling friction coefficient */
-  int friction_limit;   /* DEMKIT_FRICTION_EQ13 or DEMKIT_FRICTION_TOTAL_NORMAL */
-  int limit_force;      /* 1: f_n = max(f_n, 0) when f0 = kadh = 0 (SPEC §1 variant) */
-  double mass_star;     /* reduced mass m*, kg (0 when not given; then e = 1) */
+  double k1;          /* virgin loading stiffness, N/m^n */
+  double k2;          /* unloading/reloading stiffness, N/m^n */
+  double f0;          /* constant pull-off force, N, <= 0 (negative = attractive) */
+  double kadh;        /* adhesive stiffness, N/m^chi, >= 0 */
+  double n;           /* overlap exponent, > 0 */
+  double chi;         /* adhesive exponent, > 0 (= n unless given) */
+  double e;           /* restitution parameter of the dashpots, (0, 1] */
+  double kt;          /* tangential stiffness, N/m */
+  double mu;          /* sliding friction coefficient */
+  double mu_r;        /* rolling friction coefficient */
+  int friction_limit; /* DEMKIT_FRICTION_EQ13 or DEMKIT_FRICTION_TOTAL_NORMAL */
+  int limit_force;    /* 1: f_n = max(f_n, 0) when f0 = kadh = 0 (SPEC §1 variant) */
+  double mass_star;   /* reduced mass m*, kg (0 when not given; then e = 1) */
 } demkit_law_params;
 
 #define DEMKIT_STATE_SLOTS 8
@@ -79,8 +79,8 @@ typedef struct demkit_contact_plugin {
   /* One time step of the normal contact: returns the total normal force f_n (N) at overlap
    * `delta` moving at `delta_dot`, and updates `state`. Called for every step of a path,
    * also for delta <= 0 (return 0 and clear the history there). `dt` is the step length (s). */
-  double (*normal_force)(void* handle, demkit_contact_state* state, double delta,
-                         double delta_dot, double dt);
+  double (*normal_force)(void* handle, demkit_contact_state* state, double delta, double delta_dot,
+                         double dt);
 
   /* Optional (may be NULL): one time step of the tangential contact, called right after
    * normal_force of the same step. `normal` is the unit normal, `v_t` the tangential relative

@@ -11,7 +11,8 @@ using nlohmann::json;
 
 namespace {
 json good() {
-  return json{{"k1", 1000}, {"k2", 3500}, {"f0", -0.003}, {"kadh", 0}, {"e", 0.4}, {"mass_star", 2.618e-6}};
+  return json{{"k1", 1000}, {"k2", 3500}, {"f0", -0.003},
+              {"kadh", 0},  {"e", 0.4},   {"mass_star", 2.618e-6}};
 }
 std::string error_of(const json& j) {
   try {
@@ -59,7 +60,11 @@ TEST(LawBlock, MassFromTwoBodies) {
 }
 
 TEST(LawBlock, RejectsEachRule) {
-  struct Bad { const char* key; json value; const char* expect; };
+  struct Bad {
+    const char* key;
+    json value;
+    const char* expect;
+  };
   const Bad cases[] = {
       {"k2", 500, "P.json.k2: must be >= k1"},
       {"k1", -1, "P.json.k1: must be > 0"},
@@ -97,7 +102,8 @@ TEST(JsonFile, MalformedNamesTheFile) {
     load_json_file(p);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.json:1:13: malformed JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.json:1:13: malformed JSON"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -140,31 +146,40 @@ TEST(JsonFile, RepeatedKeysOverflowAndDepthAreBadInput) {
     }
     return std::string("accepted");
   };
-  EXPECT_EQ(error(R"({"k1": 1, "k1": 2})"), "x.json: k1: duplicate key (a JSON object must not repeat a key)");
+  EXPECT_EQ(error(R"({"k1": 1, "k1": 2})"),
+            "x.json: k1: duplicate key (a JSON object must not repeat a key)");
   EXPECT_EQ(error(R"({"a": [{"b": 1}, {"c": {"d": 1, "d": 1}}]})"),
             "x.json: a[1].c.d: duplicate key (a JSON object must not repeat a key)");
-  EXPECT_EQ(error("{\n  \"k1\": 1e999}"), "x.json:2:13: malformed JSON: number outside the range of a double: '1e999'");
-  EXPECT_EQ(error("[-1e400]"), "x.json:1:7: malformed JSON: number outside the range of a double: '-1e400'");
-  EXPECT_NE(error(std::string(65, '[') + std::string(65, ']')).find("nested deeper than 64 levels"), std::string::npos);
+  EXPECT_EQ(error("{\n  \"k1\": 1e999}"),
+            "x.json:2:13: malformed JSON: number outside the range of a double: '1e999'");
+  EXPECT_EQ(error("[-1e400]"),
+            "x.json:1:7: malformed JSON: number outside the range of a double: '-1e400'");
+  EXPECT_NE(error(std::string(65, '[') + std::string(65, ']')).find("nested deeper than 64 levels"),
+            std::string::npos);
   EXPECT_EQ(error(std::string(64, '[') + std::string(64, ']')), "accepted");
   EXPECT_EQ(error(R"({"a": {"k": 1}, "b": {"k": 1}})"), "accepted");  // same key, other objects
-  EXPECT_NE(error("{\"k1\": 1} x").find("x.json:1:11: malformed JSON"), std::string::npos) << error("{\"k1\": 1} x");
+  EXPECT_NE(error("{\"k1\": 1} x").find("x.json:1:11: malformed JSON"), std::string::npos)
+      << error("{\"k1\": 1} x");
   EXPECT_DOUBLE_EQ(parse_json("1e308", "x").get<double>(), 1e308);
 }
 
 TEST(Csv, PrintedPrecisionAndRange) {
-  const auto t = read_csv(write("q.csv", "a,b,c\n1.5,0.100,1e-7\n2.25e-3,0.200,1.2345e-6\n"), {"a", "b", "c"}, {});
+  const auto t = read_csv(write("q.csv", "a,b,c\n1.5,0.100,1e-7\n2.25e-3,0.200,1.2345e-6\n"),
+                          {"a", "b", "c"}, {});
   EXPECT_EQ(t.precision[0].digits, 3);
   EXPECT_FALSE(t.precision[0].fixed);
   EXPECT_TRUE(t.precision[1].fixed);
-  EXPECT_DOUBLE_EQ(t.half_unit[1][0], 5e-4);             // fixed: the last decimal
-  EXPECT_DOUBLE_EQ(t.half_unit[2][0], 0.5e-7 * 1e-4);    // %g with 5 digits: 1.0000e-7
-  EXPECT_DOUBLE_EQ(t.half_unit[0][1], 0.5e-3 * 1e-2);    // 3 digits: 2.25e-3
+  EXPECT_DOUBLE_EQ(t.half_unit[1][0], 5e-4);           // fixed: the last decimal
+  EXPECT_DOUBLE_EQ(t.half_unit[2][0], 0.5e-7 * 1e-4);  // %g with 5 digits: 1.0000e-7
+  EXPECT_DOUBLE_EQ(t.half_unit[0][1], 0.5e-3 * 1e-2);  // 3 digits: 2.25e-3
   try {
     read_path_csv(write("o.csv", "t,delta\n0,1e999\n"));
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("o.csv:2: column 'delta': not a finite number: outside the double range: '1e999'"),
-              std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find(
+            "o.csv:2: column 'delta': not a finite number: outside the double range: '1e999'"),
+        std::string::npos)
+        << e.what();
   }
 }

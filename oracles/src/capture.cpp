@@ -63,7 +63,8 @@ double capture_velocity(const Law& law, double rel_tol) {
     while (stuck(hi)) {
       lo = hi;
       hi *= 2;
-      if (hi > 1e8) throw std::domain_error("capture_velocity: every collision up to 1e8 m/s sticks");
+      if (hi > 1e8)
+        throw std::domain_error("capture_velocity: every collision up to 1e8 m/s sticks");
     }
   } else {
     hi = v_start;
@@ -78,8 +79,10 @@ double capture_velocity(const Law& law, double rel_tol) {
   while (hi - lo > rel_tol * hi) {
     const double mid = 0.5 * (lo + hi);
     if (mid == lo || mid == hi) break;
-    if (stuck(mid)) lo = mid;
-    else hi = mid;
+    if (stuck(mid))
+      lo = mid;
+    else
+      hi = mid;
   }
   return lo;
 }

@@ -7,12 +7,12 @@
 // -ln e/sqrt(ln^2 e + pi^2) < 1):
 //   x = (v0/w) e^{-gamma t} sin wt,   x' = v0 e^{-gamma t} (cos wt - (gamma/w) sin wt).
 //   Contact ends at x = 0: t_c = pi/w = pi/sqrt(k/m - (beta/2m)^2); there
-//   x' = -v0 e^{-gamma pi/w} = -v0 exp(-zeta pi/sqrt(1 - zeta^2)) = -v0 e (viscous tension allowed).
-//   Maximum overlap at x' = 0: tan w t_m = w/gamma, x_max = (v0/w) e^{-gamma t_m} sin w t_m.
-//   Force f = k x + beta x' = m v0 e^{-gamma t} [2 gamma cos wt + ((w0^2 - 2 gamma^2)/w) sin wt];
-//   f' is proportional to (w0^2 - 4 gamma^2) cos wt - (gamma/w)(3 w0^2 - 4 gamma^2) sin wt, so the
-//   maximum is at tan w t_f = w (w0^2 - 4 gamma^2)/(gamma (3 w0^2 - 4 gamma^2)) when
-//   w0^2 > 4 gamma^2 (zeta < 1/2), and at t = 0 (f = beta v0) otherwise.
+//   x' = -v0 e^{-gamma pi/w} = -v0 exp(-zeta pi/sqrt(1 - zeta^2)) = -v0 e (viscous tension
+//   allowed). Maximum overlap at x' = 0: tan w t_m = w/gamma, x_max = (v0/w) e^{-gamma t_m} sin w
+//   t_m. Force f = k x + beta x' = m v0 e^{-gamma t} [2 gamma cos wt + ((w0^2 - 2 gamma^2)/w) sin
+//   wt]; f' is proportional to (w0^2 - 4 gamma^2) cos wt - (gamma/w)(3 w0^2 - 4 gamma^2) sin wt, so
+//   the maximum is at tan w t_f = w (w0^2 - 4 gamma^2)/(gamma (3 w0^2 - 4 gamma^2)) when w0^2 > 4
+//   gamma^2 (zeta < 1/2), and at t = 0 (f = beta v0) otherwise.
 //
 // Walton–Braun (n = 1, e = 1, f0 = kadh = 0): loading stores k1 d^2/2 = m v0^2/2; unloading on the
 // k2 line from d to dp = (1 - k1/k2) d returns k2 (d - dp)^2/2 = (k1/k2) k1 d^2/2, so

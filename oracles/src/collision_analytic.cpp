@@ -17,8 +17,8 @@
 //       delta = deq + exp(-gamma t) (A cos wt + B sin wt), deq = F/k, w = sqrt(k/m - gamma^2),
 //       A = delta0 - deq, B = (v0 + gamma A)/w;
 //   k < 0 (or an over-damped k > 0): r1,2 = (-beta +- sqrt(beta^2 - 4 m k))/2m real,
-//       delta = deq + A e^{r1 t} + B e^{r2 t},  A = (v0 - r2 x0)/(r1 - r2), B = (r1 x0 - v0)/(r1 - r2);
-//       (r1 = -2k/(beta + sqrt(.)) is used to avoid cancellation);
+//       delta = deq + A e^{r1 t} + B e^{r2 t},  A = (v0 - r2 x0)/(r1 - r2), B = (r1 x0 - v0)/(r1 -
+//       r2); (r1 = -2k/(beta + sqrt(.)) is used to avoid cancellation);
 //   k = 0, beta > 0 (plateau): with s = beta/m, u = F/beta, W = v0 - u:
 //       delta' = u + W e^{-st},  delta = delta0 + u t + W (1 - e^{-st})/s;
 //   k = 0, beta = 0: delta = delta0 + v0 t + F t^2/(2m).
@@ -73,7 +73,7 @@ struct Kin {
 
 // m d'' + beta d' + k d = F from (d0, v0) at t = 0.
 class LinSeg {
- public:
+public:
   LinSeg(double m, double beta, double k, double F, double d0, double v0, double fallback_scale)
       : m_(m), beta_(beta), k_(k), F_(F), d0_(d0), v0_(v0), fallback_(fallback_scale) {
     if (k != 0.0) {
@@ -111,27 +111,27 @@ class LinSeg {
   double g(double ca, double cb, double cc, double t) const {
     if (t == 0) return ca * d0_ + cb * v0_ + cc;  // exact initial state (consistent with at(0))
     switch (kind_) {
-      case Kind::osc: {
-        const double E = std::exp(-gam_ * t), c = std::cos(w_ * t), s = std::sin(w_ * t);
-        const double A1 = -gam_ * A_ + w_ * B_, B1 = -gam_ * B_ - w_ * A_;
-        return (cc + ca * deq_) + E * ((ca * A_ + cb * A1) * c + (ca * B_ + cb * B1) * s);
-      }
-      case Kind::real2: {
-        const double PA = (ca + cb * r1_) * A_, PB = (ca + cb * r2_) * B_;
-        return (cc + ca * deq_) + (PA == 0 ? 0 : PA * std::exp(r1_ * t)) +
-               (PB == 0 ? 0 : PB * std::exp(r2_ * t));
-      }
-      case Kind::drift_damped: {
-        const double em = std::expm1(-s_ * t);  // e^{-st} - 1
-        const double d = d0_ + u_ * t - W_ * em / s_;
-        const double v = u_ + W_ * (em + 1);
-        return ca * d + cb * v + cc;
-      }
-      case Kind::drift_free: {
-        const double d = d0_ + v0_ * t + 0.5 * alpha_ * t * t;
-        const double v = v0_ + alpha_ * t;
-        return ca * d + cb * v + cc;
-      }
+    case Kind::osc: {
+      const double E = std::exp(-gam_ * t), c = std::cos(w_ * t), s = std::sin(w_ * t);
+      const double A1 = -gam_ * A_ + w_ * B_, B1 = -gam_ * B_ - w_ * A_;
+      return (cc + ca * deq_) + E * ((ca * A_ + cb * A1) * c + (ca * B_ + cb * B1) * s);
+    }
+    case Kind::real2: {
+      const double PA = (ca + cb * r1_) * A_, PB = (ca + cb * r2_) * B_;
+      return (cc + ca * deq_) + (PA == 0 ? 0 : PA * std::exp(r1_ * t)) +
+             (PB == 0 ? 0 : PB * std::exp(r2_ * t));
+    }
+    case Kind::drift_damped: {
+      const double em = std::expm1(-s_ * t);  // e^{-st} - 1
+      const double d = d0_ + u_ * t - W_ * em / s_;
+      const double v = u_ + W_ * (em + 1);
+      return ca * d + cb * v + cc;
+    }
+    case Kind::drift_free: {
+      const double d = d0_ + v0_ * t + 0.5 * alpha_ * t * t;
+      const double v = v0_ + alpha_ * t;
+      return ca * d + cb * v + cc;
+    }
     }
     return 0;
   }
@@ -139,23 +139,23 @@ class LinSeg {
   Kin at(double t) const {
     if (t == 0) return {d0_, v0_, (F_ - beta_ * v0_ - k_ * d0_) / m_};
     switch (kind_) {
-      case Kind::osc: {
-        const double E = std::exp(-gam_ * t), c = std::cos(w_ * t), s = std::sin(w_ * t);
-        const double A1 = -gam_ * A_ + w_ * B_, B1 = -gam_ * B_ - w_ * A_;
-        const double A2 = -gam_ * A1 + w_ * B1, B2 = -gam_ * B1 - w_ * A1;
-        return {deq_ + E * (A_ * c + B_ * s), E * (A1 * c + B1 * s), E * (A2 * c + B2 * s)};
-      }
-      case Kind::real2: {
-        const double e1 = A_ == 0 ? 0 : A_ * std::exp(r1_ * t);
-        const double e2 = B_ == 0 ? 0 : B_ * std::exp(r2_ * t);
-        return {deq_ + e1 + e2, r1_ * e1 + r2_ * e2, r1_ * r1_ * e1 + r2_ * r2_ * e2};
-      }
-      case Kind::drift_damped: {
-        const double em = std::expm1(-s_ * t);
-        return {d0_ + u_ * t - W_ * em / s_, u_ + W_ * (em + 1), -s_ * W_ * (em + 1)};
-      }
-      case Kind::drift_free:
-        return {d0_ + v0_ * t + 0.5 * alpha_ * t * t, v0_ + alpha_ * t, alpha_};
+    case Kind::osc: {
+      const double E = std::exp(-gam_ * t), c = std::cos(w_ * t), s = std::sin(w_ * t);
+      const double A1 = -gam_ * A_ + w_ * B_, B1 = -gam_ * B_ - w_ * A_;
+      const double A2 = -gam_ * A1 + w_ * B1, B2 = -gam_ * B1 - w_ * A1;
+      return {deq_ + E * (A_ * c + B_ * s), E * (A1 * c + B1 * s), E * (A2 * c + B2 * s)};
+    }
+    case Kind::real2: {
+      const double e1 = A_ == 0 ? 0 : A_ * std::exp(r1_ * t);
+      const double e2 = B_ == 0 ? 0 : B_ * std::exp(r2_ * t);
+      return {deq_ + e1 + e2, r1_ * e1 + r2_ * e2, r1_ * r1_ * e1 + r2_ * r2_ * e2};
+    }
+    case Kind::drift_damped: {
+      const double em = std::expm1(-s_ * t);
+      return {d0_ + u_ * t - W_ * em / s_, u_ + W_ * (em + 1), -s_ * W_ * (em + 1)};
+    }
+    case Kind::drift_free:
+      return {d0_ + v0_ * t + 0.5 * alpha_ * t * t, v0_ + alpha_ * t, alpha_};
     }
     return {0, 0, 0};
   }
@@ -163,44 +163,44 @@ class LinSeg {
   // Smallest zero of d/dt (ca d + cb v) strictly greater than t, or +inf.
   double next_critical(double ca, double cb, double t) const {
     switch (kind_) {
-      case Kind::osc: {
-        const double A1 = -gam_ * A_ + w_ * B_, B1 = -gam_ * B_ - w_ * A_;
-        const double A2 = -gam_ * A1 + w_ * B1, B2 = -gam_ * B1 - w_ * A1;
-        const double P = ca * A1 + cb * A2, Q = ca * B1 + cb * B2;  // g' = E (P cos + Q sin)
-        if (P == 0 && Q == 0) return kInf;
-        const double th0 = std::atan2(-P, Q);  // P cos th0 + Q sin th0 = 0
-        const double pi = std::numbers::pi;
-        double kk = std::floor((w_ * t - th0) / pi) + 1;
-        double tc = (th0 + kk * pi) / w_;
-        while (!(tc > t)) {
-          kk += 1;
-          tc = (th0 + kk * pi) / w_;
-        }
-        return tc;
+    case Kind::osc: {
+      const double A1 = -gam_ * A_ + w_ * B_, B1 = -gam_ * B_ - w_ * A_;
+      const double A2 = -gam_ * A1 + w_ * B1, B2 = -gam_ * B1 - w_ * A1;
+      const double P = ca * A1 + cb * A2, Q = ca * B1 + cb * B2;  // g' = E (P cos + Q sin)
+      if (P == 0 && Q == 0) return kInf;
+      const double th0 = std::atan2(-P, Q);  // P cos th0 + Q sin th0 = 0
+      const double pi = std::numbers::pi;
+      double kk = std::floor((w_ * t - th0) / pi) + 1;
+      double tc = (th0 + kk * pi) / w_;
+      while (!(tc > t)) {
+        kk += 1;
+        tc = (th0 + kk * pi) / w_;
       }
-      case Kind::real2: {
-        const double P = (ca * r1_ + cb * r1_ * r1_) * A_, Q = (ca * r2_ + cb * r2_ * r2_) * B_;
-        if (P == 0 || Q == 0) return kInf;
-        const double ratio = -Q / P;
-        if (!(ratio > 0)) return kInf;
-        const double tc = std::log(ratio) / (r1_ - r2_);
-        return tc > t ? tc : kInf;
-      }
-      case Kind::drift_damped: {
-        // g' = ca u + W (ca - cb s) e^{-st}
-        const double P = W_ * (ca - cb * s_);
-        if (P == 0) return kInf;
-        const double ratio = -ca * u_ / P;
-        if (!(ratio > 0)) return kInf;
-        const double tc = -std::log(ratio) / s_;
-        return tc > t ? tc : kInf;
-      }
-      case Kind::drift_free: {
-        // g' = ca (v0 + alpha t) + cb alpha
-        if (ca * alpha_ == 0) return kInf;
-        const double tc = -(ca * v0_ + cb * alpha_) / (ca * alpha_);
-        return tc > t ? tc : kInf;
-      }
+      return tc;
+    }
+    case Kind::real2: {
+      const double P = (ca * r1_ + cb * r1_ * r1_) * A_, Q = (ca * r2_ + cb * r2_ * r2_) * B_;
+      if (P == 0 || Q == 0) return kInf;
+      const double ratio = -Q / P;
+      if (!(ratio > 0)) return kInf;
+      const double tc = std::log(ratio) / (r1_ - r2_);
+      return tc > t ? tc : kInf;
+    }
+    case Kind::drift_damped: {
+      // g' = ca u + W (ca - cb s) e^{-st}
+      const double P = W_ * (ca - cb * s_);
+      if (P == 0) return kInf;
+      const double ratio = -ca * u_ / P;
+      if (!(ratio > 0)) return kInf;
+      const double tc = -std::log(ratio) / s_;
+      return tc > t ? tc : kInf;
+    }
+    case Kind::drift_free: {
+      // g' = ca (v0 + alpha t) + cb alpha
+      if (ca * alpha_ == 0) return kInf;
+      const double tc = -(ca * v0_ + cb * alpha_) / (ca * alpha_);
+      return tc > t ? tc : kInf;
+    }
     }
     return kInf;
   }
@@ -220,15 +220,19 @@ class LinSeg {
 
   double scale() const {
     switch (kind_) {
-      case Kind::osc: return 1.0 / std::sqrt(k_ / m_);
-      case Kind::real2: return 1.0 / std::max(std::abs(r1_), std::abs(r2_));
-      case Kind::drift_damped: return 1.0 / s_;
-      case Kind::drift_free: return fallback_;
+    case Kind::osc:
+      return 1.0 / std::sqrt(k_ / m_);
+    case Kind::real2:
+      return 1.0 / std::max(std::abs(r1_), std::abs(r2_));
+    case Kind::drift_damped:
+      return 1.0 / s_;
+    case Kind::drift_free:
+      return fallback_;
     }
     return fallback_;
   }
 
- private:
+private:
   enum class Kind { osc, real2, drift_damped, drift_free };
   Kind kind_{};
   double m_, beta_, k_, F_, d0_, v0_, fallback_;
@@ -297,7 +301,8 @@ CollisionResult collide_analytic(const Law& law, double v0, const CollisionOptio
   validate(law, true);
   if (law.n != 1.0 || chi_of(law) != 1.0)
     throw std::invalid_argument("collide_analytic: needs n = chi = 1");
-  if (!(v0 > 0) || !std::isfinite(v0)) throw std::invalid_argument("collide_analytic: v0 must be > 0");
+  if (!(v0 > 0) || !std::isfinite(v0))
+    throw std::invalid_argument("collide_analytic: v0 must be > 0");
   if (!opt.stop_when_stuck && !(opt.t_end > 0))
     throw std::invalid_argument("collide_analytic: stop_when_stuck = false needs t_end > 0");
 
@@ -327,30 +332,51 @@ CollisionResult collide_analytic(const Law& law, double v0, const CollisionOptio
     // ODE and force functional of this mode.
     double k, F, fa, fc;
     switch (mode.br) {
-      case Branch::load: k = k1; F = -f0; fa = k1; fc = f0; break;
-      case Branch::unload: k = k2; F = -f0 + k2 * dp; fa = k2; fc = f0 - k2 * dp; break;
-      default: k = -kadh; F = -f0; fa = -kadh; fc = f0; break;
+    case Branch::load:
+      k = k1;
+      F = -f0;
+      fa = k1;
+      fc = f0;
+      break;
+    case Branch::unload:
+      k = k2;
+      F = -f0 + k2 * dp;
+      fa = k2;
+      fc = f0 - k2 * dp;
+      break;
+    default:
+      k = -kadh;
+      F = -f0;
+      fa = -kadh;
+      fc = f0;
+      break;
     }
-    const LinSeg seg = mode.clamped ? LinSeg(m, 0.0, 0.0, 0.0, d, v, T1)
-                                    : LinSeg(m, beta, k, F, d, v, T1);
+    const LinSeg seg =
+        mode.clamped ? LinSeg(m, 0.0, 0.0, 0.0, d, v, T1) : LinSeg(m, beta, k, F, d, v, T1);
     const double nfa = mode.clamped ? 0 : fa, nfb = mode.clamped ? 0 : beta,
                  nfc = mode.clamped ? 0 : fc;
 
     std::vector<EvSpec> evs;
     evs.push_back({1, 0, 0, -1, Ev::separation});
     switch (mode.br) {
-      case Branch::load: evs.push_back({0, 1, 0, -1, Ev::to_unload}); break;
-      case Branch::unload:
-        // dp = 0 (k1 = k2): the k2 line meets the adhesive branch only at delta = 0 = separation.
-        if (dp > 0) evs.push_back({k2 + kadh, 0, -k2 * dp, -1, Ev::to_adhesive});
-        evs.push_back({k2 - k1, 0, -k2 * dp, +1, Ev::to_load});
-        evs.push_back({0, 1, 0, +1, Ev::turn});
-        break;
-      default: evs.push_back({0, 1, 0, +1, Ev::reload}); break;
+    case Branch::load:
+      evs.push_back({0, 1, 0, -1, Ev::to_unload});
+      break;
+    case Branch::unload:
+      // dp = 0 (k1 = k2): the k2 line meets the adhesive branch only at delta = 0 = separation.
+      if (dp > 0) evs.push_back({k2 + kadh, 0, -k2 * dp, -1, Ev::to_adhesive});
+      evs.push_back({k2 - k1, 0, -k2 * dp, +1, Ev::to_load});
+      evs.push_back({0, 1, 0, +1, Ev::turn});
+      break;
+    default:
+      evs.push_back({0, 1, 0, +1, Ev::reload});
+      break;
     }
     if (clamp) {
-      if (!mode.clamped) evs.push_back({fa, beta, fc, -1, Ev::clamp_on});
-      else evs.push_back({fa, beta, fc, +1, Ev::clamp_off});
+      if (!mode.clamped)
+        evs.push_back({fa, beta, fc, -1, Ev::clamp_on});
+      else
+        evs.push_back({fa, beta, fc, +1, Ev::clamp_off});
     }
 
     const double horizon = t_limit - t;
@@ -373,7 +399,8 @@ CollisionResult collide_analytic(const Law& law, double v0, const CollisionOptio
       res.max_force = std::max(res.max_force, nfa * q.d + nfb * q.v + nfc);
     };
     track(0);
-    for (double s = seg.next_critical(1, 0, 0); s < tau; s = seg.next_critical(1, 0, s)) track(s);
+    for (double s = seg.next_critical(1, 0, 0); s < tau; s = seg.next_critical(1, 0, s))
+      track(s);
     for (double s = seg.next_critical(nfa, nfb, 0); s < tau; s = seg.next_critical(nfa, nfb, s))
       track(s);
     track(tau);
@@ -390,28 +417,41 @@ CollisionResult collide_analytic(const Law& law, double v0, const CollisionOptio
       break;
     }
     switch (which) {
-      case Ev::separation: separated = true; stop = true; break;
-      case Ev::to_unload:
-        v = 0;
-        dp = lam * d;
+    case Ev::separation:
+      separated = true;
+      stop = true;
+      break;
+    case Ev::to_unload:
+      v = 0;
+      dp = lam * d;
+      mode.br = Branch::unload;
+      break;
+    case Ev::to_adhesive:
+      mode.br = Branch::adhesive;
+      break;
+    case Ev::to_load:
+      mode.br = Branch::load;
+      break;
+    case Ev::turn:
+    case Ev::reload:
+      v = 0;
+      if (which == Ev::reload) {
+        dp = d + (kadh / k2) * d;
         mode.br = Branch::unload;
-        break;
-      case Ev::to_adhesive: mode.br = Branch::adhesive; break;
-      case Ev::to_load: mode.br = Branch::load; break;
-      case Ev::turn:
-      case Ev::reload:
-        v = 0;
-        if (which == Ev::reload) {
-          dp = d + (kadh / k2) * d;
-          mode.br = Branch::unload;
-        }
-        res.stuck = true;
-        if (opt.stop_when_stuck) stop = true;
-        else t_limit = opt.t_end;
-        if (t >= t_limit) stop = true;
-        break;
-      case Ev::clamp_on: mode.clamped = true; break;
-      case Ev::clamp_off: mode.clamped = false; break;
+      }
+      res.stuck = true;
+      if (opt.stop_when_stuck)
+        stop = true;
+      else
+        t_limit = opt.t_end;
+      if (t >= t_limit) stop = true;
+      break;
+    case Ev::clamp_on:
+      mode.clamped = true;
+      break;
+    case Ev::clamp_off:
+      mode.clamped = false;
+      break;
     }
   }
 
@@ -430,7 +470,8 @@ CollisionResult collide_analytic(const Law& law, double v0, const CollisionOptio
     res.trajectory_time = detail::sample_times(res.end_time, opt.samples);
     std::size_t j = 0;
     for (double ts : res.trajectory_time) {
-      while (j + 1 < recs.size() && ts > recs[j].t1) ++j;
+      while (j + 1 < recs.size() && ts > recs[j].t1)
+        ++j;
       const auto& r = recs[j];
       const Kin k = r.seg.at(std::clamp(ts - r.t0, 0.0, r.t1 - r.t0));
       res.trajectory.push_back({k.d, k.v, r.fa * k.d + r.fb * k.v + r.fc});

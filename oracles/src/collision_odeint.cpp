@@ -45,8 +45,12 @@ constexpr int kMaxForce = 100;
 constexpr int kMaxOverlap = 101;
 constexpr int kEdgeEvent = 102;
 
-double opow(double d, double p) { return d >= 0 ? std::pow(d, p) : -std::pow(-d, p); }
-double dpow(double d, double p) { return p * std::pow(std::abs(d), p - 1); }  // d/dd |d|^p (odd ext.)
+double opow(double d, double p) {
+  return d >= 0 ? std::pow(d, p) : -std::pow(-d, p);
+}
+double dpow(double d, double p) {
+  return p * std::pow(std::abs(d), p - 1);
+}  // d/dd |d|^p (odd ext.)
 
 struct Mode {
   Branch br;
@@ -64,7 +68,8 @@ struct SegStore {
 
 CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions& opt) {
   validate(law, true);
-  if (!(v0 > 0) || !std::isfinite(v0)) throw std::invalid_argument("collide_odeint: v0 must be > 0");
+  if (!(v0 > 0) || !std::isfinite(v0))
+    throw std::invalid_argument("collide_odeint: v0 must be > 0");
   if (!opt.stop_when_stuck && !(opt.t_end > 0))
     throw std::invalid_argument("collide_odeint: stop_when_stuck = false needs t_end > 0");
   if (!(opt.rel_tol > 0)) throw std::invalid_argument("collide_odeint: rel_tol must be > 0");
@@ -82,16 +87,22 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
 
   auto fhys = [&](Branch br, double dpn, double d) {
     switch (br) {
-      case Branch::load: return f0 + k1 * opow(d, n);
-      case Branch::unload: return f0 + k2 * (opow(d, n) - dpn);
-      default: return f0 - kadh * opow(d, chi);
+    case Branch::load:
+      return f0 + k1 * opow(d, n);
+    case Branch::unload:
+      return f0 + k2 * (opow(d, n) - dpn);
+    default:
+      return f0 - kadh * opow(d, chi);
     }
   };
   auto dfhys = [&](Branch br, double d) {
     switch (br) {
-      case Branch::load: return k1 * dpow(d, n);
-      case Branch::unload: return k2 * dpow(d, n);
-      default: return -kadh * dpow(d, chi);
+    case Branch::load:
+      return k1 * dpow(d, n);
+    case Branch::unload:
+      return k2 * dpow(d, n);
+    default:
+      return -kadh * dpow(d, chi);
     }
   };
   auto branch_dt = [&](double k, double p) {  // 0.1 of the local oscillation time, scaled
@@ -131,8 +142,10 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
   auto track = [&](const Mode& md, double dpn_, const State2& s) {
     const double d = L * s[0], v = V * s[1];
     res.max_overlap = std::max(res.max_overlap, d);
-    if (!md.clamped) res.max_force = std::max(res.max_force, fhys(md.br, dpn_, d) + beta * v);
-    else res.max_force = std::max(res.max_force, 0.0);
+    if (!md.clamped)
+      res.max_force = std::max(res.max_force, fhys(md.br, dpn_, d) + beta * v);
+    else
+      res.max_force = std::max(res.max_force, 0.0);
   };
 
   for (int nseg = 0; !stop; ++nseg) {
@@ -155,29 +168,31 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
     auto fn_raw = [=](const State2& s) { return fhys(md.br, sdpn, L * s[0]) + beta * V * s[1]; };
 
     std::vector<detail::Event2> evs;
-    evs.push_back({[](const State2& s) { return s[0]; }, -1, static_cast<int>(Ev::separation), true});
+    evs.push_back(
+        {[](const State2& s) { return s[0]; }, -1, static_cast<int>(Ev::separation), true});
     switch (md.br) {
-      case Branch::load:
-        evs.push_back({[](const State2& s) { return s[1]; }, -1, static_cast<int>(Ev::to_unload), true});
-        break;
-      case Branch::unload:
-        if (sdpn > 0)  // else the adhesive branch is met only at delta = 0 = separation
-          evs.push_back({[=](const State2& s) {
-                           const double d = L * s[0];
-                           return k2 * (opow(d, n) - sdpn) + kadh * opow(d, chi);
-                         },
-                         -1, static_cast<int>(Ev::to_adhesive), true});
+    case Branch::load:
+      evs.push_back(
+          {[](const State2& s) { return s[1]; }, -1, static_cast<int>(Ev::to_unload), true});
+      break;
+    case Branch::unload:
+      if (sdpn > 0)  // else the adhesive branch is met only at delta = 0 = separation
         evs.push_back({[=](const State2& s) {
                          const double d = L * s[0];
-                         return k2 * (opow(d, n) - sdpn) - k1 * opow(d, n);
+                         return k2 * (opow(d, n) - sdpn) + kadh * opow(d, chi);
                        },
-                       +1, static_cast<int>(Ev::to_load), true});
-        evs.push_back({[](const State2& s) { return s[1]; }, +1, static_cast<int>(Ev::turn), true});
-        evs.push_back({[](const State2& s) { return s[1]; }, -1, kMaxOverlap, false});
-        break;
-      default:
-        evs.push_back({[](const State2& s) { return s[1]; }, +1, static_cast<int>(Ev::reload), true});
-        break;
+                       -1, static_cast<int>(Ev::to_adhesive), true});
+      evs.push_back({[=](const State2& s) {
+                       const double d = L * s[0];
+                       return k2 * (opow(d, n) - sdpn) - k1 * opow(d, n);
+                     },
+                     +1, static_cast<int>(Ev::to_load), true});
+      evs.push_back({[](const State2& s) { return s[1]; }, +1, static_cast<int>(Ev::turn), true});
+      evs.push_back({[](const State2& s) { return s[1]; }, -1, kMaxOverlap, false});
+      break;
+    default:
+      evs.push_back({[](const State2& s) { return s[1]; }, +1, static_cast<int>(Ev::reload), true});
+      break;
     }
     if (clamp) {
       evs.push_back({fn_raw, md.clamped ? +1 : -1,
@@ -194,10 +209,14 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
                      -1, kMaxForce, false});
     }
 
-    if (md.clamped) integ.dt_max = 1.0;
-    else if (md.br == Branch::load) integ.dt_max = branch_dt(k1, n);
-    else if (md.br == Branch::unload) integ.dt_max = branch_dt(k2, n);
-    else integ.dt_max = branch_dt(kadh, chi);
+    if (md.clamped)
+      integ.dt_max = 1.0;
+    else if (md.br == Branch::load)
+      integ.dt_max = branch_dt(k1, n);
+    else if (md.br == Branch::unload)
+      integ.dt_max = branch_dt(k2, n);
+    else
+      integ.dt_max = branch_dt(kadh, chi);
 
     track(md, sdpn, x);
     const bool merge = continuing;
@@ -207,7 +226,8 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
     if (merge)  // the same piece, restarted without the edge event
       res.segments.back().t_end = run.t_end * T;
     else
-      res.segments.push_back({md.br, md.clamped, res.segments.empty() ? 0.0 : tau * T, run.t_end * T});
+      res.segments.push_back(
+          {md.br, md.clamped, res.segments.empty() ? 0.0 : tau * T, run.t_end * T});
     if (opt.want_trajectory) stores.push_back({rhs, run.steps, md, sdpn});
     tau = run.t_end;
     x = run.x_end;
@@ -234,29 +254,42 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
       continue;
     }
     switch (static_cast<Ev>(run.terminal.id)) {
-      case Ev::separation: separated = true; stop = true; break;
-      case Ev::to_unload:
-        x[1] = 0;
-        dpn = lam * opow(L * x[0], n);
+    case Ev::separation:
+      separated = true;
+      stop = true;
+      break;
+    case Ev::to_unload:
+      x[1] = 0;
+      dpn = lam * opow(L * x[0], n);
+      mode.br = Branch::unload;
+      break;
+    case Ev::to_adhesive:
+      mode.br = Branch::adhesive;
+      break;
+    case Ev::to_load:
+      mode.br = Branch::load;
+      break;
+    case Ev::turn:
+    case Ev::reload:
+      x[1] = 0;
+      if (static_cast<Ev>(run.terminal.id) == Ev::reload) {
+        const double d = L * x[0];
+        dpn = opow(d, n) + (kadh / k2) * opow(d, chi);
         mode.br = Branch::unload;
-        break;
-      case Ev::to_adhesive: mode.br = Branch::adhesive; break;
-      case Ev::to_load: mode.br = Branch::load; break;
-      case Ev::turn:
-      case Ev::reload:
-        x[1] = 0;
-        if (static_cast<Ev>(run.terminal.id) == Ev::reload) {
-          const double d = L * x[0];
-          dpn = opow(d, n) + (kadh / k2) * opow(d, chi);
-          mode.br = Branch::unload;
-        }
-        res.stuck = true;
-        if (opt.stop_when_stuck) stop = true;
-        else tau_limit = opt.t_end / T;
-        if (tau >= tau_limit) stop = true;
-        break;
-      case Ev::clamp_on: mode.clamped = true; break;
-      case Ev::clamp_off: mode.clamped = false; break;
+      }
+      res.stuck = true;
+      if (opt.stop_when_stuck)
+        stop = true;
+      else
+        tau_limit = opt.t_end / T;
+      if (tau >= tau_limit) stop = true;
+      break;
+    case Ev::clamp_on:
+      mode.clamped = true;
+      break;
+    case Ev::clamp_off:
+      mode.clamped = false;
+      break;
     }
   }
 
@@ -281,7 +314,8 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
         k = 0;
       }
       const auto& st = stores[j];
-      while (k + 1 < st.steps.size() && st.steps[k + 1].t <= tt) ++k;
+      while (k + 1 < st.steps.size() && st.steps[k + 1].t <= tt)
+        ++k;
       const auto& p = st.steps[k];
       const State2 s = tt < p.t ? State2{tt + 0.5 * a0 * tt * tt, 1.0 + a0 * tt}  // series start
                                 : detail::EventIntegrator::single_step(st.rhs, p.x, p.t, tt - p.t);

@@ -67,7 +67,8 @@ SegmentRun EventIntegrator::run(const Rhs2& rhs, double t0, const State2& x0, do
   double t = t0, dt = std::min(dt_init, dt_max);
   State2 x = x0;
   std::vector<double> gv(events.size());
-  for (std::size_t i = 0; i < events.size(); ++i) gv[i] = events[i].g(x);
+  for (std::size_t i = 0; i < events.size(); ++i)
+    gv[i] = events[i].g(x);
   if (record_steps) out.steps.push_back({t, x});
 
   long fails = 0;

@@ -60,11 +60,14 @@ RollingSpinDown rolling_spin_down(double mu_r, double f_hys, double R, double I,
   r.torque = mu_r * std::abs(f_hys) * R;
   r.inertia = I;
   r.w0 = w0;
-  if (w0 == 0) r.time_to_rest = 0;
-  else if (r.torque > 0) r.time_to_rest = I * std::abs(w0) / r.torque;
-  else r.time_to_rest = std::numeric_limits<double>::infinity();
-  r.angle_to_rest = std::isinf(r.time_to_rest) ? std::copysign(r.time_to_rest, w0)
-                                               : 0.5 * w0 * r.time_to_rest;
+  if (w0 == 0)
+    r.time_to_rest = 0;
+  else if (r.torque > 0)
+    r.time_to_rest = I * std::abs(w0) / r.torque;
+  else
+    r.time_to_rest = std::numeric_limits<double>::infinity();
+  r.angle_to_rest =
+      std::isinf(r.time_to_rest) ? std::copysign(r.time_to_rest, w0) : 0.5 * w0 * r.time_to_rest;
   return r;
 }
 

@@ -8,7 +8,8 @@
 // With s = u^p (p = 5/2): I = (1/p) B(1/p, 1/2) = Gamma(1 + 1/p) sqrt(pi)/Gamma(1/p + 1/2)
 //   = sqrt(pi) Gamma(7/5)/Gamma(9/10) = 1.4716...,
 // and x_max/v0 = (15/16)^(2/5) (m^2/(R* E*^2 v0))^(1/5), hence
-//   t_c = C (m^2/(R* E*^2 v0))^(1/5),  C = 2 (15/16)^(2/5) sqrt(pi) Gamma(7/5)/Gamma(9/10) = 2.868...
+//   t_c = C (m^2/(R* E*^2 v0))^(1/5),  C = 2 (15/16)^(2/5) sqrt(pi) Gamma(7/5)/Gamma(9/10)
+//   = 2.868...
 // (the "2.87" of SPEC §8). Gamma functions from GSL (gsl_sf_gamma).
 //
 // Damped Hertz–Mindlin (normal part of SPEC §4), integrated like collision_odeint:
@@ -54,11 +55,14 @@ double effective_youngs_modulus(double E1, double nu1, double E2, double nu2) {
 double effective_shear_modulus(double G1, double nu1, double G2, double nu2) {
   return 1.0 / ((2 - nu1) / G1 + (2 - nu2) / G2);
 }
-double youngs_modulus(double G, double nu) { return 2.0 * G * (1.0 + nu); }
+double youngs_modulus(double G, double nu) {
+  return 2.0 * G * (1.0 + nu);
+}
 
 CollisionResult hertz_mindlin_collision(double E, double R, double m, double e, double v0,
                                         const CollisionOptions& opt) {
-  if (!(E > 0 && R > 0 && m > 0 && v0 > 0)) throw std::invalid_argument("hertz_mindlin_collision: E*, R*, m*, v0 > 0");
+  if (!(E > 0 && R > 0 && m > 0 && v0 > 0))
+    throw std::invalid_argument("hertz_mindlin_collision: E*, R*, m*, v0 > 0");
   if (!(e > 0 && e <= 1)) throw std::invalid_argument("hertz_mindlin_collision: e in (0, 1]");
   using detail::State2;
   const double K = 4.0 / 3.0 * E * std::sqrt(R);
@@ -109,7 +113,8 @@ CollisionResult hertz_mindlin_collision(double E, double R, double m, double e, 
     res.max_overlap = std::max(res.max_overlap, L * s[0]);
     res.max_force = std::max(res.max_force, force(L * s[0], V * s[1]));
   };
-  const double tau_bound = 200.0 * (ref.contact_time + (cc > 0 ? m / (cc * std::pow(L, 0.25)) : 0.0)) / T;
+  const double tau_bound =
+      200.0 * (ref.contact_time + (cc > 0 ? m / (cc * std::pow(L, 0.25)) : 0.0)) / T;
   // Series start at tau0 = kEdge (the force vanishes at delta = 0): x = tau0, y = 1.
   auto run = integ.run(rhs, detail::kEdge, State2{detail::kEdge, 1.0}, tau_bound, evs,
                        [&](const detail::Hit2& h) { track(h.x); });
@@ -127,7 +132,8 @@ CollisionResult hertz_mindlin_collision(double E, double R, double m, double e, 
     } else {  // turning back at the edge: integrate on without the edge event
       evs.pop_back();
       auto steps = std::move(run.steps);
-      run = integ.run(rhs, t_end, x_end, tau_bound, evs, [&](const detail::Hit2& h) { track(h.x); });
+      run =
+          integ.run(rhs, t_end, x_end, tau_bound, evs, [&](const detail::Hit2& h) { track(h.x); });
       steps.insert(steps.end(), run.steps.begin(), run.steps.end());
       run.steps = std::move(steps);
       t_end = run.t_end;
@@ -153,7 +159,8 @@ CollisionResult hertz_mindlin_collision(double E, double R, double m, double e, 
     std::size_t k = 0;
     for (double ts : res.trajectory_time) {
       const double tt = ts / T;
-      while (k + 1 < run.steps.size() && run.steps[k + 1].t <= tt) ++k;
+      while (k + 1 < run.steps.size() && run.steps[k + 1].t <= tt)
+        ++k;
       const auto& p = run.steps[k];
       const State2 s = tt < p.t ? State2{tt, 1.0}  // series start (the force vanishes at 0)
                                 : detail::EventIntegrator::single_step(rhs, p.x, p.t, tt - p.t);

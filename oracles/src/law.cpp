@@ -24,24 +24,34 @@ namespace demkit::oracles {
 
 const char* branch_name(Branch b) noexcept {
   switch (b) {
-    case Branch::free: return "free";
-    case Branch::load: return "load";
-    case Branch::unload: return "unload";
-    case Branch::adhesive: return "adhesive";
+  case Branch::free:
+    return "free";
+  case Branch::load:
+    return "load";
+  case Branch::unload:
+    return "unload";
+  case Branch::adhesive:
+    return "adhesive";
   }
   return "?";
 }
 
-double chi_of(const Law& law) noexcept { return std::isnan(law.chi) ? law.n : law.chi; }
+double chi_of(const Law& law) noexcept {
+  return std::isnan(law.chi) ? law.n : law.chi;
+}
 
-double lambda_p(const Law& law) noexcept { return 1.0 - law.k1 / law.k2; }
+double lambda_p(const Law& law) noexcept {
+  return 1.0 - law.k1 / law.k2;
+}
 
 bool clamp_active(const Law& law) noexcept {
   return law.limit_force && law.f0 == 0.0 && law.kadh == 0.0;
 }
 
 void validate(const Law& law, bool need_mass) {
-  auto bad = [](const std::string& what) { throw std::invalid_argument("demkit::oracles::Law: " + what); };
+  auto bad = [](const std::string& what) {
+    throw std::invalid_argument("demkit::oracles::Law: " + what);
+  };
   const double chi = chi_of(law);
   if (!std::isfinite(law.k1) || !(law.k1 > 0)) bad("k1 must be > 0");
   if (!std::isfinite(law.k2) || !(law.k2 >= law.k1)) bad("k2 must be >= k1");
@@ -63,11 +73,14 @@ double damping_coefficient(const Law& law) {
 double branch_force(const Law& law, Branch b, double delta, double delta_p) {
   const double chi = chi_of(law);
   switch (b) {
-    case Branch::free: return 0.0;
-    case Branch::load: return law.f0 + law.k1 * std::pow(delta, law.n);
-    case Branch::unload:
-      return law.f0 + law.k2 * (std::pow(delta, law.n) - std::pow(delta_p, law.n));
-    case Branch::adhesive: return law.f0 - law.kadh * std::pow(delta, chi);
+  case Branch::free:
+    return 0.0;
+  case Branch::load:
+    return law.f0 + law.k1 * std::pow(delta, law.n);
+  case Branch::unload:
+    return law.f0 + law.k2 * (std::pow(delta, law.n) - std::pow(delta_p, law.n));
+  case Branch::adhesive:
+    return law.f0 - law.kadh * std::pow(delta, chi);
   }
   return 0.0;
 }
@@ -78,7 +91,9 @@ double delta_min(const Law& law, double delta_p) {
   const double chi = chi_of(law);
   if (chi == law.n) return delta_p * std::pow(law.k2 / (law.k2 + law.kadh), 1.0 / law.n);
   const double dpn = std::pow(delta_p, law.n);
-  auto h = [&](double d) { return law.k2 * (std::pow(d, law.n) - dpn) + law.kadh * std::pow(d, chi); };
+  auto h = [&](double d) {
+    return law.k2 * (std::pow(d, law.n) - dpn) + law.kadh * std::pow(d, chi);
+  };
   return detail::brent_root(h, 0.0, delta_p, h(0.0), h(delta_p));
 }
 

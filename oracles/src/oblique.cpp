@@ -52,14 +52,15 @@ struct Local {
 };
 
 class Model {
- public:
+public:
   Model(const ObliqueLaw& law, const ObliqueImpact& imp) : law_(law), imp_(imp) {
     const double m = imp.mass, v = imp.v_normal;
     const double le = std::log(law.e);
     const double pi2 = std::numbers::pi * std::numbers::pi;
     if (law.kind == ObliqueLaw::Kind::hertz_mindlin) {
       L_ = hertz_impact(law.E_star, law.R_star, m, v).max_overlap;
-      damp_ = law.e == 1 ? 0.0 : 2.0 * std::sqrt(5.0 / 6.0) * std::abs(le) / std::sqrt(le * le + pi2);
+      damp_ =
+          law.e == 1 ? 0.0 : 2.0 * std::sqrt(5.0 / 6.0) * std::abs(le) / std::sqrt(le * le + pi2);
     } else {
       L_ = std::max(std::pow((law.n + 1) * m * v * v / (2 * law.k1), 1 / (law.n + 1)),
                     std::pow(std::abs(law.f0) / law.k1, 1 / law.n));
@@ -127,16 +128,17 @@ class Model {
     const double fs = F_ * y[5];
     double ft = 0, dfs = 0;
     switch (mode) {
-      case Mode::none: break;
-      case Mode::stick:
-        dfs = -c.kt * c.slip;
-        ft = fs - c.beta_t * c.slip;
-        break;
-      case Mode::slide_pos:
-      case Mode::slide_neg:
-        dfs = (mode == Mode::slide_pos ? 1.0 : -1.0) * c.fct_dot;
-        ft = fs;
-        break;
+    case Mode::none:
+      break;
+    case Mode::stick:
+      dfs = -c.kt * c.slip;
+      ft = fs - c.beta_t * c.slip;
+      break;
+    case Mode::slide_pos:
+    case Mode::slide_neg:
+      dfs = (mode == Mode::slide_pos ? 1.0 : -1.0) * c.fct_dot;
+      ft = fs;
+      break;
     }
     const double Fu = c.f_n * c.n[0] + ft * c.t[0], Fw = c.f_n * c.n[1] + ft * c.t[1];
     const double tau = c.arm[0] * Fw - c.arm[1] * Fu;
@@ -154,9 +156,11 @@ class Model {
     if (law_.mu == 0) return Mode::none;
     const Local c = local(y);
     const double fs = F_ * y[5];
-    const double sigma = fs != 0 ? std::copysign(1.0, fs) : (c.slip != 0 ? -std::copysign(1.0, c.slip) : 1.0);
+    const double sigma =
+        fs != 0 ? std::copysign(1.0, fs) : (c.slip != 0 ? -std::copysign(1.0, c.slip) : 1.0);
     const bool at_limit = first_touch || std::abs(fs) >= c.fct * (1 - 1e-12);
-    if (at_limit && sigma * (-c.kt * c.slip) > c.fct_dot) return sigma > 0 ? Mode::slide_pos : Mode::slide_neg;
+    if (at_limit && sigma * (-c.kt * c.slip) > c.fct_dot)
+      return sigma > 0 ? Mode::slide_pos : Mode::slide_neg;
     return Mode::stick;
   }
 
@@ -174,7 +178,7 @@ class Model {
     return (sigma * (-c.kt * c.slip) - c.fct_dot) * T_ / F_;
   }
 
- private:
+private:
   ObliqueLaw law_;
   ObliqueImpact imp_;
   double L_ = 0, T_ = 0, V_ = 0, F_ = 0;
@@ -196,11 +200,14 @@ State single_step(const Sys& sys, const State& x, double t, double h) {
 }
 
 void check(const ObliqueLaw& law, const ObliqueImpact& imp) {
-  auto bad = [](const char* what) { throw std::invalid_argument(std::string("oblique_impact: ") + what); };
+  auto bad = [](const char* what) {
+    throw std::invalid_argument(std::string("oblique_impact: ") + what);
+  };
   if (!(imp.mass > 0 && std::isfinite(imp.mass))) bad("mass > 0");
   if (!(imp.inertia > 0 && std::isfinite(imp.inertia))) bad("inertia > 0");
   if (!(imp.radius > 0 && std::isfinite(imp.radius))) bad("radius > 0");
-  if (!(imp.target_radius >= 0 && std::isfinite(imp.target_radius))) bad("target_radius >= 0 (0: a plane)");
+  if (!(imp.target_radius >= 0 && std::isfinite(imp.target_radius)))
+    bad("target_radius >= 0 (0: a plane)");
   if (!(imp.lever_fraction >= 0 && imp.lever_fraction <= 1)) bad("lever_fraction in [0, 1]");
   if (!(imp.v_normal > 0 && std::isfinite(imp.v_normal))) bad("v_normal > 0 (approaching)");
   if (!std::isfinite(imp.v_tangent) || !std::isfinite(imp.omega)) bad("finite v_tangent and omega");
@@ -209,14 +216,16 @@ void check(const ObliqueLaw& law, const ObliqueImpact& imp) {
   if (law.kind == ObliqueLaw::Kind::hertz_mindlin) {
     if (!(law.E_star > 0 && law.G_star > 0 && law.R_star > 0)) bad("E*, G*, R* > 0");
   } else {
-    if (!(law.k1 > 0 && law.n > 0 && law.f0 <= 0 && law.kt >= 0)) bad("k1 > 0, n > 0, f0 <= 0, kt >= 0");
+    if (!(law.k1 > 0 && law.n > 0 && law.f0 <= 0 && law.kt >= 0))
+      bad("k1 > 0, n > 0, f0 <= 0, kt >= 0");
     if (law.mu > 0 && !(law.kt > 0)) bad("kt > 0 with friction");
   }
 }
 
 }  // namespace
 
-ObliqueResult oblique_impact(const ObliqueLaw& law, const ObliqueImpact& imp, const ObliqueOptions& opt) {
+ObliqueResult oblique_impact(const ObliqueLaw& law, const ObliqueImpact& imp,
+                             const ObliqueOptions& opt) {
   check(law, imp);
   const Model model(law, imp);
   const double edge = detail::kEdge;
@@ -240,7 +249,8 @@ ObliqueResult oblique_impact(const ObliqueLaw& law, const ObliqueImpact& imp, co
   auto g_max = [&](const State& y) { return model.local(y).delta_dot; };
 
   while (!separated) {
-    if (t >= t_max) throw std::runtime_error("oblique_impact: the contact did not end within 1000 L/V");
+    if (t >= t_max)
+      throw std::runtime_error("oblique_impact: the contact did not end within 1000 L/V");
     const Sys sys{&model, mode};
     double g_sw = mode == Mode::none ? 1.0 : model.switch_g(mode, x);
     double g_s = g_sep(x), g_m = g_max(x);
@@ -255,7 +265,8 @@ ObliqueResult oblique_impact(const ObliqueLaw& law, const ObliqueImpact& imp, co
       double tn = t, dtn = h;
       if (ctrl.try_step(sys, xn, tn, dtn) == odeint::fail) {
         dt = dtn;
-        if (++fails > 100000 || dt < 1e-300) throw std::runtime_error("oblique_impact: step size underflow");
+        if (++fails > 100000 || dt < 1e-300)
+          throw std::runtime_error("oblique_impact: step size underflow");
         continue;
       }
       xn = single_step(sys, x, t, tn - t);
@@ -265,20 +276,25 @@ ObliqueResult oblique_impact(const ObliqueLaw& law, const ObliqueImpact& imp, co
       double te = std::numeric_limits<double>::infinity();
       int which = -1;
       if (g_s > 0 && gs_n < 0) {
-        te = detail::brent_root([&](double s) { return g_sep(single_step(sys, x, t, s - t)); }, t, tn, g_s, gs_n);
+        te = detail::brent_root([&](double s) { return g_sep(single_step(sys, x, t, s - t)); }, t,
+                                tn, g_s, gs_n);
         which = 0;
       }
       if (mode != Mode::none && g_sw >= 0 && gsw_n < 0) {
-        const double ts = detail::brent_root([&](double s) { return model.switch_g(mode, single_step(sys, x, t, s - t)); },
-                                             t, tn, g_sw, gsw_n);
+        const double ts = detail::brent_root(
+            [&](double s) { return model.switch_g(mode, single_step(sys, x, t, s - t)); }, t, tn,
+            g_sw, gsw_n);
         if (ts < te) {
           te = ts;
           which = 1;
         }
       }
       if (g_m > 0 && gm_n < 0) {  // maximum overlap (not terminal)
-        const double tm = detail::brent_root([&](double s) { return g_max(single_step(sys, x, t, s - t)); }, t, tn, g_m, gm_n);
-        if (tm <= te) res.max_overlap = std::max(res.max_overlap, model.local(single_step(sys, x, t, tm - t)).delta);
+        const double tm = detail::brent_root(
+            [&](double s) { return g_max(single_step(sys, x, t, s - t)); }, t, tn, g_m, gm_n);
+        if (tm <= te)
+          res.max_overlap =
+              std::max(res.max_overlap, model.local(single_step(sys, x, t, tm - t)).delta);
       }
       if (which >= 0) {
         x = single_step(sys, x, t, te - t);
@@ -289,20 +305,24 @@ ObliqueResult oblique_impact(const ObliqueLaw& law, const ObliqueImpact& imp, co
           const Mode next = model.select(x);
           const bool was_slide = mode == Mode::slide_pos || mode == Mode::slide_neg;
           const bool is_slide = next == Mode::slide_pos || next == Mode::slide_neg;
-          if (++switches > 10000) throw std::runtime_error("oblique_impact: more than 10000 stick-slip switches");
+          if (++switches > 10000)
+            throw std::runtime_error("oblique_impact: more than 10000 stick-slip switches");
           // Two switches in quick succession, or a switch the rates do not confirm: the state sits
           // on the stick–slip boundary, where the dashpot switching on decelerates the slip back
           // into sliding and off again (a Filippov sliding motion, the limit of a step-to-step
           // chatter of the discrete rule). Its force is a convex combination of the two modes,
           // which this oracle does not compute: refuse rather than answer wrongly.
           if (next == mode || (t - last_switch) < 1e-6 * t)
-            throw std::runtime_error("oblique_impact: the motion stays on the stick-slip boundary at t = " +
-                                     std::to_string(t * model.T()) + " s (a Filippov sliding motion, not modelled)");
+            throw std::runtime_error(
+                "oblique_impact: the motion stays on the stick-slip boundary at t = " +
+                std::to_string(t * model.T()) + " s (a Filippov sliding motion, not modelled)");
           last_switch = t;
           if (was_slide != is_slide) {
             res.events.push_back({t * model.T(), is_slide, model.local(x).delta});
-            if (is_slide) slide_from = t;
-            else res.slide_time += (t - slide_from) * model.T();
+            if (is_slide)
+              slide_from = t;
+            else
+              res.slide_time += (t - slide_from) * model.T();
           }
           mode = next;
           model.enter(mode, x);

@@ -4,9 +4,9 @@
 // ----------
 // State: the plastic overlap raised to n, P = delta_p^n (0 at first touch). For each overlap
 // delta > 0 let D = delta^n, C = delta^chi and the trial t = k2 (D - P):
-//   t >= k1 D          -> virgin loading, f = f0 + k1 D,     P <- lambda_p D  (lambda_p = 1 - k1/k2)
-//   k1 D > t > -kadh C -> unloading/reloading, f = f0 + t,   P unchanged
-//   t <= -kadh C       -> adhesive, f = f0 - kadh C,         P <- D + (kadh/k2) C
+//   t >= k1 D          -> virgin loading, f = f0 + k1 D,     P <- lambda_p D  (lambda_p = 1 -
+//   k1/k2) k1 D > t > -kadh C -> unloading/reloading, f = f0 + t,   P unchanged t <= -kadh C ->
+//   adhesive, f = f0 - kadh C,         P <- D + (kadh/k2) C
 // delta <= 0: the contact is free, f = 0 and the history is lost (P <- 0).
 //
 // Continuity: the virgin update makes the new k2 line pass through (D, k1 D) since
@@ -52,7 +52,8 @@ std::vector<PathPoint> path_oracle(const Law& law, const std::vector<double>& de
   PathState s;
   std::vector<PathPoint> out;
   out.reserve(delta.size());
-  for (double d : delta) out.push_back(path_step(law, s, d));
+  for (double d : delta)
+    out.push_back(path_step(law, s, d));
   return out;
 }
 

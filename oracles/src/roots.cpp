@@ -36,7 +36,9 @@ double trampoline(double x, void* p) {
   return v;
 }
 
-bool opposite(double a, double b) { return (a < 0 && b > 0) || (a > 0 && b < 0); }
+bool opposite(double a, double b) {
+  return (a < 0 && b > 0) || (a > 0 && b < 0);
+}
 
 }  // namespace
 

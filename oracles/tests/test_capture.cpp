@@ -34,8 +34,8 @@ TEST(Capture, BisectionAgreesWithClosedForm) {
   struct C {
     double k2, f0, kadh;
   };
-  for (const C c : {C{3500, -0.003, 0}, C{3500, -0.003, 500}, C{1250, -0.002, 100}, C{10000, -0.05, 0},
-                    C{100000, -0.003, 10}, C{2000, -0.0005, 1000}}) {
+  for (const C c : {C{3500, -0.003, 0}, C{3500, -0.003, 500}, C{1250, -0.002, 100},
+                    C{10000, -0.05, 0}, C{100000, -0.003, 10}, C{2000, -0.0005, 1000}}) {
     SCOPED_TRACE(c.k2 + c.kadh);
     const Law l = law(c.k2, c.f0, c.kadh, 1.0);
     const auto cf = capture_velocity_closed_form(l);
@@ -51,7 +51,8 @@ TEST(Capture, BisectionAgreesWithClosedForm) {
   }
   const Law eskal = law(3500, -0.003, 0, 1.0);
   const double a = 1000.0 * 1000.0 / 3500.0;
-  EXPECT_NEAR(*capture_velocity_closed_form(eskal), 2 * 0.003 / a * std::sqrt((1000 - a) / 2.618e-6), 1e-15);
+  EXPECT_NEAR(*capture_velocity_closed_form(eskal),
+              2 * 0.003 / a * std::sqrt((1000 - a) / 2.618e-6), 1e-15);
   EXPECT_NEAR(*capture_velocity_closed_form(law(3500, -0.003, 500, 1.0)), 1.8166532917929, 1e-12);
 }
 
@@ -68,8 +69,8 @@ TEST(Capture, ClosedFormDomain) {
 }
 
 TEST(Capture, NothingSticksReturnsZero) {
-  EXPECT_EQ(capture_velocity(law(3500, 0, 0, 1.0)), 0.0);           // Walton–Braun, no adhesion
-  EXPECT_EQ(capture_velocity(law(1000, -0.003, 500, 1.0)), 0.0);    // elastic with pull-off
+  EXPECT_EQ(capture_velocity(law(3500, 0, 0, 1.0)), 0.0);         // Walton–Braun, no adhesion
+  EXPECT_EQ(capture_velocity(law(1000, -0.003, 500, 1.0)), 0.0);  // elastic with pull-off
   Law lim = law(3500, 0, 0, 0.4);
   lim.limit_force = true;
   EXPECT_EQ(capture_velocity(lim), 0.0);

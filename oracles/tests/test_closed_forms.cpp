@@ -26,7 +26,8 @@ TEST(ClosedForms, LinearContactTimeMustHold) {
   EXPECT_NEAR(tc, 1.6744e-4, 0.5e-8);
   EXPECT_NEAR(tc, 1.67441534729516e-4, 1e-17);
   // undamped: pi sqrt(m/k)
-  EXPECT_NEAR(linear_contact_time(1000, 2.618e-6, 1.0), std::numbers::pi * std::sqrt(2.618e-9), 1e-18);
+  EXPECT_NEAR(linear_contact_time(1000, 2.618e-6, 1.0), std::numbers::pi * std::sqrt(2.618e-9),
+              1e-18);
 }
 
 TEST(ClosedForms, LinearImpact) {
@@ -60,8 +61,10 @@ namespace {
 // Independent check: trapezoid integral of f_hys along a path oracle load/unload cycle.
 double cycle_area_numeric(const Law& l, double dm, int N) {
   std::vector<double> d;
-  for (int i = 1; i <= N; ++i) d.push_back(dm * i / N);
-  for (int i = N - 1; i >= 1; --i) d.push_back(dm * i / N);
+  for (int i = 1; i <= N; ++i)
+    d.push_back(dm * i / N);
+  for (int i = N - 1; i >= 1; --i)
+    d.push_back(dm * i / N);
   d.push_back(1e-300);  // last contact point before separation
   const auto p = path_oracle(l, d);
   double w = 0, prev_d = 0, prev_f = l.f0;

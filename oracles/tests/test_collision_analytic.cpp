@@ -43,11 +43,12 @@ std::string sequence(const CollisionResult& r) {
 
 // Must hold (issue): k1 = k2 = 1000 N/m, f0 = kadh = 0, e = 0.4, m* = 2.618e-6 kg, v0 = 0.1 m/s.
 TEST(CollisionAnalytic, MustHoldLinearElastic) {
-  for (const auto& r : {collide_analytic(law(1000, 0, 0, 0.4), 0.1), collide(law(1000, 0, 0, 0.4), 0.1)}) {
+  for (const auto& r :
+       {collide_analytic(law(1000, 0, 0, 0.4), 0.1), collide(law(1000, 0, 0, 0.4), 0.1)}) {
     ASSERT_FALSE(r.stuck);
     EXPECT_NEAR(r.restitution, 0.4, 1e-12);
-    EXPECT_NEAR(r.contact_time, 1.6744e-4, 0.5e-8);   // to the printed digits
-    EXPECT_NEAR(r.max_overlap, 3.5153e-6, 0.5e-10);   // to the printed digits
+    EXPECT_NEAR(r.contact_time, 1.6744e-4, 0.5e-8);  // to the printed digits
+    EXPECT_NEAR(r.max_overlap, 3.5153e-6, 0.5e-10);  // to the printed digits
   }
 }
 

@@ -53,8 +53,10 @@ TEST(CollisionOdeint, LinearElasticRestitutionIsE) {
 }
 
 TEST(CollisionOdeint, SpecPlasticRestitutionVariants) {
-  EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 0.4), 0.1).restitution, 0.0082006491157353, 1e-12);
-  EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 0.4, true), 0.1).restitution, 0.29618050303216, 1e-11);
+  EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 0.4), 0.1).restitution, 0.0082006491157353,
+              1e-12);
+  EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 0.4, true), 0.1).restitution, 0.29618050303216,
+              1e-11);
   EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 1.0), 0.1).restitution,
               walton_braun_restitution(1, 3.5), 1e-11);
 }
@@ -96,8 +98,8 @@ TEST(CollisionOdeint, ConvergesWithTolerance) {
     double v0;
   };
   const C cases[] = {
-      {law(1.5, 1.5, 3.5, 0, 0, 0.9, true), 0.7},     {law(2.0, 2.0, 3.5, 0, 0, 0.9, true), 0.7},
-      {law(1.5, 1.2, 3.5, -0.003, 20, 0.99), 1.5},    {law(1.5, 1.2, 3.5, -0.003, 0, 0.9), 100.0},
+      {law(1.5, 1.5, 3.5, 0, 0, 0.9, true), 0.7},  {law(2.0, 2.0, 3.5, 0, 0, 0.9, true), 0.7},
+      {law(1.5, 1.2, 3.5, -0.003, 20, 0.99), 1.5}, {law(1.5, 1.2, 3.5, -0.003, 0, 0.9), 100.0},
       {law(0.8, 1.0, 3.5, 0, 0, 0.9, true), 0.5},
   };
   for (const C& c : cases) {
@@ -206,5 +208,6 @@ TEST(CollisionOdeint, Trajectory) {
   EXPECT_NEAR(r.trajectory.front()[2], -0.003 + damping_coefficient(l) * 1.5, 1e-9);
   EXPECT_NEAR(r.trajectory.back()[0], 0.0, 1e-12 * r.max_overlap);
   EXPECT_NEAR(r.trajectory.back()[1], -1.5 * r.restitution, 1e-9);
-  for (const auto& s : r.trajectory) EXPECT_LE(s[0], r.max_overlap * (1 + 1e-12));
+  for (const auto& s : r.trajectory)
+    EXPECT_LE(s[0], r.max_overlap * (1 + 1e-12));
 }

@@ -59,12 +59,13 @@ TEST(CollisionSweep, AnalyticAgreesWithOdeint) {
                 ++stuck;
                 continue;
               }
-              const double q[4] = {rel(a.restitution, o.restitution),
-                                   rel(a.contact_time, o.contact_time),
-                                   rel(a.max_overlap, o.max_overlap), rel(a.max_force, o.max_force)};
+              const double q[4] = {
+                  rel(a.restitution, o.restitution), rel(a.contact_time, o.contact_time),
+                  rel(a.max_overlap, o.max_overlap), rel(a.max_force, o.max_force)};
               EXPECT_LT(q[0], 1e-9);
               EXPECT_LT(q[1], 1e-9);
-              for (int i = 0; i < 4; ++i) worst[i] = std::max(worst[i], q[i]);
+              for (int i = 0; i < 4; ++i)
+                worst[i] = std::max(worst[i], q[i]);
               ASSERT_EQ(a.segments.size(), o.segments.size());
               for (std::size_t i = 0; i < a.segments.size(); ++i) {
                 EXPECT_EQ(a.segments[i].branch, o.segments[i].branch);

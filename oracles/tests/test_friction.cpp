@@ -40,7 +40,7 @@ TEST(Friction, StickSlipOnVirginBranch) {
   EXPECT_EQ(a.sliding_force, a.limit);
   const auto b = stick_slip(l, kt, mu, fh, d, FrictionLimit::total_normal);
   EXPECT_NEAR(b.limit, mu * std::abs(fh), 1e-16);  // f_n = f_hys at rest
-  EXPECT_GT(a.limit, b.limit);  // the adhesive terms enlarge the eq13 limit
+  EXPECT_GT(a.limit, b.limit);                     // the adhesive terms enlarge the eq13 limit
   // force along the displacement: spring, then constant sliding force
   EXPECT_NEAR(stick_slip_force(a, kt, 0.5 * a.slip_onset), -0.5 * a.limit, 1e-16);
   EXPECT_NEAR(stick_slip_force(a, kt, a.slip_onset), -a.limit, 1e-16);
@@ -48,8 +48,11 @@ TEST(Friction, StickSlipOnVirginBranch) {
   EXPECT_EQ(stick_slip_force(a, kt, -3 * a.slip_onset), a.limit);
   // dashpot while sticking only
   const double bt = tangential_damping_coefficient(l, kt);
-  EXPECT_NEAR(bt, std::sqrt(4 * 2.618e-6 * kt / (1 + std::pow(std::numbers::pi / std::log(0.4), 2))), 1e-18);
-  EXPECT_NEAR(stick_slip_force(a, kt, 0.5 * a.slip_onset, bt, 0.01), -(0.5 * a.limit + bt * 0.01), 1e-16);
+  EXPECT_NEAR(bt,
+              std::sqrt(4 * 2.618e-6 * kt / (1 + std::pow(std::numbers::pi / std::log(0.4), 2))),
+              1e-18);
+  EXPECT_NEAR(stick_slip_force(a, kt, 0.5 * a.slip_onset, bt, 0.01), -(0.5 * a.limit + bt * 0.01),
+              1e-16);
   EXPECT_EQ(stick_slip_force(a, kt, 2 * a.slip_onset, bt, 0.01), -a.limit);
 }
 
@@ -75,7 +78,7 @@ TEST(Friction, RollingSpinDown) {
   EXPECT_NEAR(r.angle_to_rest, 0.5 * w0 * r.time_to_rest, 1e-12 * r.angle_to_rest);
   EXPECT_NEAR(r.spin(0.5 * r.time_to_rest), 0.5 * w0, 1e-12);
   EXPECT_EQ(r.spin(r.time_to_rest), 0.0);
-  EXPECT_EQ(r.spin(10 * r.time_to_rest), 0.0);  // the torque never reverses the spin
+  EXPECT_EQ(r.spin(10 * r.time_to_rest), 0.0);            // the torque never reverses the spin
   const auto n = rolling_spin_down(mur, -fh, R, I, -w0);  // |f_hys|, sign of w0 kept
   EXPECT_NEAR(n.time_to_rest, r.time_to_rest, 1e-15);
   EXPECT_NEAR(n.spin(0.25 * n.time_to_rest), -0.75 * w0, 1e-12);

@@ -27,7 +27,8 @@ double hertz_integral_numeric() {
     return 2 * s / std::sqrt(1 - std::pow(u, 2.5));
   };
   double acc = f(0) + f(1);
-  for (int i = 1; i < N; ++i) acc += (i % 2 ? 4 : 2) * f(static_cast<double>(i) / N);
+  for (int i = 1; i < N; ++i)
+    acc += (i % 2 ? 4 : 2) * f(static_cast<double>(i) / N);
   return acc / (3.0 * N);
 }
 

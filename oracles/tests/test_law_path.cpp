@@ -56,8 +56,8 @@ TEST(Law, DampingCoefficient) {
 TEST(Law, ValidateRejectsBadParameters) {
   EXPECT_NO_THROW(validate(make(1000, 3500, -0.003, 0, 1, 1, 0.4), true));
   EXPECT_THROW(validate(make(0, 3500, 0, 0, 1, 1)), std::invalid_argument);
-  EXPECT_THROW(validate(make(1000, 900, 0, 0, 1, 1)), std::invalid_argument);   // k2 < k1
-  EXPECT_THROW(validate(make(1000, 3500, 0.1, 0, 1, 1)), std::invalid_argument); // f0 > 0
+  EXPECT_THROW(validate(make(1000, 900, 0, 0, 1, 1)), std::invalid_argument);     // k2 < k1
+  EXPECT_THROW(validate(make(1000, 3500, 0.1, 0, 1, 1)), std::invalid_argument);  // f0 > 0
   EXPECT_THROW(validate(make(1000, 3500, 0, -1, 1, 1)), std::invalid_argument);
   EXPECT_THROW(validate(make(1000, 3500, 0, 0, 0, 1)), std::invalid_argument);
   EXPECT_THROW(validate(make(1000, 3500, 0, 0, 1, 1, 0.0)), std::invalid_argument);
@@ -189,7 +189,8 @@ TEST(Path, ContinuousAtEverySwitch) {
     const double h = 1e-5;
     auto ramp = [&](double a, double b) {
       const int steps = static_cast<int>(std::abs(b - a) / h);
-      for (int i = 1; i <= steps; ++i) d.push_back(a + (b - a) * i / steps);
+      for (int i = 1; i <= steps; ++i)
+        d.push_back(a + (b - a) * i / steps);
     };
     ramp(0, 1);
     ramp(1, 0.05);

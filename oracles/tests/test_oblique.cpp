@@ -19,7 +19,7 @@ const double kInertia = 0.4 * kMass * kR * kR;
 ObliqueLaw hm_wall(double e, double mu) {
   ObliqueLaw l;
   l.kind = ObliqueLaw::Kind::hertz_mindlin;
-  l.E_star = kE / (1 - kNu * kNu);            // rigid wall
+  l.E_star = kE / (1 - kNu * kNu);              // rigid wall
   l.G_star = kE / (2 * (1 + kNu)) / (2 - kNu);  // 1/G* = (2 - nu)/G
   l.R_star = kR;
   l.e = e;
@@ -63,8 +63,10 @@ TEST(Oblique, GrossSlidingUndampedMatchesImpulseClosedForm) {
     EXPECT_TRUE(r.events.empty()) << "slides throughout";
     EXPECT_NEAR(r.v_normal, vn, 1e-9 * vn);
     EXPECT_NEAR(r.v_tangent, vt - s * mu * Jn / kMass, 1e-9 * vn);
-    EXPECT_NEAR(r.omega, -s * mu * (kR * Jn - D) / kInertia, 1e-8 * std::abs(mu * kR * Jn / kInertia));
-    EXPECT_NEAR(r.contact_time, hertz_impact(law.E_star, kR, kMass, vn).contact_time, 1e-8 * r.contact_time);
+    EXPECT_NEAR(r.omega, -s * mu * (kR * Jn - D) / kInertia,
+                1e-8 * std::abs(mu * kR * Jn / kInertia));
+    EXPECT_NEAR(r.contact_time, hertz_impact(law.E_star, kR, kMass, vn).contact_time,
+                1e-8 * r.contact_time);
   }
 }
 
@@ -139,7 +141,8 @@ TEST(Oblique, LinearSpringStickingMatchesTangentialOscillation) {
 }
 
 // Stick then slip: a linear contact whose limit is reached mid-contact. At the located event the
-// closed-form sticking solution must put |f_s| exactly on the limit: kt |s(t_ev)| = mu k1 delta(t_ev).
+// closed-form sticking solution must put |f_s| exactly on the limit: kt |s(t_ev)| = mu k1
+// delta(t_ev).
 TEST(Oblique, StickToSlipEventOnTheLimit) {
   const double k1 = 1e5, kt = k1, vn = 0.5, vt = 0.05, mu = 0.3;
   const auto r = oblique_impact(linear_law(k1, kt, 1.0, mu), sphere(vn, vt, 0, 0.0));
@@ -179,10 +182,12 @@ TEST(Oblique, CurvedTargetConservesEnergy) {
   auto imp = sphere(0.2, 1.5, 7.0, 0.5);
   imp.target_radius = 5 * kR;
   const auto r = oblique_impact(law, imp);
-  const double v2 = 0.2 * 0.2 + 1.5 * 1.5, v2f = r.v_tangent * r.v_tangent + r.v_normal * r.v_normal;
+  const double v2 = 0.2 * 0.2 + 1.5 * 1.5,
+               v2f = r.v_tangent * r.v_tangent + r.v_normal * r.v_normal;
   EXPECT_NEAR(v2f, v2, 1e-9 * v2);
   EXPECT_NEAR(r.omega, 7.0, 1e-12);
-  EXPECT_GT(std::abs(r.v_tangent - 1.5), 1e-5) << "the normal turned: the tangential velocity changed";
+  EXPECT_GT(std::abs(r.v_tangent - 1.5), 1e-5)
+      << "the normal turned: the tangential velocity changed";
 }
 
 TEST(Oblique, RejectsNonPhysicalInput) {

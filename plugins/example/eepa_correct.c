@@ -35,7 +35,9 @@ static void* create(const demkit_law_params* p) {
   return h;
 }
 
-static void destroy(void* h) { free(h); }
+static void destroy(void* h) {
+  free(h);
+}
 
 static double normal_force(void* handle, demkit_contact_state* s, double delta, double delta_dot,
                            double dt) {
@@ -80,22 +82,25 @@ static int tangential_force(void* handle, demkit_contact_state* s, const double 
   const demkit_law_params* p = &h->p;
   int i;
   if (!(s->delta > 0)) {
-    for (i = 0; i < 3; ++i) f_t[i] = 0;
+    for (i = 0; i < 3; ++i)
+      f_t[i] = 0;
     return 0;
   }
   /* R: remove the component along the (new) normal, keep the magnitude */
   const double old_mag = sqrt(dot3(s->spring, s->spring));
   const double along = dot3(s->spring, normal);
-  for (i = 0; i < 3; ++i) s->spring[i] -= along * normal[i];
+  for (i = 0; i < 3; ++i)
+    s->spring[i] -= along * normal[i];
   const double new_mag = sqrt(dot3(s->spring, s->spring));
   if (new_mag > 0)
-    for (i = 0; i < 3; ++i) s->spring[i] *= old_mag / new_mag;
-  for (i = 0; i < 3; ++i) s->spring[i] -= p->kt * v_t[i] * dt;
+    for (i = 0; i < 3; ++i)
+      s->spring[i] *= old_mag / new_mag;
+  for (i = 0; i < 3; ++i)
+    s->spring[i] -= p->kt * v_t[i] * dt;
   /* Coulomb limit: eq. 13, or the total normal force of this step */
-  const double limit =
-      p->friction_limit == DEMKIT_FRICTION_TOTAL_NORMAL
-          ? p->mu * fabs(s->slot[1])
-          : p->mu * fabs(s->f_hys + p->kadh * pow(s->delta, p->chi) - p->f0);
+  const double limit = p->friction_limit == DEMKIT_FRICTION_TOTAL_NORMAL
+                           ? p->mu * fabs(s->slot[1])
+                           : p->mu * fabs(s->f_hys + p->kadh * pow(s->delta, p->chi) - p->f0);
   const double mag = sqrt(dot3(s->spring, s->spring));
   if (mag > limit) { /* sliding: the spring is capped, no dashpot */
     for (i = 0; i < 3; ++i) {
@@ -103,14 +108,19 @@ static int tangential_force(void* handle, demkit_contact_state* s, const double 
       f_t[i] = s->spring[i];
     }
   } else {
-    for (i = 0; i < 3; ++i) f_t[i] = s->spring[i] - h->beta_t * v_t[i];
+    for (i = 0; i < 3; ++i)
+      f_t[i] = s->spring[i] - h->beta_t * v_t[i];
   }
   return 0;
 }
 
-static const demkit_contact_plugin table = {
-    DEMKIT_PLUGIN_ABI_VERSION, sizeof(demkit_contact_plugin), "eepa-correct",
-    create, destroy, normal_force, tangential_force};
+static const demkit_contact_plugin table = {DEMKIT_PLUGIN_ABI_VERSION,
+                                            sizeof(demkit_contact_plugin),
+                                            "eepa-correct",
+                                            create,
+                                            destroy,
+                                            normal_force,
+                                            tangential_force};
 
 DEMKIT_PLUGIN_EXPORT const demkit_contact_plugin* demkit_contact_plugin_entry(void) {
   return &table;

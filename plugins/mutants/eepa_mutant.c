@@ -12,23 +12,23 @@
 #include "demkit/contact_plugin.h"
 
 #define MUT_NONE 0
-#define MUT_ADHESIVE_NO_UPDATE 1     /* reload from the adhesive branch on the old k2 line */
-#define MUT_ADHESIVE_UPDATE_LINEAR 2 /* LIGGGHTS D1: delta_max = (k2+kadh)/(k2-k1) delta */
-#define MUT_VIRGIN_UPDATE_LINEAR 3   /* delta_p = lambda_p delta instead of delta_p^n = ... */
-#define MUT_DAMPING_SIGN 4           /* f_nd = -beta delta_dot */
-#define MUT_DAMPING_K2 5             /* beta_n from k2 instead of k1 */
-#define MUT_DAMPING_BODY_MASS 6      /* beta_n from one body's mass (2 m*) instead of m* */
-#define MUT_NO_HISTORY_RESET 7       /* delta_p survives a separation */
-#define MUT_F0_SIGN 8                /* pull-off added with the wrong sign */
-#define MUT_KADH_AS_RATIO 9          /* kadh taken as kadh/k1 (multiplied by k1) */
-#define MUT_CHI_IGNORED 10           /* adhesive branch with exponent n instead of chi */
+#define MUT_ADHESIVE_NO_UPDATE 1        /* reload from the adhesive branch on the old k2 line */
+#define MUT_ADHESIVE_UPDATE_LINEAR 2    /* LIGGGHTS D1: delta_max = (k2+kadh)/(k2-k1) delta */
+#define MUT_VIRGIN_UPDATE_LINEAR 3      /* delta_p = lambda_p delta instead of delta_p^n = ... */
+#define MUT_DAMPING_SIGN 4              /* f_nd = -beta delta_dot */
+#define MUT_DAMPING_K2 5                /* beta_n from k2 instead of k1 */
+#define MUT_DAMPING_BODY_MASS 6         /* beta_n from one body's mass (2 m*) instead of m* */
+#define MUT_NO_HISTORY_RESET 7          /* delta_p survives a separation */
+#define MUT_F0_SIGN 8                   /* pull-off added with the wrong sign */
+#define MUT_KADH_AS_RATIO 9             /* kadh taken as kadh/k1 (multiplied by k1) */
+#define MUT_CHI_IGNORED 10              /* adhesive branch with exponent n instead of chi */
 #define MUT_LIMIT_FORCE_IGNORES_KADH 11 /* LIGGGHTS D3: clamp whenever f0 = 0 */
-#define MUT_LIMIT_FORCE_MISSING 12   /* limit_force requested, never applied */
-#define MUT_UNLOAD_ON_K1 13          /* k2 ignored: unloads on the k1 curve */
-#define MUT_K2_AS_RATIO 14           /* k2 taken as k2/k1 (multiplied by k1) */
-#define MUT_DAMPING_MISSING 15       /* no normal dashpot */
-#define MUT_FRICTION_TOTAL_NORMAL 16 /* Coulomb limit mu |f_n| although eq13 is asked for */
-#define MUT_DASHPOT_WHILE_SLIDING 17 /* tangential dashpot added while sliding */
+#define MUT_LIMIT_FORCE_MISSING 12      /* limit_force requested, never applied */
+#define MUT_UNLOAD_ON_K1 13             /* k2 ignored: unloads on the k1 curve */
+#define MUT_K2_AS_RATIO 14              /* k2 taken as k2/k1 (multiplied by k1) */
+#define MUT_DAMPING_MISSING 15          /* no normal dashpot */
+#define MUT_FRICTION_TOTAL_NORMAL 16    /* Coulomb limit mu |f_n| although eq13 is asked for */
+#define MUT_DASHPOT_WHILE_SLIDING 17    /* tangential dashpot added while sliding */
 
 #ifndef DEMKIT_MUTANT
 #error "compile with -DDEMKIT_MUTANT=<number>"
@@ -68,7 +68,9 @@ static void* create(const demkit_law_params* p) {
   return h;
 }
 
-static void destroy(void* h) { free(h); }
+static void destroy(void* h) {
+  free(h);
+}
 
 static double normal_force(void* handle, demkit_contact_state* s, double delta, double delta_dot,
                            double dt) {
@@ -120,16 +122,20 @@ static int tangential_force(void* handle, demkit_contact_state* s, const double 
   const demkit_law_params* p = &h->p;
   int i;
   if (!(s->delta > 0)) {
-    for (i = 0; i < 3; ++i) f_t[i] = 0;
+    for (i = 0; i < 3; ++i)
+      f_t[i] = 0;
     return 0;
   }
   const double old_mag = sqrt(dot3(s->spring, s->spring));
   const double along = dot3(s->spring, normal);
-  for (i = 0; i < 3; ++i) s->spring[i] -= along * normal[i];
+  for (i = 0; i < 3; ++i)
+    s->spring[i] -= along * normal[i];
   const double new_mag = sqrt(dot3(s->spring, s->spring));
   if (new_mag > 0)
-    for (i = 0; i < 3; ++i) s->spring[i] *= old_mag / new_mag;
-  for (i = 0; i < 3; ++i) s->spring[i] -= p->kt * v_t[i] * dt;
+    for (i = 0; i < 3; ++i)
+      s->spring[i] *= old_mag / new_mag;
+  for (i = 0; i < 3; ++i)
+    s->spring[i] -= p->kt * v_t[i] * dt;
   const int total = p->friction_limit == DEMKIT_FRICTION_TOTAL_NORMAL || IS(FRICTION_TOTAL_NORMAL);
   const double limit = total ? p->mu * fabs(s->slot[1])
                              : p->mu * fabs(s->f_hys + p->kadh * pow(s->delta, p->chi) - p->f0);
@@ -140,14 +146,19 @@ static int tangential_force(void* handle, demkit_contact_state* s, const double 
       f_t[i] = s->spring[i] - (IS(DASHPOT_WHILE_SLIDING) ? h->beta_t * v_t[i] : 0.0);
     }
   } else {
-    for (i = 0; i < 3; ++i) f_t[i] = s->spring[i] - h->beta_t * v_t[i];
+    for (i = 0; i < 3; ++i)
+      f_t[i] = s->spring[i] - h->beta_t * v_t[i];
   }
   return 0;
 }
 
-static const demkit_contact_plugin table = {
-    DEMKIT_PLUGIN_ABI_VERSION, sizeof(demkit_contact_plugin), DEMKIT_MUTANT_NAME,
-    create, destroy, normal_force, tangential_force};
+static const demkit_contact_plugin table = {DEMKIT_PLUGIN_ABI_VERSION,
+                                            sizeof(demkit_contact_plugin),
+                                            DEMKIT_MUTANT_NAME,
+                                            create,
+                                            destroy,
+                                            normal_force,
+                                            tangential_force};
 
 DEMKIT_PLUGIN_EXPORT const demkit_contact_plugin* demkit_contact_plugin_entry(void) {
   return &table;

@@ -35,8 +35,8 @@
 // Centres at z = ±a. The radical plane of equal balls is z = 0 and the union is
 // {z >= 0} ∩ B(+a) plus its mirror image. With ζ = z - a ∈ [-a, R] in the upper half:
 //   V_half     = π ∫_{-a}^{R} (R² - ζ²) dζ                  = π (2R³/3 + R² a - a³/3)
-//   ∫ x² dV    = (π/4) ∫_{-a}^{R} (R² - ζ²)² dζ             = (π/4)(8R⁵/15 + R⁴ a - 2R² a³/3 + a⁵/5)
-//   ∫ z² dV    = π ∫_0^{L} z² (R² - a² + 2 a z - z²) dz,  L = R + a
+//   ∫ x² dV    = (π/4) ∫_{-a}^{R} (R² - ζ²)² dζ             = (π/4)(8R⁵/15 + R⁴ a - 2R² a³/3 +
+//   a⁵/5) ∫ z² dV    = π ∫_0^{L} z² (R² - a² + 2 a z - z²) dz,  L = R + a
 //              = π ((R² - a²) L³/3 + a L⁴/2 - L⁵/5)
 // Whole particle: V = 2 V_half, I_axial = ρ·2·(2 ∫x² dV_half), I_transverse = ρ·2·(∫x² + ∫z²)_half.
 // SPEC particle (R = 0.5 mm, a = 0.25 mm = R/2):
@@ -122,9 +122,11 @@ double triple_min_power(const Eigen::Vector3d& c0, double r0, const Eigen::Vecto
   const std::array<Eigen::Vector3d, 3> c = {Eigen::Vector3d::Zero(), c1 - c0, c2 - c0};
   const std::array<double, 3> r = {r0, r1, r2};
   std::array<double, 3> p{};
-  for (int k = 0; k < 3; ++k) p[k] = c[k].squaredNorm() - r[k] * r[k];
+  for (int k = 0; k < 3; ++k)
+    p[k] = c[k].squaredNorm() - r[k] * r[k];
   double best = -std::numeric_limits<double>::infinity();
-  for (int k = 0; k < 3; ++k) best = std::max(best, -r[k] * r[k]);
+  for (int k = 0; k < 3; ++k)
+    best = std::max(best, -r[k] * r[k]);
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
       const Eigen::Vector3d D = c[j] - c[i];
@@ -207,14 +209,15 @@ bool triple_among(std::span<const Eigen::Vector3d> c, std::span<const double> r,
 Moments pairwise_moments(std::span<const Eigen::Vector3d> c, std::span<const double> r,
                          const std::vector<std::size_t>& idx, const Eigen::Vector3d& O) {
   Moments acc;
-  for (std::size_t i : idx) add_ball(acc, c[i] - O, r[i], +1.0);
+  for (std::size_t i : idx)
+    add_ball(acc, c[i] - O, r[i], +1.0);
   for (std::size_t a = 0; a < idx.size(); ++a) {
     for (std::size_t b = a + 1; b < idx.size(); ++b) {
       const std::size_t i = idx[a], j = idx[b];
       const Eigen::Vector3d D = c[j] - c[i];
       const double d = D.norm();
       const double ri = r[i], rj = r[j];
-      if (d >= ri + rj) continue;  // disjoint or tangent
+      if (d >= ri + rj) continue;       // disjoint or tangent
       const Eigen::Vector3d e = D / d;  // d > |ri - rj| >= 0: no containment after filtering
       const double ti = (ri + rj - d) * (rj - ri + d) / (2.0 * d);
       const double tj = (ri + rj - d) * (ri - rj + d) / (2.0 * d);
@@ -299,7 +302,8 @@ public:
       auto flush = [&](double x0, double x1) {
         trig_antiderivative(x0, Fa);
         trig_antiderivative(x1, Fb);
-        for (int k = 0; k < 10; ++k) J[k] -= Fb[k] - Fa[k];
+        for (int k = 0; k < 10; ++k)
+          J[k] -= Fb[k] - Fa[k];
       };
       for (std::size_t k = 1; k < arcs_.size(); ++k) {
         if (arcs_[k].first <= hi) {
@@ -364,20 +368,23 @@ void gl_piece(SphereSurface& surf, const GlTable& tab, double ua, double ub, Vec
     const double u = um - hr * std::cos(tau);
     const double wu = w * hr * std::sin(tau);
     surf.eval(u, f);
-    for (int c = 0; c < 20; ++c) out[c] += wu * f[c];
+    for (int c = 0; c < 20; ++c)
+      out[c] += wu * f[c];
   }
 }
 
-void adaptive_piece(SphereSurface& surf, const GlTable& lo, const GlTable& hi, double ua,
-                    double ub, int depth, Vec20& acc, double& err) {
+void adaptive_piece(SphereSurface& surf, const GlTable& lo, const GlTable& hi, double ua, double ub,
+                    int depth, Vec20& acc, double& err) {
   Vec20 A, B;
   gl_piece(surf, lo, ua, ub, A);
   gl_piece(surf, hi, ua, ub, B);
   double diff = 0.0;
-  for (int c = 0; c < 20; ++c) diff = std::max(diff, std::abs(A[c] - B[c]));
+  for (int c = 0; c < 20; ++c)
+    diff = std::max(diff, std::abs(A[c] - B[c]));
   constexpr double tol = 1e-14;  // absolute, unit sphere (full-sphere moments are O(1..4π))
   if (diff <= tol * std::max(ub - ua, 1e-3) || depth >= 30 || ub - ua < 1e-12) {
-    for (int c = 0; c < 20; ++c) acc[c] += B[c];
+    for (int c = 0; c < 20; ++c)
+      acc[c] += B[c];
     err += diff;
     return;
   }
@@ -388,17 +395,18 @@ void adaptive_piece(SphereSurface& surf, const GlTable& lo, const GlTable& hi, d
 
 Eigen::Vector3d pick_polar_axis(const std::vector<Eigen::Vector3d>& cap_axes) {
   static const std::array<Eigen::Vector3d, 13> cand = {
-      Eigen::Vector3d(0, 0, 1),  Eigen::Vector3d(1, 0, 0),   Eigen::Vector3d(0, 1, 0),
-      Eigen::Vector3d(1, 1, 0),  Eigen::Vector3d(1, -1, 0),  Eigen::Vector3d(1, 0, 1),
-      Eigen::Vector3d(1, 0, -1), Eigen::Vector3d(0, 1, 1),   Eigen::Vector3d(0, 1, -1),
-      Eigen::Vector3d(1, 1, 1),  Eigen::Vector3d(1, 1, -1),  Eigen::Vector3d(1, -1, 1),
+      Eigen::Vector3d(0, 0, 1),  Eigen::Vector3d(1, 0, 0),  Eigen::Vector3d(0, 1, 0),
+      Eigen::Vector3d(1, 1, 0),  Eigen::Vector3d(1, -1, 0), Eigen::Vector3d(1, 0, 1),
+      Eigen::Vector3d(1, 0, -1), Eigen::Vector3d(0, 1, 1),  Eigen::Vector3d(0, 1, -1),
+      Eigen::Vector3d(1, 1, 1),  Eigen::Vector3d(1, 1, -1), Eigen::Vector3d(1, -1, 1),
       Eigen::Vector3d(-1, 1, 1)};
   Eigen::Vector3d best = cand[0];
   double best_score = -1.0;
   for (const Eigen::Vector3d& c0 : cand) {
     const Eigen::Vector3d a = c0.normalized();
     double score = 1.0;
-    for (const Eigen::Vector3d& e : cap_axes) score = std::min(score, 1.0 - std::pow(a.dot(e), 2));
+    for (const Eigen::Vector3d& e : cap_axes)
+      score = std::min(score, 1.0 - std::pow(a.dot(e), 2));
     if (score > best_score + 1e-12) {
       best_score = score;
       best = a;
@@ -465,7 +473,8 @@ Moments quadrature_moments(std::span<const Eigen::Vector3d> c, std::span<const d
         brk.push_back((p - x).dot(a));
       }
     }
-    for (double& u : brk) u = std::clamp(u, -1.0, 1.0);
+    for (double& u : brk)
+      u = std::clamp(u, -1.0, 1.0);
     std::sort(brk.begin(), brk.end());
     SphereSurface surf(std::move(caps));
     Vec20 mu{};
@@ -548,7 +557,8 @@ Eigen::Matrix3d principal_frame(const Eigen::Matrix3d& J, Eigen::Vector3d& momen
     Q.col(2) = u.cross(v);
     return Q;
   }
-  for (int k = 0; k < 3; ++k) Q.col(k) = fix_sign(Q.col(k));
+  for (int k = 0; k < 3; ++k)
+    Q.col(k) = fix_sign(Q.col(k));
   if (Q.determinant() < 0.0) Q.col(2) = -Q.col(2);
   return Q;
 }
@@ -596,7 +606,8 @@ MassProperties union_mass_properties(std::span<const Eigen::Vector3d> centres,
     method = triple ? MassMethod::surface_quadrature : MassMethod::pairwise_exact;
 
   Eigen::Vector3d O = Eigen::Vector3d::Zero();
-  for (std::size_t i : idx) O += centres[i];
+  for (std::size_t i : idx)
+    O += centres[i];
   O /= static_cast<double>(idx.size());
 
   MassProperties out;
@@ -623,7 +634,8 @@ MassProperties union_mass_properties(std::span<const Eigen::Vector3d> centres,
 
 double Clump::bounding_radius() const {
   double b = 0.0;
-  for (std::size_t k = 0; k < radii.size(); ++k) b = std::max(b, offsets[k].norm() + radii[k]);
+  for (std::size_t k = 0; k < radii.size(); ++k)
+    b = std::max(b, offsets[k].norm() + radii[k]);
   return b;
 }
 
@@ -641,7 +653,8 @@ Clump Clump::from_spheres(std::span<const Eigen::Vector3d> centres, std::span<co
   c.method = mp.method;
   c.offsets.reserve(centres.size());
   const Eigen::Matrix3d Qt = mp.principal_axes.transpose();
-  for (const Eigen::Vector3d& x : centres) c.offsets.push_back(Qt * (x - mp.centre));
+  for (const Eigen::Vector3d& x : centres)
+    c.offsets.push_back(Qt * (x - mp.centre));
   return c;
 }
 

@@ -80,11 +80,11 @@ CapMoments cap_moments(double radius, double height);
 // orientation q_world_of_input of its input frame: body orientation q = q_world_of_input *
 // body_to_input (see integrate/rigid_body.hpp add_body).
 struct Clump {
-  std::vector<Eigen::Vector3d> offsets;  // sphere centres, body frame (m)
-  std::vector<double> radii;             // m
-  double density = 0.0;                  // kg/m^3
-  double volume = 0.0;                   // union volume (m^3)
-  double mass = 0.0;                     // kg
+  std::vector<Eigen::Vector3d> offsets;                         // sphere centres, body frame (m)
+  std::vector<double> radii;                                    // m
+  double density = 0.0;                                         // kg/m^3
+  double volume = 0.0;                                          // union volume (m^3)
+  double mass = 0.0;                                            // kg
   Eigen::Vector3d principal_moments = Eigen::Vector3d::Zero();  // I1 <= I2 <= I3 (kg m^2)
   Eigen::Vector3d centre_in_input = Eigen::Vector3d::Zero();
   Eigen::Quaterniond body_to_input = Eigen::Quaterniond::Identity();

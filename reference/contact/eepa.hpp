@@ -14,10 +14,14 @@ enum class Branch : std::uint8_t { free, load, unload, adhesive };
 
 inline const char* branch_name(Branch b) {
   switch (b) {
-    case Branch::load: return "load";
-    case Branch::unload: return "unload";
-    case Branch::adhesive: return "adhesive";
-    case Branch::free: break;
+  case Branch::load:
+    return "load";
+  case Branch::unload:
+    return "unload";
+  case Branch::adhesive:
+    return "adhesive";
+  case Branch::free:
+    break;
   }
   return "free";
 }
@@ -38,7 +42,9 @@ inline double delta_p_of(const NormalState& s, double n) {
 }
 
 // delta^n with the exponent-1 shortcut.
-inline double pow_n(double delta, double n, bool is_one) { return is_one ? delta : std::pow(delta, n); }
+inline double pow_n(double delta, double n, bool is_one) {
+  return is_one ? delta : std::pow(delta, n);
+}
 
 // The hysteretic part only (no dashpot): branch table of SPEC §1. Updates `s`.
 // delta > 0 is required (the caller handles separation).

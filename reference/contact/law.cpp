@@ -51,4 +51,4 @@ WallLaw make_linear_wall_law(const EepaParams& p) {
   return l;
 }
 
-} // namespace demkit::ref
+}  // namespace demkit::ref

@@ -40,11 +40,11 @@ enum class LawKind : std::uint8_t { eepa, hertz_mindlin };
 
 struct ContactLaw {
   LawKind kind = LawKind::eepa;
-  EepaCoeffs eepa{};          // kind == eepa
-  HertzMindlinCoeffs hm{};    // kind == hertz_mindlin
-  bool tangential = false;    // has a tangential force (eepa: mu > 0 and kt > 0; HM: mu > 0)
-  bool clamp_tension = false; // f_n = max(f_n, 0) (eepa: eepa.clamp_tension, limit_force)
-  double mu_r = 0.0;          // rolling friction coefficient (SPEC §3); 0: none
+  EepaCoeffs eepa{};           // kind == eepa
+  HertzMindlinCoeffs hm{};     // kind == hertz_mindlin
+  bool tangential = false;     // has a tangential force (eepa: mu > 0 and kt > 0; HM: mu > 0)
+  bool clamp_tension = false;  // f_n = max(f_n, 0) (eepa: eepa.clamp_tension, limit_force)
+  double mu_r = 0.0;           // rolling friction coefficient (SPEC §3); 0: none
 };
 
 // The law between two particle types.
@@ -62,20 +62,20 @@ WallLaw make_wall_law(const HertzMindlinParams& p, bool clamp_tension = false, d
 WallLaw make_linear_wall_law(const EepaParams& p);
 
 struct ContactKinematics {
-  Eigen::Vector3d normal;   // unit normal, from the other body (or the wall) towards body i
-  Eigen::Vector3d v_rel;    // velocity of body i relative to the other at the contact point
-  double delta = 0.0;       // overlap, > 0
-  double m_star = 0.0;      // effective mass (Hertz–Mindlin dashpots)
-  double sqrt_m_star = 0.0; // sqrt(m*) (EEPA dashpots)
-  double R_star = 0.0;      // effective radius (Hertz–Mindlin)
+  Eigen::Vector3d normal;    // unit normal, from the other body (or the wall) towards body i
+  Eigen::Vector3d v_rel;     // velocity of body i relative to the other at the contact point
+  double delta = 0.0;        // overlap, > 0
+  double m_star = 0.0;       // effective mass (Hertz–Mindlin dashpots)
+  double sqrt_m_star = 0.0;  // sqrt(m*) (EEPA dashpots)
+  double R_star = 0.0;       // effective radius (Hertz–Mindlin)
   double dt = 0.0;
 };
 
 struct ContactForce {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero(); // on body i (j or the wall takes -force)
-  Eigen::Vector3d f_t = Eigen::Vector3d::Zero();   // its tangential part
-  double f_n = 0.0;                                // normal force applied (+ repulsive)
-  double f_hys = 0.0; // EEPA hysteretic force; Hertz–Mindlin elastic force (rolling uses it)
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // on body i (j or the wall takes -force)
+  Eigen::Vector3d f_t = Eigen::Vector3d::Zero();    // its tangential part
+  double f_n = 0.0;                                 // normal force applied (+ repulsive)
+  double f_hys = 0.0;  // EEPA hysteretic force; Hertz–Mindlin elastic force (rolling uses it)
   Branch branch = Branch::free;
   bool sliding = false;
 };
@@ -139,4 +139,4 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
   return rolling_torque(law.mu_r, f.f_hys, R, omega, tau_stop);
 }
 
-} // namespace demkit::ref
+}  // namespace demkit::ref

@@ -33,9 +33,9 @@ struct EepaCoeffs {
   double damping_t;     // beta_t / sqrt(m*) = sqrt(4 kt / (1 + (pi/ln e)^2))
   double kt, mu, mu_r;
   FrictionLimit friction_limit;
-  bool n_is_one;        // delta^n == delta: skip pow()
-  bool chi_is_n;        // delta^chi == delta^n
-  bool clamp_tension;   // limit_force && f0 == 0 && kadh == 0
+  bool n_is_one;       // delta^n == delta: skip pow()
+  bool chi_is_n;       // delta^chi == delta^n
+  bool clamp_tension;  // limit_force && f0 == 0 && kadh == 0
 };
 
 EepaCoeffs make_eepa_coeffs(const EepaParams& p);
@@ -45,18 +45,18 @@ double dashpot_factor(double k, double e);
 
 // SPEC §4 particle–wall Hertz–Mindlin block.
 struct HertzMindlinParams {
-  double G = 1e7;        // particle shear modulus, Pa ([choice] default of SPEC §4)
-  double nu = 0.3;       // particle Poisson ratio
-  double G_wall = 1e10;  // wall shear modulus, Pa
-  double nu_wall = 0.25; // wall Poisson ratio
-  double mu_wall = 0;    // wall friction coefficient
-  double e = 1;          // restitution parameter
+  double G = 1e7;         // particle shear modulus, Pa ([choice] default of SPEC §4)
+  double nu = 0.3;        // particle Poisson ratio
+  double G_wall = 1e10;   // wall shear modulus, Pa
+  double nu_wall = 0.25;  // wall Poisson ratio
+  double mu_wall = 0;     // wall friction coefficient
+  double e = 1;           // restitution parameter
 };
 
 struct HertzMindlinCoeffs {
-  double E_star;  // 1/E* = (1-nu_p^2)/E_p + (1-nu_w^2)/E_w
-  double G_star;  // 1/G* = (2-nu_p)/G_p + (2-nu_w)/G_w
-  double damping; // 2 sqrt(5/6) |beta|, beta = ln e / sqrt(ln^2 e + pi^2)
+  double E_star;   // 1/E* = (1-nu_p^2)/E_p + (1-nu_w^2)/E_w
+  double G_star;   // 1/G* = (2-nu_p)/G_p + (2-nu_w)/G_w
+  double damping;  // 2 sqrt(5/6) |beta|, beta = ln e / sqrt(ln^2 e + pi^2)
   double mu_wall;
 };
 

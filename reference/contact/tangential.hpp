@@ -18,7 +18,8 @@ struct TangentialForce {
 
 // Rotate the stored spring into the tangent plane of the new normal: remove its normal
 // component, then rescale to the previous magnitude ([choice] R of SPEC §2).
-[[gnu::always_inline]] inline Eigen::Vector3d project_spring(const Eigen::Vector3d& f, const Eigen::Vector3d& normal) {
+[[gnu::always_inline]] inline Eigen::Vector3d project_spring(const Eigen::Vector3d& f,
+                                                             const Eigen::Vector3d& normal) {
   const double mag2 = f.squaredNorm();
   if (mag2 == 0.0) return f;
   Eigen::Vector3d p = f - f.dot(normal) * normal;
@@ -29,9 +30,9 @@ struct TangentialForce {
 
 // v_t: tangential relative velocity of body i with respect to body j at the contact point.
 // kt: spring stiffness (N/m); beta_t: dashpot coefficient (N s/m); fct: Coulomb limit (N).
-[[gnu::always_inline]] inline TangentialForce tangential_force(double kt, double beta_t, double fct, TangentialState& s,
-                                        const Eigen::Vector3d& normal, const Eigen::Vector3d& v_t,
-                                        double dt) {
+[[gnu::always_inline]] inline TangentialForce
+tangential_force(double kt, double beta_t, double fct, TangentialState& s,
+                 const Eigen::Vector3d& normal, const Eigen::Vector3d& v_t, double dt) {
   TangentialForce r;
   s.f_ts = project_spring(s.f_ts, normal) - kt * dt * v_t;
   const double mag2 = s.f_ts.squaredNorm();

@@ -38,10 +38,12 @@ inline void sin_versine(double x, double& s, double& k) {
     k = x2 * (0.5 + x2 * (-1.0 / 24 + x2 * (1.0 / 720 + x2 * (-1.0 / 40320))));
     return;
   }
-  s = x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 +
-                                       x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800))))));
-  k = x2 * (0.5 + x2 * (-1.0 / 24 + x2 * (1.0 / 720 + x2 * (-1.0 / 40320 +
-                          x2 * (1.0 / 3628800 + x2 * (-1.0 / 479001600))))));
+  s = x * (1.0 + x2 * (-1.0 / 6 +
+                       x2 * (1.0 / 120 +
+                             x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800))))));
+  k = x2 * (0.5 + x2 * (-1.0 / 24 +
+                        x2 * (1.0 / 720 + x2 * (-1.0 / 40320 +
+                                                x2 * (1.0 / 3628800 + x2 * (-1.0 / 479001600))))));
 }
 
 // Rotation about body axis k by `angle`: q ← q ⊗ (cos θ/2, sin θ/2 e_k), L_b ← R_k(θ)ᵀ L_b,
@@ -157,7 +159,8 @@ void kick(BodyArrays& b, std::span<const Eigen::Vector3d> force,
           std::span<const Eigen::Vector3d> torque, double h, RotationMode mode) {
   const std::size_t n = b.size();
   assert(force.size() >= n);
-  for (std::size_t i = 0; i < n; ++i) b.velocity[i] += (h * b.inv_mass[i]) * force[i];
+  for (std::size_t i = 0; i < n; ++i)
+    b.velocity[i] += (h * b.inv_mass[i]) * force[i];
   if (mode == RotationMode::rigid) {
     assert(torque.size() >= n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -167,13 +170,15 @@ void kick(BodyArrays& b, std::span<const Eigen::Vector3d> force,
     }
   } else if (mode == RotationMode::isotropic) {
     assert(torque.size() >= n);
-    for (std::size_t i = 0; i < n; ++i) b.omega[i] += (h * b.inv_inertia[i].x()) * torque[i];
+    for (std::size_t i = 0; i < n; ++i)
+      b.omega[i] += (h * b.inv_inertia[i].x()) * torque[i];
   }
 }
 
 void drift(BodyArrays& b, double dt, RotationMode mode, int substeps) {
   const std::size_t n = b.size();
-  for (std::size_t i = 0; i < n; ++i) b.position[i] += dt * b.velocity[i];
+  for (std::size_t i = 0; i < n; ++i)
+    b.position[i] += dt * b.velocity[i];
   if (mode == RotationMode::rigid) {
     for (std::size_t i = 0; i < n; ++i) {
       free_rotor(b.orientation[i], b.angular_momentum_body[i], b.inv_inertia[i], dt, substeps);
@@ -228,7 +233,8 @@ void sphere_world_positions(const BodyArrays& b, std::span<const std::uint32_t> 
       out[s] = b.position[k] + b.orientation[k] * sphere_offset[s];
     }
   } else {
-    for (std::size_t s = 0; s < n; ++s) out[s] = b.position[sphere_body[s]] + sphere_offset[s];
+    for (std::size_t s = 0; s < n; ++s)
+      out[s] = b.position[sphere_body[s]] + sphere_offset[s];
   }
 }
 

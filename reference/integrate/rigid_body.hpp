@@ -56,13 +56,13 @@ namespace demkit::ref {
 enum class RotationMode : std::uint8_t { none, isotropic, rigid };
 
 struct BodyArrays {
-  std::vector<Eigen::Vector3d> position;                // centre of mass, world (m)
-  std::vector<Eigen::Vector3d> velocity;                // world (m/s)
-  std::vector<Eigen::Quaterniond> orientation;          // body (principal) → world; rigid mode
-  std::vector<Eigen::Vector3d> angular_momentum_body;   // L in the body frame; rigid mode
-  std::vector<Eigen::Vector3d> omega;                   // world spin (rad/s); primary if isotropic
-  std::vector<double> mass, inv_mass;                   // kg, 1/kg (0: immovable)
-  std::vector<Eigen::Vector3d> inertia, inv_inertia;    // principal moments I1..I3 and inverses
+  std::vector<Eigen::Vector3d> position;               // centre of mass, world (m)
+  std::vector<Eigen::Vector3d> velocity;               // world (m/s)
+  std::vector<Eigen::Quaterniond> orientation;         // body (principal) → world; rigid mode
+  std::vector<Eigen::Vector3d> angular_momentum_body;  // L in the body frame; rigid mode
+  std::vector<Eigen::Vector3d> omega;                  // world spin (rad/s); primary if isotropic
+  std::vector<double> mass, inv_mass;                  // kg, 1/kg (0: immovable)
+  std::vector<Eigen::Vector3d> inertia, inv_inertia;   // principal moments I1..I3 and inverses
 
   std::size_t size() const { return position.size(); }
   void reserve(std::size_t n);
@@ -70,9 +70,8 @@ struct BodyArrays {
 
   // Appends a body and returns its index. mass = +inf makes it immovable (inverses 0).
   // omega_world is converted to L_b = I (q⁻¹ ω).
-  std::uint32_t add(double mass, const Eigen::Vector3d& principal_moments,
-                    const Eigen::Vector3d& x, const Eigen::Quaterniond& q,
-                    const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
+  std::uint32_t add(double mass, const Eigen::Vector3d& principal_moments, const Eigen::Vector3d& x,
+                    const Eigen::Quaterniond& q, const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
                     const Eigen::Vector3d& omega_world = Eigen::Vector3d::Zero());
 };
 
@@ -99,8 +98,8 @@ void kick_drift(BodyArrays& b, std::span<const Eigen::Vector3d> force,
                 RotationMode mode, int substeps = 1);
 
 inline void verlet_first_half(BodyArrays& b, std::span<const Eigen::Vector3d> force,
-                              std::span<const Eigen::Vector3d> torque, double dt,
-                              RotationMode mode, int substeps = 1) {
+                              std::span<const Eigen::Vector3d> torque, double dt, RotationMode mode,
+                              int substeps = 1) {
   kick_drift(b, force, torque, 0.5 * dt, dt, mode, substeps);
 }
 inline void verlet_second_half(BodyArrays& b, std::span<const Eigen::Vector3d> force,

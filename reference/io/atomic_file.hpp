@@ -10,7 +10,7 @@
 namespace demkit::ref::io {
 
 class AtomicFile {
- public:
+public:
   // Creates the parent directories; throws std::runtime_error when the file cannot be opened.
   explicit AtomicFile(std::string path);
   ~AtomicFile();
@@ -23,7 +23,7 @@ class AtomicFile {
   const std::string& path() const { return path_; }
   bool committed() const { return committed_; }
 
- private:
+private:
   std::string path_, tmp_;
   std::ofstream out_;
   bool committed_ = false;

@@ -13,7 +13,7 @@
 namespace demkit::ref::io {
 
 class CsvSeries {
- public:
+public:
   CsvSeries(std::string path, std::vector<std::string> columns);
   // Throws std::invalid_argument unless values.size() == columns().size().
   void row(std::span<const double> values);
@@ -21,7 +21,7 @@ class CsvSeries {
   const std::vector<std::string>& columns() const { return columns_; }
   std::size_t rows() const { return rows_; }
 
- private:
+private:
   std::unique_ptr<AtomicFile> file_;
   std::vector<std::string> columns_;
   std::size_t rows_ = 0;

@@ -18,7 +18,8 @@ std::string num(double x) {
 
 void expect(std::istream& in, const std::string& word, const std::string& path) {
   std::string w;
-  if (!(in >> w) || w != word) throw std::runtime_error(path + ": expected '" + word + "', got '" + w + "'");
+  if (!(in >> w) || w != word)
+    throw std::runtime_error(path + ": expected '" + word + "', got '" + w + "'");
 }
 
 }  // namespace
@@ -47,24 +48,33 @@ void write_vtk_spheres(const std::string& path, const VtkSpheres& s) {
   o << "# vtk DataFile Version 3.0\n";
   o << "demkit spheres t=" << num(s.time) << " step=" << s.step << "\n";
   o << "ASCII\nDATASET POLYDATA\n";
-  o << "FIELD FieldData 2\nTIME 1 1 double\n" << num(s.time) << "\nSTEP 1 1 double\n" << s.step << "\n";
+  o << "FIELD FieldData 2\nTIME 1 1 double\n"
+    << num(s.time) << "\nSTEP 1 1 double\n"
+    << s.step << "\n";
   o << "POINTS " << n << " double\n";
-  for (const auto& x : s.position) o << num(x.x()) << ' ' << num(x.y()) << ' ' << num(x.z()) << '\n';
+  for (const auto& x : s.position)
+    o << num(x.x()) << ' ' << num(x.y()) << ' ' << num(x.z()) << '\n';
   o << "VERTICES " << n << ' ' << 2 * n << '\n';
-  for (std::size_t i = 0; i < n; ++i) o << "1 " << i << '\n';
+  for (std::size_t i = 0; i < n; ++i)
+    o << "1 " << i << '\n';
   o << "POINT_DATA " << n << '\n';
   o << "SCALARS radius double 1\nLOOKUP_TABLE default\n";
-  for (double r : s.radius) o << num(r) << '\n';
+  for (double r : s.radius)
+    o << num(r) << '\n';
   o << "SCALARS body_id int 1\nLOOKUP_TABLE default\n";
-  for (auto b : s.body) o << b << '\n';
+  for (auto b : s.body)
+    o << b << '\n';
   o << "SCALARS type int 1\nLOOKUP_TABLE default\n";
-  for (auto t : s.type) o << t << '\n';
+  for (auto t : s.type)
+    o << t << '\n';
   o << "VECTORS velocity double\n";
-  for (const auto& v : s.velocity) o << num(v.x()) << ' ' << num(v.y()) << ' ' << num(v.z()) << '\n';
+  for (const auto& v : s.velocity)
+    o << num(v.x()) << ' ' << num(v.y()) << ' ' << num(v.z()) << '\n';
   f.commit();
 }
 
-void write_vtk_spheres(const std::string& path, const DemSystem& sys, double time, std::uint64_t step) {
+void write_vtk_spheres(const std::string& path, const DemSystem& sys, double time,
+                       std::uint64_t step) {
   write_vtk_spheres(path, vtk_snapshot(sys, time, step));
 }
 
@@ -73,7 +83,8 @@ VtkSpheres read_vtk_spheres(const std::string& path) {
   if (!in) throw std::runtime_error(path + ": cannot open");
   std::string line;
   std::getline(in, line);
-  if (line.rfind("# vtk DataFile", 0) != 0) throw std::runtime_error(path + ": not a VTK legacy file");
+  if (line.rfind("# vtk DataFile", 0) != 0)
+    throw std::runtime_error(path + ": not a VTK legacy file");
   std::getline(in, line);  // title
   VtkSpheres s;
   expect(in, "ASCII", path);
@@ -98,11 +109,13 @@ VtkSpheres read_vtk_spheres(const std::string& path) {
       std::string type;
       in >> n >> type;
       s.position.resize(n);
-      for (auto& x : s.position) in >> x.x() >> x.y() >> x.z();
+      for (auto& x : s.position)
+        in >> x.x() >> x.y() >> x.z();
     } else if (w == "VERTICES") {
       std::size_t cells = 0, size = 0;
       in >> cells >> size;
-      for (std::size_t i = 0; i < size; ++i) in >> w;
+      for (std::size_t i = 0; i < size; ++i)
+        in >> w;
     } else if (w == "POINT_DATA") {
       std::size_t m = 0;
       in >> m;
@@ -115,10 +128,12 @@ VtkSpheres read_vtk_spheres(const std::string& path) {
       in >> w;
       if (name == "radius") {
         s.radius.resize(n);
-        for (auto& r : s.radius) in >> r;
+        for (auto& r : s.radius)
+          in >> r;
       } else {
         std::vector<std::int64_t> v(n);
-        for (auto& x : v) in >> x;
+        for (auto& x : v)
+          in >> x;
         if (name == "body_id") s.body = std::move(v);
         if (name == "type") s.type = std::move(v);
       }
@@ -126,7 +141,8 @@ VtkSpheres read_vtk_spheres(const std::string& path) {
       std::string name, type;
       in >> name >> type;
       s.velocity.resize(n);
-      for (auto& v : s.velocity) in >> v.x() >> v.y() >> v.z();
+      for (auto& v : s.velocity)
+        in >> v.x() >> v.y() >> v.z();
     } else {
       throw std::runtime_error(path + ": unexpected '" + w + "'");
     }

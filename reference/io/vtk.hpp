@@ -28,7 +28,8 @@ struct VtkSpheres {
 
 // Sphere world positions are taken from sys.spheres.position (refreshed by the solver every
 // step). Written through an AtomicFile.
-void write_vtk_spheres(const std::string& path, const DemSystem& sys, double time, std::uint64_t step);
+void write_vtk_spheres(const std::string& path, const DemSystem& sys, double time,
+                       std::uint64_t step);
 VtkSpheres vtk_snapshot(const DemSystem& sys, double time, std::uint64_t step);
 void write_vtk_spheres(const std::string& path, const VtkSpheres& snap);
 

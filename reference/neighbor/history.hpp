@@ -40,7 +40,8 @@ inline std::size_t match_sorted_keys(std::span<const std::uint64_t> old_keys,
   const std::size_t na = old_keys.size();
   for (std::size_t k = 0; k < new_keys.size(); ++k) {
     const std::uint64_t key = new_keys[k];
-    while (a < na && old_keys[a] < key) ++a;
+    while (a < na && old_keys[a] < key)
+      ++a;
     if (a < na && old_keys[a] == key) {
       old_index[k] = static_cast<std::uint32_t>(a++);
       ++found;

@@ -111,12 +111,14 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
   const double cap = std::max(64.0, 2.0 * static_cast<double>(n));
   for (;;) {
     double total = 1.0;
-    for (int k = 0; k < 3; ++k) total *= std::floor(std::min(ext[k] / h, 1e7)) + 1.0;
+    for (int k = 0; k < 3; ++k)
+      total *= std::floor(std::min(ext[k] / h, 1e7)) + 1.0;
     if (total <= cap) break;
     h *= std::max(1.05, std::cbrt(total / cap));
   }
   cell_ = h;
-  for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(std::floor(ext[k] / h)) + 1;
+  for (int k = 0; k < 3; ++k)
+    dims_[k] = static_cast<int>(std::floor(ext[k] / h)) + 1;
   const int nx = dims_[0], ny = dims_[1], nz = dims_[2];
   const std::size_t ncell = static_cast<std::size_t>(nx) * ny * nz;
   const double inv = 1.0 / h;
@@ -130,11 +132,13 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
     cell_of_[s] = static_cast<std::uint32_t>(cx + nx * (cy + ny * cz));
   }
   cell_start_.assign(ncell + 1, 0);
-  for (std::size_t s = 0; s < n; ++s) ++cell_start_[cell_of_[s]];
+  for (std::size_t s = 0; s < n; ++s)
+    ++cell_start_[cell_of_[s]];
   counts_to_ends(cell_start_, ncell);
   cell_start_[ncell] = static_cast<std::uint32_t>(n);
   sorted_id_.resize(n);
-  for (std::size_t s = n; s-- > 0;) sorted_id_[--cell_start_[cell_of_[s]]] = static_cast<std::uint32_t>(s);
+  for (std::size_t s = n; s-- > 0;)
+    sorted_id_[--cell_start_[cell_of_[s]]] = static_cast<std::uint32_t>(s);
 
   sx_.resize(n);
   sy_.resize(n);
@@ -187,7 +191,8 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
           }
         }
         std::size_t other = 0;
-        for (int k = 2; k < nrun; k += 2) other += run[k + 1] - run[k];
+        for (int k = 2; k < nrun; k += 2)
+          other += run[k + 1] - run[k];
         for (std::uint32_t p = CS[c]; p < CS[c + 1]; ++p) {
           const double xi = X[p], yi = Y[p], zi = Z[p], ri = Rs[p];
           const std::uint32_t bi = B[p], idp = ID[p];
@@ -215,11 +220,13 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
   // Sort by key: counting sort on the first id, then each (short) row by the second id.
   const std::size_t np = count;
   row_start_.assign(n + 1, 0);
-  for (std::size_t k = 0; k < np; ++k) ++row_start_[key_first(raw_[k])];
+  for (std::size_t k = 0; k < np; ++k)
+    ++row_start_[key_first(raw_[k])];
   counts_to_ends(row_start_, n);
   row_start_[n] = static_cast<std::uint32_t>(np);
   second_.resize(np);
-  for (std::size_t k = np; k-- > 0;) second_[--row_start_[key_first(raw_[k])]] = key_second(raw_[k]);
+  for (std::size_t k = np; k-- > 0;)
+    second_[--row_start_[key_first(raw_[k])]] = key_second(raw_[k]);
   first_.resize(np);
   keys_.resize(np);
   for (std::size_t i = 0; i < n; ++i) {

@@ -33,8 +33,12 @@ namespace demkit::ref {
 inline std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) {
   return i < j ? (std::uint64_t{i} << 32) | j : (std::uint64_t{j} << 32) | i;
 }
-inline std::uint32_t key_first(std::uint64_t k) { return static_cast<std::uint32_t>(k >> 32); }
-inline std::uint32_t key_second(std::uint64_t k) { return static_cast<std::uint32_t>(k); }
+inline std::uint32_t key_first(std::uint64_t k) {
+  return static_cast<std::uint32_t>(k >> 32);
+}
+inline std::uint32_t key_second(std::uint64_t k) {
+  return static_cast<std::uint32_t>(k);
+}
 
 class NeighborList {
 public:
@@ -66,8 +70,8 @@ public:
   }
 
   std::size_t size() const { return keys_.size(); }
-  std::span<const std::uint64_t> keys() const { return keys_; }     // ascending, unique
-  std::span<const std::uint32_t> first() const { return first_; }   // first[k] < second[k]
+  std::span<const std::uint64_t> keys() const { return keys_; }    // ascending, unique
+  std::span<const std::uint32_t> first() const { return first_; }  // first[k] < second[k]
   std::span<const std::uint32_t> second() const { return second_; }
   std::span<const std::uint64_t> previous_keys() const { return previous_keys_; }
 

@@ -1,8 +1,8 @@
 #include "reference/protocol/uniaxial.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <deque>
 #include <istream>
 #include <limits>
@@ -29,11 +29,16 @@ std::string fmt(double x) {
 
 const char* to_string(Stage s) {
   switch (s) {
-    case Stage::fill: return "fill";
-    case Stage::loading: return "loading";
-    case Stage::unloading: return "unloading";
-    case Stage::relax: return "relax";
-    case Stage::unconfined: return "unconfined";
+  case Stage::fill:
+    return "fill";
+  case Stage::loading:
+    return "loading";
+  case Stage::unloading:
+    return "unloading";
+  case Stage::relax:
+    return "relax";
+  case Stage::unconfined:
+    return "unconfined";
   }
   return "?";
 }
@@ -44,15 +49,23 @@ UniaxialTest::UniaxialTest(const UniaxialParams& p, std::uint64_t seed, Hooks ho
   SolverOptions o;
   o.threads = p_.threads;
   solver_ = std::make_unique<Solver>(std::move(sys), o);
-  every_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(p_.stages.sample_interval / layout_.dt.dt)));
-  bal_ring_.resize(std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(p_.stages.balance_window / layout_.dt.dt))));
+  every_ = std::max<std::uint64_t>(
+      1, static_cast<std::uint64_t>(std::llround(p_.stages.sample_interval / layout_.dt.dt)));
+  bal_ring_.resize(std::max<std::size_t>(
+      1, static_cast<std::size_t>(std::llround(p_.stages.balance_window / layout_.dt.dt))));
 }
 
 UniaxialTest::~UniaxialTest() = default;
 
-double UniaxialTest::sigma_a() const { return solver_->system().walls.normal_load(layout_.top) / layout_.area; }
-double UniaxialTest::platen_z() const { return solver_->system().walls.position(layout_.top).z(); }
-double UniaxialTest::porosity(double H) const { return 1.0 - layout_.solid_volume / (layout_.area * H); }
+double UniaxialTest::sigma_a() const {
+  return solver_->system().walls.normal_load(layout_.top) / layout_.area;
+}
+double UniaxialTest::platen_z() const {
+  return solver_->system().walls.position(layout_.top).z();
+}
+double UniaxialTest::porosity(double H) const {
+  return 1.0 - layout_.solid_volume / (layout_.area * H);
+}
 
 double UniaxialTest::inertial_number(double speed) const {
   const double s = sigma_a();
@@ -93,7 +106,8 @@ void UniaxialTest::record_balance() {
   const WallSet& W = solver_->system().walls;
   const double top = W.normal_load(layout_.top), bottom = W.normal_load(layout_.bottom);
   const double side = W.active[layout_.mould] ? -W.load[layout_.mould].force.z() : 0.0;
-  const std::pair<double, double> x{top + layout_.weight - bottom - side, std::max(top + layout_.weight, bottom)};
+  const std::pair<double, double> x{top + layout_.weight - bottom - side,
+                                    std::max(top + layout_.weight, bottom)};
   if (bal_count_ == bal_ring_.size()) {
     bal_num_ -= bal_ring_[bal_next_].first;
     bal_scale_ -= bal_ring_[bal_next_].second;
@@ -124,24 +138,28 @@ void UniaxialTest::check_balance(const std::string& moment, double num, double s
   c.pass = std::abs(c.residual) <= p_.stages.balance_rel_tol;
   checks_.push_back(c);
   if (!c.pass)
-    throw std::runtime_error("uniaxial self-check: vertical force balance fails at " + moment + " (t = " + fmt(t_end) +
-                             " s, seed " + std::to_string(seed_) + "): F_top + W - F_bottom - F_side = " +
-                             fmt(c.residual * 100) + " % of " + fmt(c.scale) + " N (tolerance " +
-                             fmt(p_.stages.balance_rel_tol * 100) + " %, mean over " + std::to_string(n) + " steps)");
+    throw std::runtime_error("uniaxial self-check: vertical force balance fails at " + moment +
+                             " (t = " + fmt(t_end) + " s, seed " + std::to_string(seed_) +
+                             "): F_top + W - F_bottom - F_side = " + fmt(c.residual * 100) +
+                             " % of " + fmt(c.scale) + " N (tolerance " +
+                             fmt(p_.stages.balance_rel_tol * 100) + " %, mean over " +
+                             std::to_string(n) + " steps)");
 }
 
 void UniaxialTest::advance(Stage s, std::uint64_t& stage_steps, double t0) {
   solver_->step();
   record_balance();
   ++stage_steps;
-  if (hooks_.progress && stage_steps % 5000 == 0) hooks_.progress(s, solver_->time() - t0, stage_steps);
+  if (hooks_.progress && stage_steps % 5000 == 0)
+    hooks_.progress(s, solver_->time() - t0, stage_steps);
 }
 
 FillResult UniaxialTest::fill() {
   Solver& S = *solver_;
   const auto& st = p_.stages;
   const double dt = layout_.dt.dt, t0 = S.time();
-  const std::uint64_t check = std::max<std::uint64_t>(1, std::llround(st.settle_check_interval / dt));
+  const std::uint64_t check =
+      std::max<std::uint64_t>(1, std::llround(st.settle_check_interval / dt));
   std::deque<std::array<double, 3>> window;  // (t, Z, KE/PE)
   rows_.clear();
   FillResult f;
@@ -154,7 +172,8 @@ FillResult UniaxialTest::fill() {
     const double t = S.time() - t0;
     f.ke_pe = r.pe > 0 ? r.ke / r.pe : kNaN;
     window.push_back({t, r.Z, f.ke_pe});
-    while (window.front()[0] < t - st.settle_window - 0.5 * dt) window.pop_front();
+    while (window.front()[0] < t - st.settle_window - 0.5 * dt)
+      window.pop_front();
     double zmin = r.Z, zmax = r.Z, ke_pe_max = 0;
     for (const auto& w : window) {
       zmin = std::min(zmin, w[1]);
@@ -167,11 +186,14 @@ FillResult UniaxialTest::fill() {
     // cohesive fill lands as one plug that bounces on the bottom for several periods with its
     // contacts (Z) frozen, and KE passes near zero at every turning point (seen: KE/PE = 1e-5 at
     // t = 0.18 s while the floor load still swung between 0.9 and 1.4 W).
-    if (t >= st.settle_window && r.Z > 0 && ke_pe_max < st.settle_ke_pe && f.z_change < st.settle_z_change) break;
+    if (t >= st.settle_window && r.Z > 0 && ke_pe_max < st.settle_ke_pe &&
+        f.z_change < st.settle_z_change)
+      break;
     if (t >= st.fill_max_time)
-      throw std::runtime_error("uniaxial fill (seed " + std::to_string(seed_) + "): not settled within " +
-                               fmt(st.fill_max_time) + " s (KE/PE = " + fmt(f.ke_pe) + ", Z change over " +
-                               fmt(st.settle_window) + " s = " + fmt(f.z_change * 100) + " %, Z = " + fmt(r.Z) + ")");
+      throw std::runtime_error(
+          "uniaxial fill (seed " + std::to_string(seed_) + "): not settled within " +
+          fmt(st.fill_max_time) + " s (KE/PE = " + fmt(f.ke_pe) + ", Z change over " +
+          fmt(st.settle_window) + " s = " + fmt(f.z_change * 100) + " %, Z = " + fmt(r.Z) + ")");
   }
   f.time = S.time() - t0;
   f.steps = n;
@@ -180,7 +202,8 @@ FillResult UniaxialTest::fill() {
   // mould, touching nothing; the solver relists the wall's candidates when it has moved).
   const auto& sp = S.system().spheres;
   double top = 0;
-  for (std::size_t i = 0; i < sp.size(); ++i) top = std::max(top, sp.position[i].z() + sp.radius[i]);
+  for (std::size_t i = 0; i < sp.size(); ++i)
+    top = std::max(top, sp.position[i].z() + sp.radius[i]);
   f.highest = top;
   if (!(top + p_.geometry.platen_gap < layout_.mould_top))
     throw std::runtime_error("uniaxial fill: the settled bed reaches the mould top");
@@ -192,7 +215,8 @@ FillResult UniaxialTest::fill() {
 
 void UniaxialTest::load_to(double sigma1) {
   if (!load_.platen_placed) throw std::logic_error("UniaxialTest::load_to before fill()");
-  if (sigma1 < load_.sigma1) throw std::invalid_argument("UniaxialTest::load_to: levels must ascend");
+  if (sigma1 < load_.sigma1)
+    throw std::invalid_argument("UniaxialTest::load_to: levels must ascend");
   Solver& S = *solver_;
   auto& W = S.system().walls;
   const auto& st = p_.stages;
@@ -234,12 +258,14 @@ void UniaxialTest::load_to(double sigma1) {
       break;
     }
     if (load_.contact && H < 0.3 * load_.H_contact)
-      throw std::runtime_error("uniaxial loading (seed " + std::to_string(seed_) + "): sigma_a = " + fmt(s) +
-                               " Pa after 70 % strain; sigma1 = " + fmt(sigma1) + " Pa not reached");
+      throw std::runtime_error(
+          "uniaxial loading (seed " + std::to_string(seed_) + "): sigma_a = " + fmt(s) +
+          " Pa after 70 % strain; sigma1 = " + fmt(sigma1) + " Pa not reached");
   }
   if (load_.inertial_max > st.inertial_limit)
-    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(load_.inertial_max) + " > " +
-                             fmt(st.inertial_limit) + " during loading (seed " + std::to_string(seed_) + ")");
+    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(load_.inertial_max) +
+                             " > " + fmt(st.inertial_limit) + " during loading (seed " +
+                             std::to_string(seed_) + ")");
   check_balance("sigma1");
   if (hooks_.stage_end) hooks_.stage_end(Stage::loading, S);
 }
@@ -269,7 +295,8 @@ BranchResult UniaxialTest::branch() {
     advance(Stage::unloading, n, t0);
     const double I = inertial_number(v);
     I_max = std::max(I_max, I);
-    if (S.steps() % every_ == 0) emit(sample(Stage::unloading, (load_.H_contact - platen_z()) / load_.H_contact, I));
+    if (S.steps() % every_ == 0)
+      emit(sample(Stage::unloading, (load_.H_contact - platen_z()) / load_.H_contact, I));
     if (platen_z() > 2 * load_.H_sigma1)
       throw std::runtime_error("uniaxial unloading: the platen never left the sample");
   }
@@ -280,7 +307,8 @@ BranchResult UniaxialTest::branch() {
 
   // Stage 3: the mould goes, the sample relaxes with the platen held, then unconfined compression.
   W.remove(layout_.mould);
-  const std::uint64_t relax = static_cast<std::uint64_t>(std::llround(st.relax_time / layout_.dt.dt));
+  const std::uint64_t relax =
+      static_cast<std::uint64_t>(std::llround(st.relax_time / layout_.dt.dt));
   t0 = S.time();
   n = 0;
   for (std::uint64_t k = 0; k < relax; ++k) {
@@ -332,7 +360,8 @@ BranchResult UniaxialTest::branch() {
         stop = true;
       }
     } else if (b.H_c - H > 0.5 * b.H_c) {
-      throw std::runtime_error("uniaxial unconfined: the platen travelled half the sample height without contact");
+      throw std::runtime_error(
+          "uniaxial unconfined: the platen travelled half the sample height without contact");
     }
     if (stop || S.steps() % every_ == 0) emit(sample(Stage::unconfined, eps, I));
     if (stop) break;
@@ -355,8 +384,9 @@ BranchResult UniaxialTest::branch() {
   b.steps = S.steps() - step0;
   check_balance("peak", peak_num, peak_scale, peak_n, b.t_peak);
   if (I_max > st.inertial_limit)
-    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(I_max) + " > " + fmt(st.inertial_limit) +
-                             " (seed " + std::to_string(seed_) + ", sigma1 = " + fmt(b.sigma1) + " Pa)");
+    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(I_max) + " > " +
+                             fmt(st.inertial_limit) + " (seed " + std::to_string(seed_) +
+                             ", sigma1 = " + fmt(b.sigma1) + " Pa)");
   if (hooks_.stage_end) hooks_.stage_end(Stage::unconfined, S);
   return b;
 }
@@ -374,7 +404,8 @@ void UniaxialTest::restore(std::istream& in) {
   std::uint64_t magic = 0;
   in.read(reinterpret_cast<char*>(&magic), sizeof magic);
   in.read(reinterpret_cast<char*>(&load_), sizeof load_);
-  if (!in || magic != kStateMagic) throw std::runtime_error("uniaxial checkpoint: no protocol state after the solver's");
+  if (!in || magic != kStateMagic)
+    throw std::runtime_error("uniaxial checkpoint: no protocol state after the solver's");
   checks_.clear();
 }
 

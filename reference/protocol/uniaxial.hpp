@@ -1,8 +1,9 @@
 // The uniaxial flow-function test (SPEC §6) as a stage program driving a reference Solver:
 //
 //   fill()        stage 1: the rained bodies fall and settle (KE/PE < settle_ke_pe at every check
-//                 and Z changed by less than settle_z_change over the last settle_window; a failure after
-//                 fill_max_time), then the top platen is placed platen_gap above the highest sphere
+//                 and Z changed by less than settle_z_change over the last settle_window; a failure
+//                 after fill_max_time), then the top platen is placed platen_gap above the highest
+//                 sphere
 //   load_to(s1)   stage 2, loading: the platen moves down at consolidation_speed until
 //                 sigma_a >= s1; a later call continues the same path to a higher s1, so one
 //                 path to the highest level passes every lower one (save() at each crossing)
@@ -46,38 +47,39 @@ const char* to_string(Stage s);
 
 struct CurveRow {
   Stage stage = Stage::fill;
-  double t = 0;             // s
+  double t = 0;  // s
   std::uint64_t step = 0;
-  double H = 0;             // z of the top platen (m); NaN during the fill
-  double eps_a = 0;         // platen travel / H at the stage's first contact (NaN before it)
-  double sigma_a = 0;       // Pa
-  double eta = 0;           // 1 - V_solid / (A H)
-  double Z = 0;             // 2 N_body_pairs / N
-  double f_at = 0;          // mean tensile contact force magnitude, N
-  double tensile = 0;       // number of tensile sphere contacts
-  double F_top = 0, F_bottom = 0, F_side = 0;  // N: platen loads, mould's vertical force on the particles
-  double ke = 0, pe = 0;    // J
-  double inertial = 0;      // I (0 below inertial_min_stress)
+  double H = 0;        // z of the top platen (m); NaN during the fill
+  double eps_a = 0;    // platen travel / H at the stage's first contact (NaN before it)
+  double sigma_a = 0;  // Pa
+  double eta = 0;      // 1 - V_solid / (A H)
+  double Z = 0;        // 2 N_body_pairs / N
+  double f_at = 0;     // mean tensile contact force magnitude, N
+  double tensile = 0;  // number of tensile sphere contacts
+  double F_top = 0, F_bottom = 0,
+         F_side = 0;      // N: platen loads, mould's vertical force on the particles
+  double ke = 0, pe = 0;  // J
+  double inertial = 0;    // I (0 below inertial_min_stress)
 };
 
 struct BalanceCheck {
-  std::string moment;       // "fill", "sigma1", "relax", "peak"
+  std::string moment;  // "fill", "sigma1", "relax", "peak"
   double t = 0;
-  double residual = 0;      // mean (F_top + W - F_bottom - F_side) / scale over the window
-  double scale = 0;         // max(F_top + W, F_bottom), N
+  double residual = 0;  // mean (F_top + W - F_bottom - F_side) / scale over the window
+  double scale = 0;     // max(F_top + W, F_bottom), N
   bool pass = true;
 };
 
 struct FillResult {
-  double time = 0;          // s simulated to settle
+  double time = 0;  // s simulated to settle
   double Z = 0, ke_pe = 0, z_change = 0;
-  double highest = 0;       // top of the highest sphere, m
+  double highest = 0;  // top of the highest sphere, m
   std::uint64_t steps = 0;
 };
 
 // What the unloading branch needs from the loading path (saved with the checkpoint).
 struct LoadingState {
-  double H_contact = 0;     // H at the first contact of stage 2 (eps_a reference)
+  double H_contact = 0;  // H at the first contact of stage 2 (eps_a reference)
   double H_eta_f = 0, eta_f = 0, H_eta_f_alt = 0, eta_f_alt = 0;  // at eta_f_stress / _alt
   double sigma1 = 0, sigma_cross = 0, H_sigma1 = 0, eps_sigma1 = 0, t_sigma1 = 0;
   double inertial_max = 0;
@@ -88,24 +90,24 @@ struct BranchResult {
   double sigma1 = 0, sigma_cross = 0;  // target, and sigma_a at the crossing step
   double sigma_u = 0, strain_at_peak = 0, t_peak = 0;
   bool peak_reached = false;
-  std::string stop_reason;             // "drop" | "post_peak_strain" | "max_strain"
+  std::string stop_reason;  // "drop" | "post_peak_strain" | "max_strain"
   double porosity_c = 0, H_c = 0, H_sigma1 = 0, H_eta_f = 0;
   double eta_f = 0, eta_f_alt = 0;
   double Z_peak = 0, f_atp = 0, bulk_plasticity = 0, rumpf = 0, rumpf_x = 0;
-  double inertial_number_max = 0;      // over stages 2 and 3 where sigma_a >= inertial_min_stress
+  double inertial_number_max = 0;  // over stages 2 and 3 where sigma_a >= inertial_min_stress
   double H_unconfined_contact = 0;
-  std::uint64_t steps = 0;             // steps of the branch
+  std::uint64_t steps = 0;  // steps of the branch
 };
 
 struct Hooks {
-  std::function<void(const CurveRow&)> row;                  // every sample
-  std::function<void(Stage, const Solver&)> stage_end;       // after each stage (snapshots)
+  std::function<void(const CurveRow&)> row;             // every sample
+  std::function<void(Stage, const Solver&)> stage_end;  // after each stage (snapshots)
   // Progress: stage, simulated time in the stage, steps so far in the stage.
   std::function<void(Stage, double, std::uint64_t)> progress;
 };
 
 class UniaxialTest {
- public:
+public:
   UniaxialTest(const UniaxialParams& p, std::uint64_t seed, Hooks hooks = {});
   ~UniaxialTest();
 
@@ -122,13 +124,14 @@ class UniaxialTest {
   const std::vector<BalanceCheck>& balance_checks() const { return checks_; }
   std::uint64_t seed() const { return seed_; }
 
- private:
+private:
   double sigma_a() const;
   double platen_z() const;
   double porosity(double H) const;
   CurveRow sample(Stage s, double eps_a, double inertial) const;
   void emit(const CurveRow& r);
-  void check_balance(const std::string& moment, double num_sum, double scale_sum, std::size_t n, double t);
+  void check_balance(const std::string& moment, double num_sum, double scale_sum, std::size_t n,
+                     double t);
   void check_balance(const std::string& moment) {
     check_balance(moment, bal_num_, bal_scale_, bal_count_, solver_->time());
   }
@@ -142,8 +145,8 @@ class UniaxialTest {
   UniaxialLayout layout_;
   std::unique_ptr<Solver> solver_;
   LoadingState load_;
-  std::uint64_t every_ = 1;           // steps per row
-  std::vector<CurveRow> rows_;        // rows of the current branch / loading (for the checks)
+  std::uint64_t every_ = 1;     // steps per row
+  std::vector<CurveRow> rows_;  // rows of the current branch / loading (for the checks)
   std::vector<BalanceCheck> checks_;
   // Per-step balance residuals over the last balance_window (ring) and their running sums.
   std::vector<std::pair<double, double>> bal_ring_;

@@ -13,12 +13,12 @@ namespace demkit::ref::protocol {
 
 // SPEC §6 "Geometry [choice]": mould, rain region and platens (m).
 struct UniaxialGeometry {
-  double mould_radius = 7.5e-3;     // inside of the cylinder, axis z through the origin
-  double rain_margin = 0.75e-3;     // rain region: centres at r <= R - margin, z >= margin
+  double mould_radius = 7.5e-3;       // inside of the cylinder, axis z through the origin
+  double rain_margin = 0.75e-3;       // rain region: centres at r <= R - margin, z >= margin
   double rain_solid_fraction = 0.15;  // the rain region's height makes this solid fraction
-  double mould_above_rain = 1e-3;   // mould top = rain region top + this
-  double platen_radius = 10e-3;     // top platen (a disk, normal -z)
-  double platen_gap = 0.5e-3;       // top platen placed this far above the highest sphere
+  double mould_above_rain = 1e-3;     // mould top = rain region top + this
+  double platen_radius = 10e-3;       // top platen (a disk, normal -z)
+  double platen_gap = 0.5e-3;         // top platen placed this far above the highest sphere
 };
 
 // SPEC §6 "Stages": speeds, fill criteria, stop rules, thresholds of the measured quantities.
@@ -27,15 +27,15 @@ struct UniaxialStages {
   double unconfined_speed = 2e-3;     // m/s
   double relax_time = 0.1;            // s, after the mould is removed
   // fill
-  double settle_ke_pe = 1e-5;         // KE/PE below this ...
-  double settle_z_change = 0.01;      // ... and (max Z - min Z)/Z over the window below this
-  double settle_window = 0.01;        // s
+  double settle_ke_pe = 1e-5;           // KE/PE below this ...
+  double settle_z_change = 0.01;        // ... and (max Z - min Z)/Z over the window below this
+  double settle_window = 0.01;          // s
   double settle_check_interval = 1e-3;  // s between two checks (KE, PE, Z)
-  double fill_max_time = 3;           // s; not settled by then is a failure
+  double fill_max_time = 3;             // s; not settled by then is a failure
   // unconfined stop rules (relative to the running peak of sigma_a)
-  double drop_fraction = 0.5;         // stop when sigma_a < this x peak after the peak
-  double post_peak_strain = 0.05;     // ... or at eps_a = eps_a(peak) + this
-  double max_strain = 0.25;           // ... or here (then the peak is "not reached")
+  double drop_fraction = 0.5;      // stop when sigma_a < this x peak after the peak
+  double post_peak_strain = 0.05;  // ... or at eps_a = eps_a(peak) + this
+  double max_strain = 0.25;        // ... or here (then the peak is "not reached")
   // [choice] the two peak rules are armed once sigma_a has reached this (Pa): the first
   // touches of a rough top layer make sigma_a jump and fall long before the sample carries load.
   double peak_arm_stress = 500;
@@ -48,20 +48,20 @@ struct UniaxialStages {
   double sample_interval = 1e-4;      // s of simulated time between two curve rows
   // Self-check: vertical force balance at quasi-static moments (see uniaxial.hpp).
   double balance_rel_tol = 0.05;
-  double balance_window = 5e-3;       // s averaged over at each check
+  double balance_window = 5e-3;  // s averaged over at each check
 };
 
 struct UniaxialParams {
-  EepaParams law;                     // particle-particle (SPEC §6 defaults set below)
+  EepaParams law;                         // particle-particle (SPEC §6 defaults set below)
   HertzMindlinParams bottom, mould, top;  // walls (SPEC §4/§6)
-  double particle_diameter = 1e-3;    // the paired particle of SPEC §5
+  double particle_diameter = 1e-3;        // the paired particle of SPEC §5
   double centre_distance = 0.5e-3;
-  double density = 1e4;               // kg/m^3 (already scaled, SPEC §5)
+  double density = 1e4;  // kg/m^3 (already scaled, SPEC §5)
   int particles = 2200;
-  double gravity = 9.81;              // m/s^2 along -z
-  double dt_factor = 0.1;             // dt = dt_factor sqrt(m/k2), m the body mass
-  std::optional<double> dt;           // s; replaces the rule
-  int threads = 1;                    // OpenMP threads of one solver
+  double gravity = 9.81;     // m/s^2 along -z
+  double dt_factor = 0.1;    // dt = dt_factor sqrt(m/k2), m the body mass
+  std::optional<double> dt;  // s; replaces the rule
+  int threads = 1;           // OpenMP threads of one solver
   UniaxialGeometry geometry;
   UniaxialStages stages;
   std::vector<double> sigma1 = {16e3, 36e3, 56e3, 76e3, 96e3};  // Pa, ascending

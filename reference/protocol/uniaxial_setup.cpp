@@ -16,11 +16,11 @@ namespace {
 using V3 = Eigen::Vector3d;
 
 class Random {
- public:
+public:
   explicit Random(std::uint64_t seed) : mt_(seed) {}
   double uniform() { return static_cast<double>(mt_() >> 11) * 0x1.0p-53; }
 
- private:
+private:
   std::mt19937_64 mt_;
 };
 
@@ -45,7 +45,8 @@ struct Grid {
   double cell;
   std::unordered_map<std::uint64_t, std::vector<V3>> cells;
   static std::uint64_t key(long i, long j, long k) {
-    return (static_cast<std::uint64_t>(i + (1 << 20)) << 42) | (static_cast<std::uint64_t>(j + (1 << 20)) << 21) |
+    return (static_cast<std::uint64_t>(i + (1 << 20)) << 42) |
+           (static_cast<std::uint64_t>(j + (1 << 20)) << 21) |
            static_cast<std::uint64_t>(k + (1 << 20));
   }
   long idx(double v) const { return static_cast<long>(std::floor(v / cell)); }
@@ -76,7 +77,8 @@ void require(bool ok, const std::string& what) {
 
 }  // namespace
 
-Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rain_top, double mould_top) {
+Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rain_top,
+                         double mould_top) {
   const auto& g = p.geometry;
   const double r = 0.5 * p.particle_diameter, R = g.mould_radius, Rr = R - g.rain_margin;
   Random rng(seed);
@@ -86,8 +88,9 @@ Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rai
   long attempts = 0;
   while (static_cast<int>(out.centre.size()) < p.particles) {
     if (++attempts > max_attempts)
-      throw std::invalid_argument("rain: random sequential addition placed only " + std::to_string(out.centre.size()) +
-                                  " of " + std::to_string(p.particles) +
+      throw std::invalid_argument("rain: random sequential addition placed only " +
+                                  std::to_string(out.centre.size()) + " of " +
+                                  std::to_string(p.particles) +
                                   " particles (rain_solid_fraction too high for the region)");
     const double rho = Rr * std::sqrt(rng.uniform()), th = 2 * std::numbers::pi * rng.uniform();
     const double z = g.rain_margin + (rain_top - g.rain_margin) * rng.uniform();
@@ -100,7 +103,8 @@ Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rai
       ok = ok && rs + r <= R && s.z() - r >= 0 && s.z() + r <= mould_top && grid.clear(s, 2 * r);
     }
     if (!ok) continue;
-    for (const V3& s : c) grid.add(s);
+    for (const V3& s : c)
+      grid.add(s);
     out.centre.push_back(x);
     out.orientation.push_back(q);
   }
@@ -110,10 +114,13 @@ Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rai
 DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, UniaxialLayout& L) {
   const auto& g = p.geometry;
   require(p.particles > 0, "particles: must be > 0");
-  require(p.particle_diameter > 0 && p.centre_distance >= 0 && p.centre_distance < p.particle_diameter,
+  require(p.particle_diameter > 0 && p.centre_distance >= 0 &&
+              p.centre_distance < p.particle_diameter,
           "particle: need diameter > 0 and 0 <= centre_distance < diameter");
-  require(g.rain_margin > 0 && g.rain_margin < g.mould_radius, "geometry.rain_margin: must be in (0, mould_radius)");
-  require(g.rain_solid_fraction > 0 && g.rain_solid_fraction < 0.4, "geometry.rain_solid_fraction: must be in (0, 0.4)");
+  require(g.rain_margin > 0 && g.rain_margin < g.mould_radius,
+          "geometry.rain_margin: must be in (0, mould_radius)");
+  require(g.rain_solid_fraction > 0 && g.rain_solid_fraction < 0.4,
+          "geometry.rain_solid_fraction: must be in (0, 0.4)");
   require(g.platen_radius >= g.mould_radius, "geometry.platen_radius: must be >= mould_radius");
   const Clump pair = paired_particle(p.particle_diameter, p.centre_distance, p.density);
   const double Rr = g.mould_radius - g.rain_margin;
@@ -121,7 +128,8 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
   L.body_mass = pair.mass;
   L.solid_volume = p.particles * pair.volume;
   L.area = std::numbers::pi * g.mould_radius * g.mould_radius;
-  L.rain_top = g.rain_margin + L.solid_volume / (g.rain_solid_fraction * std::numbers::pi * Rr * Rr);
+  L.rain_top =
+      g.rain_margin + L.solid_volume / (g.rain_solid_fraction * std::numbers::pi * Rr * Rr);
   L.mould_top = L.rain_top + g.mould_above_rain;
   L.park_height = L.mould_top + 5e-3;
   L.weight = p.particles * pair.mass * p.gravity;
@@ -141,8 +149,9 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
   w.precision(3);
   require(D.dt > 0, "dt: must be > 0");
   if (D.dt > std::sqrt(2 * 0.5 * m / p.law.k2) || D.dt > std::sqrt(2 * m / D.k_wall)) {
-    w << (p.dt ? "dt" : "dt_factor") << ": dt = " << D.dt << " s is unstable (limit sqrt(m/k2) = "
-      << std::sqrt(m / p.law.k2) << " s for the pairs, sqrt(2 m/k_wall) = " << std::sqrt(2 * m / D.k_wall)
+    w << (p.dt ? "dt" : "dt_factor") << ": dt = " << D.dt
+      << " s is unstable (limit sqrt(m/k2) = " << std::sqrt(m / p.law.k2)
+      << " s for the pairs, sqrt(2 m/k_wall) = " << std::sqrt(2 * m / D.k_wall)
       << " s for the Hertz walls)";
     throw std::invalid_argument(w.str());
   }
@@ -152,9 +161,11 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
     w.str("");
   }
   if (D.dt > D.wall_rule_dt * (1 + 1e-12)) {
-    w << "dt = " << D.dt << " s is " << D.dt / D.wall_scale << " sqrt(m/k_wall) for the Hertz–Mindlin walls (k_wall = "
-      << D.k_wall << " N/m at the rain's impact speed " << D.v_impact << " m/s); a largest-stiffness rule would take "
-      << D.wall_rule_dt << " s. Kept (SPEC §5: 0.1 sqrt(m/k2))"
+    w << "dt = " << D.dt << " s is " << D.dt / D.wall_scale
+      << " sqrt(m/k_wall) for the Hertz–Mindlin walls (k_wall = " << D.k_wall
+      << " N/m at the rain's impact speed " << D.v_impact
+      << " m/s); a largest-stiffness rule would take " << D.wall_rule_dt
+      << " s. Kept (SPEC §5: 0.1 sqrt(m/k2))"
       << (D.dt > 0.3 * D.wall_scale ? ", ABOVE 0.3 sqrt(m/k_wall)" : ", below 0.3 sqrt(m/k_wall)");
     D.warnings.push_back(w.str());
   }
@@ -164,12 +175,15 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
   s.gravity = V3(0, 0, -p.gravity);
   s.dt = D.dt;
   const Placement pl = rain_placement(p, seed, L.rain_top, L.mould_top);
-  for (std::size_t i = 0; i < pl.centre.size(); ++i) add_clump_body(s, pair, pl.centre[i], pl.orientation[i]);
+  for (std::size_t i = 0; i < pl.centre.size(); ++i)
+    add_clump_body(s, pair, pl.centre[i], pl.orientation[i]);
   L.spheres = s.spheres.size();
   L.bottom = add_wall(s, WallGeometry::plane(V3::Zero(), V3::UnitZ()), p.bottom, "bottom");
-  L.mould = add_wall(s, WallGeometry::cylinder_inside(V3::Zero(), V3::UnitZ(), g.mould_radius, 0.0, L.mould_top),
-                     p.mould, "mould");
-  L.top = add_wall(s, WallGeometry::disk(V3(0, 0, L.park_height), -V3::UnitZ(), g.platen_radius), p.top, "top");
+  L.mould = add_wall(
+      s, WallGeometry::cylinder_inside(V3::Zero(), V3::UnitZ(), g.mould_radius, 0.0, L.mould_top),
+      p.mould, "mould");
+  L.top = add_wall(s, WallGeometry::disk(V3(0, 0, L.park_height), -V3::UnitZ(), g.platen_radius),
+                   p.top, "top");
   s.walls.set_area(L.top, L.area);
   s.walls.set_area(L.bottom, L.area);
   return s;

@@ -35,32 +35,33 @@
 namespace demkit::ref::protocol {
 
 struct DtReport {
-  double dt = 0;              // s
-  double pair_scale = 0;      // sqrt(m/k2)
-  double wall_scale = 0;      // sqrt(m/k_wall)
-  double k_wall = 0;          // N/m, at the rain's impact speed
-  double v_impact = 0;        // m/s
-  double wall_rule_dt = 0;    // dt_factor sqrt(m/max(k2, k_wall)): what a max-stiffness rule gives
+  double dt = 0;            // s
+  double pair_scale = 0;    // sqrt(m/k2)
+  double wall_scale = 0;    // sqrt(m/k_wall)
+  double k_wall = 0;        // N/m, at the rain's impact speed
+  double v_impact = 0;      // m/s
+  double wall_rule_dt = 0;  // dt_factor sqrt(m/max(k2, k_wall)): what a max-stiffness rule gives
   std::vector<std::string> warnings;
 };
 
 struct UniaxialLayout {
   std::size_t bottom = 0, mould = 1, top = 2;  // wall indices
-  double rain_top = 0;        // z of the rain region's top (centres), m
-  double mould_top = 0;       // m
-  double park_height = 0;     // z of the top platen during the fill
-  double area = 0;            // pi R_mould^2: every stress divides by it
-  double body_volume = 0;     // exact union volume of one particle, m^3
-  double solid_volume = 0;    // N body_volume
-  double body_mass = 0;       // kg
-  double weight = 0;          // N m g
+  double rain_top = 0;                         // z of the rain region's top (centres), m
+  double mould_top = 0;                        // m
+  double park_height = 0;                      // z of the top platen during the fill
+  double area = 0;                             // pi R_mould^2: every stress divides by it
+  double body_volume = 0;                      // exact union volume of one particle, m^3
+  double solid_volume = 0;                     // N body_volume
+  double body_mass = 0;                        // kg
+  double weight = 0;                           // N m g
   std::size_t spheres = 0;
   DtReport dt;
 };
 
 // Throws std::invalid_argument naming the parameter for an impossible set (rain region outside
 // the mould, a dt above the stability limit, placement that does not converge).
-DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, UniaxialLayout& layout);
+DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed,
+                                UniaxialLayout& layout);
 
 // Random sequential addition of n paired particles into the rain region (centres of mass and
 // orientations, in placement order): exposed for tests of the generator.
@@ -68,6 +69,7 @@ struct Placement {
   std::vector<Eigen::Vector3d> centre;
   std::vector<Eigen::Quaterniond> orientation;
 };
-Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rain_top, double mould_top);
+Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rain_top,
+                         double mould_top);
 
 }  // namespace demkit::ref::protocol

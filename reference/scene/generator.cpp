@@ -30,16 +30,18 @@ double distance_to_disk(const WallGeometry& g, const V3& x) {
 
 struct Region {
   bool box = false;
-  V3 lo = V3::Zero(), hi = V3::Zero();                        // box
+  V3 lo = V3::Zero(), hi = V3::Zero();                                           // box
   V3 base = V3::Zero(), axis = V3::UnitZ(), e1 = V3::UnitX(), e2 = V3::UnitY();  // cylinder
   double R = 0, H = 0;
 
   V3 sample(SceneRandom& rng, double rb) const {
     V3 x;
     if (box) {
-      for (int d = 0; d < 3; ++d) x[d] = rng.uniform(lo[d] + rb, hi[d] - rb);
+      for (int d = 0; d < 3; ++d)
+        x[d] = rng.uniform(lo[d] + rb, hi[d] - rb);
     } else {
-      const double rr = (R - rb) * std::sqrt(rng.uniform()), ph = 2 * std::numbers::pi * rng.uniform();
+      const double rr = (R - rb) * std::sqrt(rng.uniform()),
+                   ph = 2 * std::numbers::pi * rng.uniform();
       x = base + rng.uniform(rb, H - rb) * axis + rr * (std::cos(ph) * e1 + std::sin(ph) * e2);
     }
     return x;
@@ -58,8 +60,8 @@ Region read_region(ObjectReader& g, double rb) {
     R.hi = vec3(q, "max");
     q.finish();
     if (!((R.hi - R.lo).minCoeff() > 2 * rb))
-      reg.fail("box", "every side must exceed the bounding diameter " + num(2 * rb) +
-                          " m of the shape");
+      reg.fail("box",
+               "every side must exceed the bounding diameter " + num(2 * rb) + " m of the shape");
   } else {
     ObjectReader q(reg.value("cylinder"), reg.field("cylinder"));
     R.base = vec3(q, "base");
@@ -68,8 +70,8 @@ Region read_region(ObjectReader& g, double rb) {
     R.H = positive(q, "height");
     q.finish();
     if (!(R.R > rb && R.H > 2 * rb))
-      reg.fail("cylinder", "radius and height/2 must exceed the shape's bounding radius " +
-                               num(rb) + " m");
+      reg.fail("cylinder",
+               "radius and height/2 must exceed the shape's bounding radius " + num(rb) + " m");
     R.e1 = R.axis.unitOrthogonal();
     R.e2 = R.axis.cross(R.e1);
   }

@@ -21,12 +21,12 @@ namespace demkit::ref::scene::detail {
 // bits. (std::mt19937_64 is specified exactly by the standard; its distributions are not, so
 // none is used.)
 class SceneRandom {
- public:
+public:
   explicit SceneRandom(std::uint64_t seed) : mt_(seed) {}
   double uniform() { return static_cast<double>(mt_() >> 11) * 0x1.0p-53; }
   double uniform(double a, double b) { return a + (b - a) * uniform(); }
 
- private:
+private:
   std::mt19937_64 mt_;
 };
 

@@ -61,9 +61,12 @@ std::vector<BodySegment> read_body_program(const json& a, const std::string& whe
       s.duration = nonnegative(r, "hold");
     } else {
       s.velocity = vec3(r, "move");
-      if (r.has("for")) s.duration = nonnegative(r, "for");
-      else if (i + 1 == a.size()) s.duration = kInf;
-      else r.fail("for", "missing (only the last segment may run forever)");
+      if (r.has("for"))
+        s.duration = nonnegative(r, "for");
+      else if (i + 1 == a.size())
+        s.duration = kInf;
+      else
+        r.fail("for", "missing (only the last segment may run forever)");
     }
     r.finish();
     segs.push_back(s);
@@ -182,9 +185,8 @@ double BodyFactory::bounding_radius(const Shape& sh, const Clump* c) {
   return r;
 }
 
-std::uint32_t BodyFactory::add_free(const Shape& sh, double density, std::uint8_t type,
-                                    const V3& x, const Eigen::Quaterniond& q, const V3& v,
-                                    const V3& w) {
+std::uint32_t BodyFactory::add_free(const Shape& sh, double density, std::uint8_t type, const V3& x,
+                                    const Eigen::Quaterniond& q, const V3& v, const V3& w) {
   DemSystem& S = s_.system;
   if (sh.sphere) return add_sphere_body(S, x, sh.radii[0], density, type, v, w);
   return add_clump_body(S, clump_of(sh, density), x, q, type, v, w);

@@ -21,7 +21,7 @@ struct Shape {
   double d = 0, c = 0;      // paired particle
   std::vector<V3> centres;  // input frame
   std::vector<double> radii;
-  std::string key;          // identity for the mass-property cache
+  std::string key;  // identity for the mass-property cache
 };
 using Templates = std::map<std::string, Shape>;
 
@@ -47,7 +47,7 @@ ExplicitBody read_explicit_body(input::ObjectReader& b, const Templates& templat
 // Adds bodies to a scene's system; clumps' mass properties are computed once per shape and
 // density.
 class BodyFactory {
- public:
+public:
   explicit BodyFactory(Scene& s) : s_(s) {}
   const Clump& clump_of(const Shape& sh, double density);
   // Radius of the sphere about the body's reference point (centre of mass for a free clump)
@@ -62,17 +62,17 @@ class BodyFactory {
   // World centres and radii of e's spheres once added.
   void sphere_bounds(const ExplicitBody& e, std::vector<V3>& centres, std::vector<double>& radii);
 
- private:
+private:
   Scene& s_;
   std::map<std::string, Clump> cache_;
 };
 
 // Body names are unique and not all digits (those name body indices).
 class BodyNames {
- public:
+public:
   void add(const std::string& name, const std::string& where);
 
- private:
+private:
   std::map<std::string, int> names_;
 };
 

@@ -37,7 +37,9 @@ V3 vec3(const json& v, const std::string& field) {
   return x;
 }
 
-V3 vec3(ObjectReader& r, const char* key) { return vec3(r.value(key), r.field(key)); }
+V3 vec3(ObjectReader& r, const char* key) {
+  return vec3(r.value(key), r.field(key));
+}
 
 V3 vec3_or(ObjectReader& r, const char* key, const V3& fallback) {
   return r.has(key) ? vec3(r, key) : fallback;

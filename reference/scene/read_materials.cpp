@@ -38,8 +38,8 @@ void read_pairs(ObjectReader& mr, int T, std::vector<PairLawBlock>& blocks,
       p.fail("types", "type index outside 0 ... " + std::to_string(T - 1));
     const auto ab = static_cast<std::size_t>(a * T + b), ba = static_cast<std::size_t>(b * T + a);
     if (blocks[ab].eepa || blocks[ab].hertz_mindlin)
-      p.fail("types", "types (" + std::to_string(a) + ", " + std::to_string(b) +
-                          ") already have a law");
+      p.fail("types",
+             "types (" + std::to_string(a) + ", " + std::to_string(b) + ") already have a law");
     if (p.has("law") == p.has("hertz_mindlin"))
       p.fail("law", "give exactly one of law (EEPA) and hertz_mindlin");
     const std::string name = "materials.pairs[" + std::to_string(i) + "]";
@@ -77,8 +77,8 @@ std::vector<std::string> read_materials(ObjectReader& r, Scene& s, int max_type)
   if (mr.has("types")) {
     const auto t = positive_int(mr, "types", kMaxType + 1);
     if (static_cast<int>(t) < T)
-      mr.fail("types", "must cover every body type (the bodies use type " +
-                           std::to_string(max_type) + ")");
+      mr.fail("types",
+              "must cover every body type (the bodies use type " + std::to_string(max_type) + ")");
     T = static_cast<int>(t);
   }
   std::vector<PairLawBlock> blocks(static_cast<std::size_t>(T * T));

@@ -29,15 +29,20 @@ MotionSegment read_until(ObjectReader& r, const V3& v) {
   }
   ObjectReader q(u, r.field("until"));
   MotionSegment m;
-  if (q.has("time")) m = MotionSegment::move_for(v, nonnegative(q, "time"));
-  else if (q.has("travel")) m = MotionSegment::move_by(v, nonnegative(q, "travel"));
-  else if (q.has("force")) m = MotionSegment::until_force(v, q.number("force"));
-  else if (q.has("stress")) m = MotionSegment::until_stress(v, q.number("stress"));
+  if (q.has("time"))
+    m = MotionSegment::move_for(v, nonnegative(q, "time"));
+  else if (q.has("travel"))
+    m = MotionSegment::move_by(v, nonnegative(q, "travel"));
+  else if (q.has("force"))
+    m = MotionSegment::until_force(v, q.number("force"));
+  else if (q.has("stress"))
+    m = MotionSegment::until_stress(v, q.number("stress"));
   else if (q.has("force_falls_to"))
     m = MotionSegment::until_force_falls(v, q.number("force_falls_to"));
   else if (q.has("stress_falls_to"))
     m = MotionSegment::until_stress_falls(v, q.number("stress_falls_to"));
-  else q.fail("time", "give one of time, travel, force, stress, force_falls_to, stress_falls_to");
+  else
+    q.fail("time", "give one of time, travel, force, stress, force_falls_to, stress_falls_to");
   q.finish();
   return m;
 }

@@ -55,21 +55,24 @@ std::vector<BodyItem> read_body_items(ObjectReader& r, const Templates& template
     max_type = std::max(max_type, static_cast<int>(item.body->type));
     factory.sphere_bounds(*item.body, centres, radii);
   }
-  for (std::size_t k = 0; k < centres.size(); ++k) bounds.push_back({centres[k], radii[k]});
+  for (std::size_t k = 0; k < centres.size(); ++k)
+    bounds.push_back({centres[k], radii[k]});
   return items;
 }
 
 // An overlap beyond the smaller radius at the start (sphere-sphere of different bodies, not both
 // fixed; or sphere-wall) is refused: the laws are not meant for it and the first step would throw
 // the bodies apart at an arbitrary speed.
-void check_start_overlaps(ObjectReader& r, const Scene& s, const std::vector<std::string>& wall_names) {
+void check_start_overlaps(ObjectReader& r, const Scene& s,
+                          const std::vector<std::string>& wall_names) {
   const auto& S = s.system.spheres;
   auto body = [&](std::uint32_t b) {
     return s.body_name[b].empty() ? "body " + std::to_string(b) : "body \"" + s.body_name[b] + "\"";
   };
   // sweep over x: only spheres whose x ranges meet can overlap
   std::vector<std::uint32_t> order(S.size());
-  for (std::uint32_t i = 0; i < S.size(); ++i) order[i] = i;
+  for (std::uint32_t i = 0; i < S.size(); ++i)
+    order[i] = i;
   std::sort(order.begin(), order.end(), [&](auto a, auto b) {
     return S.position[a].x() - S.radius[a] < S.position[b].x() - S.radius[b];
   });
@@ -83,7 +86,8 @@ void check_start_overlaps(ObjectReader& r, const Scene& s, const std::vector<std
       const double delta = S.radius[i] + S.radius[j] - (S.position[i] - S.position[j]).norm();
       const double rmin = std::min(S.radius[i], S.radius[j]);
       if (delta > rmin)
-        r.fail("bodies", body(std::min(bi, bj)) + " and " + body(std::max(bi, bj)) + " overlap by " + num(delta) +
+        r.fail("bodies", body(std::min(bi, bj)) + " and " + body(std::max(bi, bj)) +
+                             " overlap by " + num(delta) +
                              " m at the start, more than the smaller sphere radius " + num(rmin) +
                              " m: the contact laws are not meant for that; separate them");
     }
@@ -94,7 +98,8 @@ void check_start_overlaps(ObjectReader& r, const Scene& s, const std::vector<std
       const auto c = s.system.walls.contact(w, S.position[i], S.radius[i]);
       if (c.touching && c.delta > S.radius[i])
         r.fail("bodies", body(S.body[i]) + " overlaps " + wall_names.at(w) + " by " + num(c.delta) +
-                             " m at the start, more than its sphere radius " + num(S.radius[i]) + " m; move it clear");
+                             " m at the start, more than its sphere radius " + num(S.radius[i]) +
+                             " m; move it clear");
     }
 }
 
@@ -116,8 +121,8 @@ void apply_time_step(ObjectReader& r, Scene& s, const DtRuleOptions& rules,
   const std::string scaled =
       opt.dt_scale != 1.0 ? " (after the dt study's scale " + num(opt.dt_scale) + ")" : "";
   if (d.dt > d.dt_unstable)
-    r.fail(field, "dt = " + num(d.dt) + " s" + scaled + " is unstable: the rule is dt <= " +
-                      d.unstable_rule + "; reduce " + field);
+    r.fail(field, "dt = " + num(d.dt) + " s" + scaled +
+                      " is unstable: the rule is dt <= " + d.unstable_rule + "; reduce " + field);
   if (d.dt > d.dt_warn)
     s.warnings.push_back(r.field(field) + ": dt = " + num(d.dt) + " s" + scaled + " exceeds " +
                          d.warn_rule + " (accuracy, SPEC §5)");
@@ -125,8 +130,9 @@ void apply_time_step(ObjectReader& r, Scene& s, const DtRuleOptions& rules,
   if (r.has("duration") == r.has("steps"))
     r.fail("duration", "give exactly one of duration (s) and steps");
   // the step count as a double first: a cast of a value beyond the integer range is undefined
-  const double n = r.has("duration") ? std::ceil(positive(r, "duration") / d.dt - 1e-9)
-                                     : std::round(static_cast<double>(positive_int(r, "steps")) / opt.dt_scale);
+  const double n = r.has("duration")
+                       ? std::ceil(positive(r, "duration") / d.dt - 1e-9)
+                       : std::round(static_cast<double>(positive_int(r, "steps")) / opt.dt_scale);
   if (!(n >= 1 && n <= 2e9))
     r.fail(r.has("steps") ? "steps" : "duration", "gives " + num(n) + " steps (must be 1 ... 2e9)");
   s.steps = static_cast<std::uint64_t>(n);
@@ -135,7 +141,8 @@ void apply_time_step(ObjectReader& r, Scene& s, const DtRuleOptions& rules,
 double program_speed(const Scene& s) {
   double v = 0;
   for (const auto& p : s.programs)
-    for (const auto& seg : p.segments) v = std::max(v, seg.velocity.norm());
+    for (const auto& seg : p.segments)
+      v = std::max(v, seg.velocity.norm());
   return v;
 }
 

@@ -20,26 +20,28 @@ namespace demkit::ref::scene {
 struct Coordination {
   std::size_t pairs = 0;   // distinct pairs of free bodies with touching spheres
   std::size_t bodies = 0;  // free bodies
-  double z() const { return bodies ? 2.0 * static_cast<double>(pairs) / static_cast<double>(bodies) : 0.0; }
+  double z() const {
+    return bodies ? 2.0 * static_cast<double>(pairs) / static_cast<double>(bodies) : 0.0;
+  }
 };
 
 class SceneRun {
- public:
+public:
   // Takes the scene's system into the Solver. out_dir: where the scene's outputs go ("" = none).
   explicit SceneRun(Scene scene, std::string out_dir = {});
 
   void step();
   bool done() const { return solver_.steps() >= meta_.steps; }
   // Runs the remaining steps, calling after_step (if given) after each.
-  template <class F>
-  void run(F&& after_step) {
+  template <class F> void run(F&& after_step) {
     while (!done()) {
       step();
       after_step(*this);
     }
   }
   void run() {
-    while (!done()) step();
+    while (!done())
+      step();
   }
   // Writes the last samples and commits the output files.
   void finish();
@@ -61,7 +63,7 @@ class SceneRun {
   // Files written so far (relative to out_dir), for reports.
   const std::vector<std::string>& written() const { return written_; }
 
- private:
+private:
   void apply_programs();
   void sample();
 

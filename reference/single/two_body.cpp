@@ -42,8 +42,7 @@ struct ForceSample {
 
 // Generic head-on driver. `law(delta, delta_dot, state) -> ForceSample` commits the history into
 // `state`; `State` is copied to redo the exit step.
-template <class State, class Law>
-CollisionOutcome drive(const CollisionSetup& s, Law&& law) {
+template <class State, class Law> CollisionOutcome drive(const CollisionSetup& s, Law&& law) {
   CollisionOutcome out;
   const double m = s.mass_star, dt = s.dt;
   const std::size_t max_steps =
@@ -124,7 +123,8 @@ CollisionOutcome collide_eepa(const EepaCoeffs& c, const CollisionSetup& s) {
   });
 }
 
-CollisionOutcome collide_hertz(const HertzMindlinCoeffs& c, double radius, const CollisionSetup& s) {
+CollisionOutcome collide_hertz(const HertzMindlinCoeffs& c, double radius,
+                               const CollisionSetup& s) {
   WallLaw law;
   law.kind = LawKind::hertz_mindlin;
   law.hm = c;
@@ -152,7 +152,8 @@ double capture_velocity_eepa(const EepaCoeffs& c, double mass_star, double dt, d
   if (lo == 0) {
     // Find a sticking lower bound by halving; none means nothing sticks.
     double v = hi;
-    for (int i = 0; i < 60 && !sticks(v); ++i) v *= 0.5;
+    for (int i = 0; i < 60 && !sticks(v); ++i)
+      v *= 0.5;
     if (!sticks(v)) return 0.0;
     lo = v;
     hi = 2 * v;
@@ -178,8 +179,10 @@ TangentialOutcome tangential_ramp(const EepaCoeffs& c, double mass_star,
   k0.v_rel = Eigen::Vector3d::Zero();
   for (double d : normal_path) {
     k0.delta = d;
-    if (d > 0) contact_force<false>(law, k0, ns, unused);
-    else ns = NormalState{};
+    if (d > 0)
+      contact_force<false>(law, k0, ns, unused);
+    else
+      ns = NormalState{};
   }
   ContactKinematics kin = k0;
   kin.delta = hold_delta;

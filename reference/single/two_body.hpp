@@ -29,10 +29,10 @@ struct CollisionOutcome {
 };
 
 struct CollisionSetup {
-  double mass_star = 0;   // kg
-  double v0 = 0;          // approach speed at first touch, m/s (> 0)
-  double dt = 0;          // time step, s
-  double t_max = 0;       // give up (stuck) after this contact duration; 0: 1e6 steps
+  double mass_star = 0;  // kg
+  double v0 = 0;         // approach speed at first touch, m/s (> 0)
+  double dt = 0;         // time step, s
+  double t_max = 0;      // give up (stuck) after this contact duration; 0: 1e6 steps
   bool want_trace = false;
 };
 

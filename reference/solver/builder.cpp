@@ -22,19 +22,23 @@ void set_hertz_mindlin_pair(DemSystem& s, int a, int b, double G, double nu, dou
   set_pair_law(s, a, b, make_hertz_mindlin_pair_law(G, nu, mu, e));
 }
 
-std::uint32_t add_sphere_body(DemSystem& s, const Eigen::Vector3d& x, double r, double rho, std::uint8_t type,
-                              const Eigen::Vector3d& v, const Eigen::Vector3d& omega) {
+std::uint32_t add_sphere_body(DemSystem& s, const Eigen::Vector3d& x, double r, double rho,
+                              std::uint8_t type, const Eigen::Vector3d& v,
+                              const Eigen::Vector3d& omega) {
   const double m = 4.0 / 3.0 * std::numbers::pi * r * r * r * rho;
   const double I = 0.4 * m * r * r;
-  const std::uint32_t b = s.bodies.add(m, Eigen::Vector3d::Constant(I), x, Eigen::Quaterniond::Identity(), v, omega);
+  const std::uint32_t b =
+      s.bodies.add(m, Eigen::Vector3d::Constant(I), x, Eigen::Quaterniond::Identity(), v, omega);
   s.spheres.add(b, Eigen::Vector3d::Zero(), r, type);
   return b;
 }
 
-std::uint32_t add_clump_body(DemSystem& s, const Clump& c, const Eigen::Vector3d& x, const Eigen::Quaterniond& q,
-                             std::uint8_t type, const Eigen::Vector3d& v, const Eigen::Vector3d& omega) {
+std::uint32_t add_clump_body(DemSystem& s, const Clump& c, const Eigen::Vector3d& x,
+                             const Eigen::Quaterniond& q, std::uint8_t type,
+                             const Eigen::Vector3d& v, const Eigen::Vector3d& omega) {
   const std::uint32_t b = add_body(s.bodies, c, x, q, v, omega);
-  for (std::size_t i = 0; i < c.size(); ++i) s.spheres.add(b, c.offsets[i], c.radii[i], type);
+  for (std::size_t i = 0; i < c.size(); ++i)
+    s.spheres.add(b, c.offsets[i], c.radii[i], type);
   s.rotation = RotationMode::rigid;
   return b;
 }
@@ -43,11 +47,13 @@ std::size_t add_wall(DemSystem& s, const WallGeometry& g, const WallLaw& law, st
   return s.walls.add(g, law, std::move(name));
 }
 
-std::size_t add_wall(DemSystem& s, const WallGeometry& g, const HertzMindlinParams& hm, std::string name) {
+std::size_t add_wall(DemSystem& s, const WallGeometry& g, const HertzMindlinParams& hm,
+                     std::string name) {
   return add_wall(s, g, make_wall_law(hm), std::move(name));
 }
 
-std::size_t add_linear_wall(DemSystem& s, const WallGeometry& g, const EepaParams& lin, std::string name) {
+std::size_t add_linear_wall(DemSystem& s, const WallGeometry& g, const EepaParams& lin,
+                            std::string name) {
   return add_wall(s, g, make_linear_wall_law(lin), std::move(name));
 }
 

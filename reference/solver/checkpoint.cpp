@@ -13,7 +13,7 @@ namespace demkit::ref {
 namespace {
 using V3 = Eigen::Vector3d;
 
-constexpr std::uint64_t kMagic = 0x314b4d4b44u; // "DKMK1"
+constexpr std::uint64_t kMagic = 0x314b4d4b44u;  // "DKMK1"
 template <class T> void put(std::ostream& o, const T& x) {
   o.write(reinterpret_cast<const char*>(&x), sizeof(T));
 }
@@ -34,7 +34,7 @@ template <class T> void get_vec(std::istream& i, std::vector<T>& v) {
   i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
   if (!i) throw std::runtime_error("checkpoint: truncated");
 }
-} // namespace
+}  // namespace
 
 void Solver::save_checkpoint(std::ostream& o) const {
   const auto& b = sys_.bodies;
@@ -144,4 +144,4 @@ void Solver::load_checkpoint(std::istream& in) {
   build_wall_candidates();
 }
 
-} // namespace demkit::ref
+}  // namespace demkit::ref

@@ -37,7 +37,8 @@ double reference_speed(const DemSystem& s, double extra_speed) {
     v = std::max(v, B.velocity[b].norm() + B.omega[b].norm() * reach[b]);
   v = std::max(v, extra_speed);
   for (const auto& prog : s.walls.program)
-    for (const auto& seg : prog) v = std::max(v, seg.velocity.norm());
+    for (const auto& seg : prog)
+      v = std::max(v, seg.velocity.norm());
   const double g = s.gravity.norm();
   if (g > 0 && S.size() > 0) {
     const V3 down = s.gravity / g;
@@ -98,7 +99,8 @@ std::vector<LawStiffness> law_stiffnesses(const DemSystem& s, const DtRuleOption
           out.push_back({kn, std::max(kn, kt), mstar_pair, m_min, pair_name(o, T, a, b)});
           continue;
         }
-        const EepaCoeffs& l = s.law(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)).eepa;
+        const EepaCoeffs& l =
+            s.law(static_cast<std::uint8_t>(a), static_cast<std::uint8_t>(b)).eepa;
         const double d = std::pow((l.n + 1) * mstar_pair * v * v / (2 * l.k1), 1.0 / (l.n + 1));
         const double kn = l.n == 1.0 ? l.k2 : l.n * l.k2 * std::pow(d, l.n - 1);
         const double ka =
@@ -154,9 +156,9 @@ DtLimits dt_limits(const DemSystem& s, const DtRuleOptions& opt) {
     if (lim < d.dt_unstable) {
       d.dt_unstable = lim;
       d.limiting = l.name;
-      d.unstable_rule = "sqrt(2 m*_min / k_max) = " + num(lim) + " s (m*_min = " +
-                        num(l.mass_star) + " kg, k_max = " + num(l.k_max) + " N/m from " + l.name +
-                        ")";
+      d.unstable_rule = "sqrt(2 m*_min / k_max) = " + num(lim) +
+                        " s (m*_min = " + num(l.mass_star) + " kg, k_max = " + num(l.k_max) +
+                        " N/m from " + l.name + ")";
     }
     const double w = 0.3 * std::sqrt(l.mass / l.k_max);
     if (w < d.dt_warn) {

@@ -30,14 +30,14 @@ struct DtRuleOptions {
 };
 
 struct DtLimits {
-  double v_ref = 0;                  // reference impact speed of the nonlinear laws, m/s
-  double m_min = 0;                  // smallest finite body mass, kg (inf: none)
-  double k_ref = 0;                  // stiffness of the dt_factor rule, N/m (0: no law)
-  double dt_unstable = 0;            // sqrt(2 m*_min / k_max): larger is unstable
-  double dt_warn = 0;                // 0.3 sqrt(m_min / k_max): larger loses accuracy
-  std::string limiting;              // the law that sets dt_unstable
-  std::string unstable_rule;         // "sqrt(2 m*_min / k_max) = .. s (m*_min = .., k_max = .. from ..)"
-  std::string warn_rule;             // "0.3 sqrt(m_min / k_max) = .. s (...)"
+  double v_ref = 0;           // reference impact speed of the nonlinear laws, m/s
+  double m_min = 0;           // smallest finite body mass, kg (inf: none)
+  double k_ref = 0;           // stiffness of the dt_factor rule, N/m (0: no law)
+  double dt_unstable = 0;     // sqrt(2 m*_min / k_max): larger is unstable
+  double dt_warn = 0;         // 0.3 sqrt(m_min / k_max): larger loses accuracy
+  std::string limiting;       // the law that sets dt_unstable
+  std::string unstable_rule;  // "sqrt(2 m*_min / k_max) = .. s (m*_min = .., k_max = .. from ..)"
+  std::string warn_rule;      // "0.3 sqrt(m_min / k_max) = .. s (...)"
   // dt_factor sqrt(m_min / k_ref); NaN without a law or a finite mass.
   double dt_for_factor(double dt_factor) const;
 };

@@ -53,4 +53,4 @@ void Solver::check_finite() {
   throw NumericalError(m.str(), steps_, bad);
 }
 
-} // namespace demkit::ref
+}  // namespace demkit::ref

@@ -14,8 +14,8 @@ namespace demkit::ref {
 struct NumericalError : std::runtime_error {
   NumericalError(const std::string& what, std::uint64_t step, std::size_t body)
       : std::runtime_error(what), step(step), body(body) {}
-  std::uint64_t step; // the step after which the check found it
-  std::size_t body;   // the first body with a non-finite state
+  std::uint64_t step;  // the step after which the check found it
+  std::size_t body;    // the first body with a non-finite state
 };
 
-} // namespace demkit::ref
+}  // namespace demkit::ref

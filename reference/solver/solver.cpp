@@ -44,7 +44,8 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
     throw std::invalid_argument("Solver: pair_law must hold types x types laws");
   for (std::size_t s = 0; s < ns; ++s)
     if (S.body[s] >= nb || S.type[s] >= sys_.types || !(S.radius[s] > 0))
-      throw std::invalid_argument("Solver: sphere " + std::to_string(s) + " has a bad body, type or radius");
+      throw std::invalid_argument("Solver: sphere " + std::to_string(s) +
+                                  " has a bad body, type or radius");
   if (sys_.walls.law.size() != sys_.walls.size())
     throw std::invalid_argument("Solver: one wall law per wall");
   if (opt_.threads < 1) opt_.threads = 1;
@@ -66,7 +67,8 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   select_kernels();
 
   double dmin = std::numeric_limits<double>::infinity();
-  for (double r : S.radius) dmin = std::min(dmin, 2 * r);
+  for (double r : S.radius)
+    dmin = std::min(dmin, 2 * r);
   nlist_.set_skin(opt_.skin >= 0 ? opt_.skin : (ns ? 0.1 * dmin : 0.0));
   nlist_.reserve(ns, 8 * ns);
 
@@ -81,7 +83,8 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   vpred_.assign(nb, V3::Zero());
   wpred_.assign(nb, V3::Zero());
   bool wall_rolling = false;
-  for (const WallLaw& l : sys_.walls.law) wall_rolling = wall_rolling || l.mu_r > 0;
+  for (const WallLaw& l : sys_.walls.law)
+    wall_rolling = wall_rolling || l.mu_r > 0;
   if (feat_.rolling || wall_rolling || opt_.generic_kernel) roll_stop_.assign(nb, 0.0);
 
   refresh_positions();
@@ -90,8 +93,7 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   compute_forces();
 }
 
-template <bool C, bool T, bool R, bool H>
-void Solver::pick() {
+template <bool C, bool T, bool R, bool H> void Solver::pick() {
   pair_fused_ = &Solver::pair_forces<C, T, R, H, true>;
   pair_stored_ = &Solver::pair_forces<C, T, R, H, false>;
 }
@@ -99,36 +101,71 @@ void Solver::pick() {
 void Solver::select_kernels() {
   // generic_kernel: the most general EEPA kernel; a scene with Hertz–Mindlin pairs always gets
   // a Hertz–Mindlin instantiation (the EEPA ones do not know the law).
-  const int code = opt_.generic_kernel ? 7 : (feat_.clumps ? 4 : 0) + (feat_.tangential ? 2 : 0) + (feat_.rolling ? 1 : 0);
+  const int code = opt_.generic_kernel ? 7
+                                       : (feat_.clumps ? 4 : 0) + (feat_.tangential ? 2 : 0) +
+                                             (feat_.rolling ? 1 : 0);
   if (feat_.hertz_mindlin) {
     switch (code) {
-      case 0: pick<false, false, false, true>(); break;
-      case 1: pick<false, false, true, true>(); break;
-      case 2: pick<false, true, false, true>(); break;
-      case 3: pick<false, true, true, true>(); break;
-      case 4: pick<true, false, false, true>(); break;
-      case 5: pick<true, false, true, true>(); break;
-      case 6: pick<true, true, false, true>(); break;
-      default: pick<true, true, true, true>(); break;
+    case 0:
+      pick<false, false, false, true>();
+      break;
+    case 1:
+      pick<false, false, true, true>();
+      break;
+    case 2:
+      pick<false, true, false, true>();
+      break;
+    case 3:
+      pick<false, true, true, true>();
+      break;
+    case 4:
+      pick<true, false, false, true>();
+      break;
+    case 5:
+      pick<true, false, true, true>();
+      break;
+    case 6:
+      pick<true, true, false, true>();
+      break;
+    default:
+      pick<true, true, true, true>();
+      break;
     }
     return;
   }
   switch (code) {
-    case 0: pick<false, false, false, false>(); break;
-    case 1: pick<false, false, true, false>(); break;
-    case 2: pick<false, true, false, false>(); break;
-    case 3: pick<false, true, true, false>(); break;
-    case 4: pick<true, false, false, false>(); break;
-    case 5: pick<true, false, true, false>(); break;
-    case 6: pick<true, true, false, false>(); break;
-    default: pick<true, true, true, false>(); break;
+  case 0:
+    pick<false, false, false, false>();
+    break;
+  case 1:
+    pick<false, false, true, false>();
+    break;
+  case 2:
+    pick<false, true, false, false>();
+    break;
+  case 3:
+    pick<false, true, true, false>();
+    break;
+  case 4:
+    pick<true, false, false, false>();
+    break;
+  case 5:
+    pick<true, false, true, false>();
+    break;
+  case 6:
+    pick<true, true, false, false>();
+    break;
+  default:
+    pick<true, true, true, false>();
+    break;
   }
 }
 
 void Solver::refresh_positions() {
   auto& S = sys_.spheres;
   if (!feat_.clumps) {
-    for (std::size_t s = 0; s < S.size(); ++s) S.position[s] = sys_.bodies.position[s];
+    for (std::size_t s = 0; s < S.size(); ++s)
+      S.position[s] = sys_.bodies.position[s];
     return;
   }
   sphere_world_positions(sys_.bodies, S.body, S.offset, S.position, sys_.rotation);
@@ -330,17 +367,18 @@ namespace {
 inline bool surely_apart(const WallGeometry& g, const V3& x, double r) {
   const V3 rel = x - g.point;
   switch (g.kind) {
-    case WallKind::plane: return rel.dot(g.normal) >= r;
-    case WallKind::disk: {
-      const double d = rel.dot(g.normal);
-      return d >= r || d <= 0;
-    }
-    case WallKind::cylinder_inside: {
-      const double s = rel.dot(g.normal);
-      if (s < g.zmin || s > g.zmax || g.radius <= r) return false;
-      const double gap = g.radius - r;
-      return (rel - s * g.normal).squaredNorm() <= gap * gap;
-    }
+  case WallKind::plane:
+    return rel.dot(g.normal) >= r;
+  case WallKind::disk: {
+    const double d = rel.dot(g.normal);
+    return d >= r || d <= 0;
+  }
+  case WallKind::cylinder_inside: {
+    const double s = rel.dot(g.normal);
+    if (s < g.zmin || s > g.zmax || g.radius <= r) return false;
+    const double gap = g.radius - r;
+    return (rel - s * g.normal).squaredNorm() <= gap * gap;
+  }
   }
   return false;
 }
@@ -360,7 +398,8 @@ void Solver::wall_forces(bool parallel) {
     const auto& cand = wall_cand_[w];
     const long nc = static_cast<long>(cand.size());
     const WallLaw& law = W.law[w];
-#pragma omp parallel for schedule(static) num_threads(opt_.threads) if (parallel && nc >= opt_.min_parallel)
+#pragma omp parallel for schedule(static)                                                          \
+    num_threads(opt_.threads) if (parallel && nc >= opt_.min_parallel)
     for (long cc = 0; cc < nc; ++cc) {
       const std::size_t s = cand[static_cast<std::size_t>(cc)];
       const std::uint32_t b = S.body[s];
@@ -388,9 +427,9 @@ void Solver::wall_forces(bool parallel) {
       double arm = 0;
       if (law.mu_r > 0)
         arm = clumps ? (lever - (S.radius[s] - c.delta) * c.normal).norm() : S.radius[s] - c.delta;
-      const WallForce f = wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b],
-                                             wt_[slot], dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b],
-                                             &bodies.omega[b]);
+      const WallForce f =
+          wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b], wt_[slot],
+                             dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b], &bodies.omega[b]);
       const V3& F = f.force;
       const V3& Tq = f.torque;
       const double fn = f.f_n;
@@ -419,18 +458,22 @@ void Solver::compute_forces() {
   const double h = 0.5 * sys_.dt;
   const bool iso = sys_.rotation == RotationMode::isotropic;
   const long nb = static_cast<long>(bodies.size());
-#pragma omp parallel for schedule(static) num_threads(opt_.threads) if (opt_.threads > 1 && nb >= opt_.min_parallel)
+#pragma omp parallel for schedule(static)                                                          \
+    num_threads(opt_.threads) if (opt_.threads > 1 && nb >= opt_.min_parallel)
   for (long bb = 0; bb < nb; ++bb) {
     const std::size_t b = static_cast<std::size_t>(bb);
     vpred_[b] = bodies.velocity[b] + (h * bodies.inv_mass[b]) * force_[b];
-    wpred_[b] = iso ? V3(bodies.omega[b] + (h * bodies.inv_inertia[b].x()) * torque_[b]) : bodies.omega[b];
+    wpred_[b] =
+        iso ? V3(bodies.omega[b] + (h * bodies.inv_inertia[b].x()) * torque_[b]) : bodies.omega[b];
     force_[b] = std::isfinite(bodies.mass[b]) ? V3(bodies.mass[b] * sys_.gravity) : V3::Zero();
     torque_[b].setZero();
     // Rolling: the torque that stops the spin in one step (the no-reversal cap, SPEC §3).
     if (!roll_stop_.empty())
-      roll_stop_[b] = iso ? rolling_stop_torque(bodies.inertia[b].x(), bodies.omega[b].norm(), sys_.dt)
-                          : rolling_stop_torque_rigid(bodies.inv_inertia[b].cwiseProduct(bodies.angular_momentum_body[b]),
-                                                      bodies.inv_inertia[b], sys_.dt);
+      roll_stop_[b] =
+          iso ? rolling_stop_torque(bodies.inertia[b].x(), bodies.omega[b].norm(), sys_.dt)
+              : rolling_stop_torque_rigid(
+                    bodies.inv_inertia[b].cwiseProduct(bodies.angular_momentum_body[b]),
+                    bodies.inv_inertia[b], sys_.dt);
   }
   const bool parallel = opt_.threads > 1 && static_cast<long>(nlist_.size()) >= opt_.min_parallel;
   if (parallel) {
@@ -457,7 +500,8 @@ void Solver::step() {
 
 std::size_t Solver::sphere_contacts() const {
   std::size_t c = 0;
-  for (std::uint8_t t : touching_) c += t;
+  for (std::uint8_t t : touching_)
+    c += t;
   return c;
 }
 
@@ -475,7 +519,9 @@ std::size_t Solver::body_contacts() const {
   return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
 }
 
-double Solver::kinetic_energy() const { return ref::kinetic_energy(sys_.bodies, sys_.rotation); }
+double Solver::kinetic_energy() const {
+  return ref::kinetic_energy(sys_.bodies, sys_.rotation);
+}
 
 double Solver::potential_energy(double z_datum) const {
   const double g = sys_.gravity.norm();
@@ -483,7 +529,8 @@ double Solver::potential_energy(double z_datum) const {
   const V3 up = -sys_.gravity / g;
   double e = 0;
   for (std::size_t b = 0; b < sys_.bodies.size(); ++b)
-    if (std::isfinite(sys_.bodies.mass[b])) e += sys_.bodies.mass[b] * g * (up.dot(sys_.bodies.position[b]) - z_datum);
+    if (std::isfinite(sys_.bodies.mass[b]))
+      e += sys_.bodies.mass[b] * g * (up.dot(sys_.bodies.position[b]) - z_datum);
   return e;
 }
 

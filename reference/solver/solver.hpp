@@ -37,8 +37,8 @@
 namespace demkit::ref {
 
 struct SolverOptions {
-  int threads = 1;      // OpenMP threads for the force loops
-  double skin = -1;     // neighbour skin (m); < 0: 0.1 x the smallest sphere diameter
+  int threads = 1;   // OpenMP threads for the force loops
+  double skin = -1;  // neighbour skin (m); < 0: 0.1 x the smallest sphere diameter
   // Loops shorter than this run on one thread: a fork/join costs microseconds, more on a loaded
   // machine. Results are bitwise the same either way.
   long min_parallel = 2048;
@@ -51,22 +51,23 @@ struct SolverOptions {
 };
 
 struct Features {
-  bool clumps = false;      // any body with more than one sphere or an offset sphere
-  bool tangential = false;  // any pair law with mu > 0 and kt > 0
-  bool rolling = false;     // any pair law with mu_r > 0
-  bool adhesion = false;    // any pair law with f0 < 0 or kadh > 0 (reported only)
+  bool clumps = false;         // any body with more than one sphere or an offset sphere
+  bool tangential = false;     // any pair law with mu > 0 and kt > 0
+  bool rolling = false;        // any pair law with mu_r > 0
+  bool adhesion = false;       // any pair law with f0 < 0 or kadh > 0 (reported only)
   bool hertz_mindlin = false;  // any type pair with the Hertz–Mindlin law
   bool walls = false;
   std::string name() const;  // e.g. "spheres+tangential"
 };
 
 class Solver {
- public:
+public:
   Solver(DemSystem sys, SolverOptions opt = {});
 
   void step();
   void run(std::uint64_t steps) {
-    for (std::uint64_t s = 0; s < steps; ++s) step();
+    for (std::uint64_t s = 0; s < steps; ++s)
+      step();
   }
 
   DemSystem& system() { return sys_; }
@@ -78,8 +79,8 @@ class Solver {
 
   // Observation (between steps).
   std::size_t listed_pairs() const { return nlist_.size(); }
-  std::size_t sphere_contacts() const;   // touching sphere pairs
-  std::size_t body_contacts() const;     // distinct touching body pairs (coordination: 2 x / N)
+  std::size_t sphere_contacts() const;  // touching sphere pairs
+  std::size_t body_contacts() const;    // distinct touching body pairs (coordination: 2 x / N)
   double kinetic_energy() const;
   double potential_energy(double z_datum = 0) const;  // gravity, datum plane along -g
   // Force and torque (about the centre of mass, world frame) on each body at the latest force
@@ -99,11 +100,10 @@ class Solver {
   void save_checkpoint(std::ostream& out) const;
   void load_checkpoint(std::istream& in);
 
- private:
+private:
   template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fused>
   void pair_forces();
-  template <bool C, bool T, bool R, bool H>
-  void pick();
+  template <bool C, bool T, bool R, bool H> void pick();
   void select_kernels();
   void accumulate_pairs();
   void wall_forces(bool parallel);
@@ -130,11 +130,11 @@ class Solver {
   std::vector<NormalState> pn_, pn_scratch_;
   std::vector<TangentialState> pt_, pt_scratch_;
   std::vector<Eigen::Vector3d> pf_, pti_, ptj_;  // per pair: force on first, torques on both bodies
-  std::vector<double> pair_sqrt_mstar_;         // per pair: sqrt(m*), cached at each build
-  std::vector<double> pfn_, pfhys_, pfn_scratch_;  // per pair: f_n, f_hys (0 when apart)
+  std::vector<double> pair_sqrt_mstar_;          // per pair: sqrt(m*), cached at each build
+  std::vector<double> pfn_, pfhys_, pfn_scratch_;          // per pair: f_n, f_hys (0 when apart)
   std::vector<std::uint8_t> touching_, touching_scratch_;  // per pair: in contact
-  std::vector<Eigen::Vector3d> vpred_, wpred_;   // predicted body velocities and spins
-  std::vector<double> roll_stop_;                // per body: rolling no-reversal cap (rolling only)
+  std::vector<Eigen::Vector3d> vpred_, wpred_;             // predicted body velocities and spins
+  std::vector<double> roll_stop_;  // per body: rolling no-reversal cap (rolling only)
 
   // sphere-wall contacts: slot s * nwalls + w
   std::vector<TangentialState> wt_;

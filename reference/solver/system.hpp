@@ -14,11 +14,11 @@
 namespace demkit::ref {
 
 struct SphereArrays {
-  std::vector<std::uint32_t> body;         // owning body
-  std::vector<Eigen::Vector3d> offset;     // centre in the body (principal) frame, m
-  std::vector<double> radius;              // m
-  std::vector<std::uint8_t> type;          // material type
-  std::vector<Eigen::Vector3d> position;   // world centre, refreshed every step
+  std::vector<std::uint32_t> body;        // owning body
+  std::vector<Eigen::Vector3d> offset;    // centre in the body (principal) frame, m
+  std::vector<double> radius;             // m
+  std::vector<std::uint8_t> type;         // material type
+  std::vector<Eigen::Vector3d> position;  // world centre, refreshed every step
   std::size_t size() const { return radius.size(); }
   std::uint32_t add(std::uint32_t b, const Eigen::Vector3d& off, double r, std::uint8_t t) {
     body.push_back(b);
@@ -33,7 +33,7 @@ struct SphereArrays {
 struct DemSystem {
   BodyArrays bodies;
   SphereArrays spheres;
-  WallSet walls;                          // each wall holds its WallLaw (walls.law)
+  WallSet walls;  // each wall holds its WallLaw (walls.law)
   int types = 1;
   // The law of every pair of particle types, types x types, symmetric (reference/contact/law.hpp:
   // EEPA, SPEC §1–3, or Hertz–Mindlin between two particles, SPEC §4 with R* and m* of the pair).

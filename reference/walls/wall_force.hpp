@@ -43,10 +43,10 @@
 namespace demkit::ref {
 
 struct WallForce {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // on the sphere, N (wall receives -force)
-  Eigen::Vector3d torque = Eigen::Vector3d::Zero(); // on the sphere about its centre, N m
-  double f_n = 0.0;   // normal force applied (after clamp_tension), N, + repulsive
-  double f_hys = 0.0; // elastic (Hertz) or spring (linear) part of the normal force, N
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();   // on the sphere, N (wall receives -force)
+  Eigen::Vector3d torque = Eigen::Vector3d::Zero();  // on the sphere about its centre, N m
+  double f_n = 0.0;    // normal force applied (after clamp_tension), N, + repulsive
+  double f_hys = 0.0;  // elastic (Hertz) or spring (linear) part of the normal force, N
   bool sliding = false;
 };
 
@@ -58,7 +58,7 @@ wall_contact_force(const WallLaw& law, double mass, double radius, const WallCon
                    const Eigen::Vector3d& v_centre, const Eigen::Vector3d& omega,
                    TangentialState& history, double dt, double rolling_arm = -1.0,
                    double tau_stop = std::numeric_limits<double>::infinity(),
-    const Eigen::Vector3d* rolling_omega = nullptr) {
+                   const Eigen::Vector3d* rolling_omega = nullptr) {
   WallForce out;
   if (!g.touching) {
     history.f_ts.setZero();
@@ -74,7 +74,7 @@ wall_contact_force(const WallLaw& law, double mass, double radius, const WallCon
   k.sqrt_m_star = Eepa ? std::sqrt(mass) : 0.0;
   k.R_star = radius;
   k.dt = dt;
-  NormalState elastic; // Hertz–Mindlin and the linear law (k1 = k2) keep no normal history
+  NormalState elastic;  // Hertz–Mindlin and the linear law (k1 = k2) keep no normal history
   const ContactForce f = contact_force<Tangential, Eepa, Hertz>(law, k, elastic, history);
   out.force = f.force;
   out.f_n = f.f_n;
@@ -88,4 +88,4 @@ wall_contact_force(const WallLaw& law, double mass, double radius, const WallCon
   return out;
 }
 
-} // namespace demkit::ref
+}  // namespace demkit::ref

@@ -11,8 +11,8 @@
 //  * point is the point of the wall surface closest to the sphere centre (the foot of the
 //    perpendicular, or the nearest point of an edge circle). The walls are far stiffer than the
 //    particles (G_wall = 1e10 Pa against G_p = 1e7 Pa), so the contact plane sits on the wall
-//    surface. Hence, for every kind, x - point = (r - delta) * normal: the lever arm from the sphere
-//    centre to the contact point is -(r - delta) * normal.
+//    surface. Hence, for every kind, x - point = (r - delta) * normal: the lever arm from the
+//    sphere centre to the contact point is -(r - delta) * normal.
 //  * wall_velocity is the velocity of the wall material at the contact point; walls only
 //    translate, so it is the wall's velocity.
 //
@@ -61,24 +61,31 @@ enum class WallFeature : std::uint8_t { none, face, rim };
 
 struct WallGeometry {
   WallKind kind = WallKind::plane;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();      // plane point / disk centre / axis point
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();    // plane & disk normal / cylinder axis (unit)
-  double radius = 0.0;                                  // disk / cylinder radius, m
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    // plane point / disk centre / axis point
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // plane & disk normal / cylinder axis (unit)
+  double radius = 0.0;                                // disk / cylinder radius, m
   double zmin = -std::numeric_limits<double>::infinity();  // cylinder axial range, relative to
   double zmax = std::numeric_limits<double>::infinity();   //   `point`, m
 
   static WallGeometry plane(const Eigen::Vector3d& p, const Eigen::Vector3d& n) {
-    return {WallKind::plane, p, n.normalized(), 0.0, -std::numeric_limits<double>::infinity(),
+    return {WallKind::plane,
+            p,
+            n.normalized(),
+            0.0,
+            -std::numeric_limits<double>::infinity(),
             std::numeric_limits<double>::infinity()};
   }
   static WallGeometry disk(const Eigen::Vector3d& c, const Eigen::Vector3d& n, double R) {
-    return {WallKind::disk, c, n.normalized(), R, -std::numeric_limits<double>::infinity(),
+    return {WallKind::disk,
+            c,
+            n.normalized(),
+            R,
+            -std::numeric_limits<double>::infinity(),
             std::numeric_limits<double>::infinity()};
   }
-  static WallGeometry cylinder_inside(
-      const Eigen::Vector3d& a, const Eigen::Vector3d& k, double R,
-      double zmin = -std::numeric_limits<double>::infinity(),
-      double zmax = std::numeric_limits<double>::infinity()) {
+  static WallGeometry cylinder_inside(const Eigen::Vector3d& a, const Eigen::Vector3d& k, double R,
+                                      double zmin = -std::numeric_limits<double>::infinity(),
+                                      double zmax = std::numeric_limits<double>::infinity()) {
     return {WallKind::cylinder_inside, a, k.normalized(), R, zmin, zmax};
   }
 };
@@ -86,9 +93,9 @@ struct WallGeometry {
 struct WallContact {
   bool touching = false;
   WallFeature feature = WallFeature::none;
-  double delta = 0.0;                                   // overlap > 0 when touching, m
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();     // unit, from the wall into the sphere
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();      // contact point on the wall surface
+  double delta = 0.0;                                       // overlap > 0 when touching, m
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();         // unit, from the wall into the sphere
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();          // contact point on the wall surface
   Eigen::Vector3d wall_velocity = Eigen::Vector3d::Zero();  // wall velocity at `point`, m/s
 };
 
@@ -177,9 +184,12 @@ inline WallContact cylinder_inside_contact(const WallGeometry& g, const Eigen::V
 inline WallContact wall_contact(const WallGeometry& g, const Eigen::Vector3d& vw,
                                 const Eigen::Vector3d& x, double r) {
   switch (g.kind) {
-    case WallKind::plane: return plane_contact(g, vw, x, r);
-    case WallKind::disk: return disk_contact(g, vw, x, r);
-    case WallKind::cylinder_inside: return cylinder_inside_contact(g, vw, x, r);
+  case WallKind::plane:
+    return plane_contact(g, vw, x, r);
+  case WallKind::disk:
+    return disk_contact(g, vw, x, r);
+  case WallKind::cylinder_inside:
+    return cylinder_inside_contact(g, vw, x, r);
   }
   return {};
 }

@@ -8,7 +8,9 @@
 namespace demkit::ref {
 
 namespace {
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finite(const Eigen::Vector3d& v) {
+  return v.allFinite();
+}
 }  // namespace
 
 std::size_t WallSet::add(const WallGeometry& g, const WallLaw& wall_law, std::string wall_name) {
@@ -90,22 +92,27 @@ bool WallSet::stop_reached(std::size_t w, const MotionSegment& s) {
   // Slack against round-off of accumulated time / travel (a tiny fraction of one step).
   const double slack = 1e-3 * last_dt;
   switch (s.stop) {
-    case StopKind::never: return false;
-    case StopKind::time: return segment_elapsed[w] >= s.value - slack;
-    case StopKind::travel:
-      return (geometry[w].point - segment_start[w]).norm() >= s.value - slack * s.velocity.norm();
-    case StopKind::force_at_least: return normal_load(w) >= s.value;
-    case StopKind::stress_at_least: return stress(w) >= s.value;
-    case StopKind::force_falls_to:
-    case StopKind::stress_falls_to: {
-      const double q = s.stop == StopKind::force_falls_to ? normal_load(w) : stress(w);
-      if (q > s.value) {
-        segment_armed[w] = 1;
-        return false;
-      }
-      return segment_armed[w] != 0;
+  case StopKind::never:
+    return false;
+  case StopKind::time:
+    return segment_elapsed[w] >= s.value - slack;
+  case StopKind::travel:
+    return (geometry[w].point - segment_start[w]).norm() >= s.value - slack * s.velocity.norm();
+  case StopKind::force_at_least:
+    return normal_load(w) >= s.value;
+  case StopKind::stress_at_least:
+    return stress(w) >= s.value;
+  case StopKind::force_falls_to:
+  case StopKind::stress_falls_to: {
+    const double q = s.stop == StopKind::force_falls_to ? normal_load(w) : stress(w);
+    if (q > s.value) {
+      segment_armed[w] = 1;
+      return false;
     }
-    case StopKind::no_contacts: return load[w].contacts == 0;
+    return segment_armed[w] != 0;
+  }
+  case StopKind::no_contacts:
+    return load[w].contacts == 0;
   }
   return false;
 }

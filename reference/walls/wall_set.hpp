@@ -140,12 +140,12 @@ struct WallSample {
   double t = 0.0;
   std::uint32_t wall = 0;
   bool active = true;
-  std::uint32_t segment = 0;   // index of the running segment (== program length: done)
+  std::uint32_t segment = 0;  // index of the running segment (== program length: done)
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // total force of the particles on the wall
-  double load = 0.0;                                 // normal load (see top of file), N
-  double stress = 0.0;                               // load / area, Pa (NaN if no area)
+  double load = 0.0;                                // normal load (see top of file), N
+  double stress = 0.0;                              // load / area, Pa (NaN if no area)
   std::uint32_t contacts = 0;
 };
 
@@ -153,21 +153,21 @@ struct WallSample {
 struct WallSet {
   // configuration
   std::vector<std::string> name;
-  std::vector<WallGeometry> geometry;        // geometry[w].point moves with the wall
-  std::vector<WallLaw> law;                  // per wall (the paper: side wall mu 0, platens 0.1)
-  std::vector<double> area;                  // m^2, for stress
+  std::vector<WallGeometry> geometry;  // geometry[w].point moves with the wall
+  std::vector<WallLaw> law;            // per wall (the paper: side wall mu 0, platens 0.1)
+  std::vector<double> area;            // m^2, for stress
   // state
-  std::vector<Eigen::Vector3d> velocity;     // current velocity (used for the contacts), m/s
-  std::vector<std::uint8_t> active;          // 0 once removed
-  std::vector<WallLoad> load;                // accumulators of the latest force computation
+  std::vector<Eigen::Vector3d> velocity;  // current velocity (used for the contacts), m/s
+  std::vector<std::uint8_t> active;       // 0 once removed
+  std::vector<WallLoad> load;             // accumulators of the latest force computation
   // programs
   std::vector<std::vector<MotionSegment>> program;
-  std::vector<std::uint32_t> segment;        // running segment; == program[w].size(): done
-  std::vector<double> segment_elapsed;       // s since the running segment began
+  std::vector<std::uint32_t> segment;          // running segment; == program[w].size(): done
+  std::vector<double> segment_elapsed;         // s since the running segment began
   std::vector<Eigen::Vector3d> segment_start;  // position when it began
-  std::vector<std::uint8_t> segment_armed;   // *_falls_to: the load has been above the value
+  std::vector<std::uint8_t> segment_armed;     // *_falls_to: the load has been above the value
   std::vector<double> segment_start_time;
-  double time = 0.0;                         // advanced by step_motion
+  double time = 0.0;  // advanced by step_motion
   double last_dt = 0.0;
 
   std::size_t size() const { return geometry.size(); }
@@ -187,7 +187,8 @@ struct WallSet {
 
   // ---- per step (no allocation, no exception) ----
   void begin_step() {
-    for (auto& l : load) l.clear();
+    for (auto& l : load)
+      l.clear();
   }
   void add_contact(std::size_t w, const WallForce& f) { load[w].add(f); }
   void merge(std::span<const WallLoad> thread_loads) {
@@ -215,7 +216,7 @@ struct WallSet {
   bool program_done(std::size_t w) const { return segment[w] >= program[w].size(); }
   WallSample sample(std::size_t w) const;
 
- private:
+private:
   bool stop_reached(std::size_t w, const MotionSegment& s);
   void start_segment(std::size_t w, std::uint32_t index);
   void deactivate(std::size_t w);
@@ -226,7 +227,8 @@ struct WallTrace {
   std::vector<WallSample> rows;
   void reserve(std::size_t steps, std::size_t walls) { rows.reserve(steps * walls); }
   void record(const WallSet& walls) {
-    for (std::size_t w = 0; w < walls.size(); ++w) rows.push_back(walls.sample(w));
+    for (std::size_t w = 0; w < walls.size(); ++w)
+      rows.push_back(walls.sample(w));
   }
 };
 

@@ -7,3 +7,8 @@ add_test(NAME mutation:self-test
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_mutation.py --source ${PROJECT_SOURCE_DIR}
                  --report ${PROJECT_SOURCE_DIR}/reports/mutation.md)
 set_tests_properties(mutation:self-test PROPERTIES LABELS "mutation;full" TIMEOUT 14400)
+# Default tier: every catalogue entry still names a line of the tree exactly once, so a refactor
+# of reference/ cannot quietly turn mutants into "no match".
+add_test(NAME unit:mutation-catalogue-current
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_mutation.py --source ${PROJECT_SOURCE_DIR} --check-catalogue)
+set_tests_properties(unit:mutation-catalogue-current PROPERTIES LABELS "unit")

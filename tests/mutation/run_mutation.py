@@ -60,11 +60,23 @@ def main():
     ap.add_argument("--cheap-first", action="store_true", help="mutants of .cpp files (one translation unit to "
                     "rebuild) before those of headers")
     ap.add_argument("--report", default=os.path.join(ROOT, "reports", "mutation.md"))
+    ap.add_argument("--check-catalogue", action="store_true", help="only check that every entry's original text "
+                    "occurs exactly once in --source's working tree (a refactor that moves a line must update it)")
     a = ap.parse_args()
     cat = json.load(open(a.catalogue))
     ids = [m["id"] for m in cat]
     if len(set(ids)) != len(ids):
         sys.exit("catalogue: duplicate ids")
+    if a.check_catalogue:
+        stale = []
+        for m in cat:
+            n = open(os.path.join(a.source, m["file"])).read().count(m["original"])
+            if n != 1 or m["original"] == m["replacement"]:
+                stale.append("%s: %s has its original %d times" % (m["id"], m["file"], n))
+        if stale:
+            sys.exit("catalogue.json is stale (update the entries to the current text):\n  " + "\n  ".join(stale))
+        print("%d mutants, each original found once" % len(cat))
+        return
     if a.only:
         cat = [m for m in cat if m["id"] in a.only]
     if a.cheap_first:

@@ -32,9 +32,11 @@ oracles::Law law(double k2, double f0, double kadh, double e) {
 
 TEST(VerifyCollision, ClosedFormLinearImpactPassesWithoutDt) {
   const auto l = law(1000, 0, 0, 0.4);
-  const auto c = oracles::linear_impact(1000, 2.618e-6, 0.4, 0.1);  // README: 0.4, 1.6744e-4 s, 3.5153e-6 m
+  const auto c =
+      oracles::linear_impact(1000, 2.618e-6, 0.4, 0.1);  // README: 0.4, 1.6744e-4 s, 3.5153e-6 m
   EXPECT_NEAR(c.contact_time, 1.6744e-4, 1e-8);
-  const auto v = judge_collision(l, {0.1, c.restitution, c.contact_time, c.max_overlap, std::nullopt});
+  const auto v =
+      judge_collision(l, {0.1, c.restitution, c.contact_time, c.max_overlap, std::nullopt});
   EXPECT_TRUE(v.pass);
   EXPECT_EQ(v.theta, 0.0);
   ASSERT_EQ(v.checks.size(), 3u);
@@ -86,7 +88,8 @@ TEST(VerifyCollision, DtBoundHoldsOnAFreshSample) {
   const CollisionTolerance tol;
   const auto r = run_dt_study(400, 10, 99, 0.2, /*n_one_only=*/true);  // ~0.1 s
   std::printf("fresh sample: %zu collisions, ratios e %.3g tc %.3g dmax %.3g (C: %g %g %g)\n",
-              r.collisions, r.max_ratio_e, r.max_ratio_tc, r.max_ratio_d, tol.c_e, tol.c_tc, tol.c_d);
+              r.collisions, r.max_ratio_e, r.max_ratio_tc, r.max_ratio_d, tol.c_e, tol.c_tc,
+              tol.c_d);
   EXPECT_GE(r.collisions, 1400u);
   EXPECT_LE(r.max_ratio_e, tol.c_e);
   EXPECT_LE(r.max_ratio_tc, tol.c_tc);
@@ -106,12 +109,14 @@ TEST(VerifyCollision, PlainDemIsFirstOrderWithAPullOff) {
     const double e = oracles::collide(l, v0).restitution;
     auto mean_err = [&](double dt) {
       double s = 0;
-      for (int k = 1; k <= 200; ++k) s += std::abs(plain_dem_collision(l, v0, dt, (k - 0.5) / 200).restitution - e);
+      for (int k = 1; k <= 200; ++k)
+        s += std::abs(plain_dem_collision(l, v0, dt, (k - 0.5) / 200).restitution - e);
       return s / 200;
     };
     const double dt = 1.6e-6;
     const double p = std::log(mean_err(dt) / mean_err(dt / 16)) / std::log(16.0);
-    std::printf("v0 %g: phase-averaged |de| at dt %.3g and dt/16: observed order %.3f\n", v0, dt, p);
+    std::printf("v0 %g: phase-averaged |de| at dt %.3g and dt/16: observed order %.3f\n", v0, dt,
+                p);
     EXPECT_GT(p, 0.65);
     EXPECT_LT(p, 1.35);
   }

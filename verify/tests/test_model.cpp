@@ -51,7 +51,8 @@ double zeta(double e) {
 StepResult run(const oracles::Law& l, FaultSet f, std::initializer_list<double> deltas) {
   LawModel m(l, f);
   StepResult r;
-  for (double d : deltas) r = m.step(d, 0.0);
+  for (double d : deltas)
+    r = m.step(d, 0.0);
   return r;
 }
 
@@ -80,7 +81,8 @@ TEST(VerifyModel, CorrectLawIsTheOraclePathPlusDashpot) {
   std::mt19937_64 g(7);
   std::uniform_real_distribution<double> u(-2 * um, 30 * um);
   std::vector<double> d(500);
-  for (auto& x : d) x = u(g);
+  for (auto& x : d)
+    x = u(g);
   const auto o = oracles::path_oracle(l, d);
   LawModel m(l);
   const double beta = 2 * zeta(0.4) * std::sqrt(l.mass_star * l.k1);  // eq. 7 in closed form
@@ -102,7 +104,8 @@ TEST(VerifyModel, LimitForceClampsOnlyWithoutAdhesion) {
   l.limit_force = true;
   LawModel m(l);
   m.step(20 * um, 0.0);
-  const auto r = m.step(19 * um, -1.0);  // unloading fast: f_hys = 3500 * (19 - 14.2857) um > 0, big tension
+  const auto r =
+      m.step(19 * um, -1.0);  // unloading fast: f_hys = 3500 * (19 - 14.2857) um > 0, big tension
   EXPECT_LT(r.f_hys + r.f_nd, 0.0);
   EXPECT_EQ(r.f_n, 0.0);
   l.kadh = 500;  // with adhesion the clamp is off (SPEC §1)
@@ -115,7 +118,8 @@ TEST(VerifyModel, AdhesiveBranchFaults) {
   const auto l = law1();
   // correct: 20 um (virgin) -> 5 um (adhesive, new k2 line through it) -> 6 um:
   // delta_p = 5 (1 + 500/3500) um, f = f0 + 3500 (6 - 5.714286) um = -2.000 mN (FINDINGS A1)
-  EXPECT_NEAR(run(l, 0, {20 * um, 5 * um, 6 * um}).f_hys, -0.003 + 3500 * (6 - 5 * 4000.0 / 3500) * um, 1e-15);
+  EXPECT_NEAR(run(l, 0, {20 * um, 5 * um, 6 * um}).f_hys,
+              -0.003 + 3500 * (6 - 5 * 4000.0 / 3500) * um, 1e-15);
   // adhesive-no-update: the old line delta_p = (1 - k1/k2) 20 um stays, 6 um is still adhesive
   const auto r = run(l, bit(Fault::adhesive_no_update), {20 * um, 5 * um, 6 * um});
   EXPECT_EQ(r.branch, oracles::Branch::adhesive);
@@ -125,7 +129,8 @@ TEST(VerifyModel, AdhesiveBranchFaults) {
   const auto a = law15();
   const double ratio = std::pow(1 - a.k1 / a.k2, 1 / 1.5) * a.k2 / (a.k2 - a.k1);
   EXPECT_NEAR(ratio, 1.1187, 1e-4);
-  EXPECT_NEAR(run(a, bit(Fault::adhesive_update_linear), {20 * um, 5 * um}).delta_p / (5 * um), ratio, 1e-12);
+  EXPECT_NEAR(run(a, bit(Fault::adhesive_update_linear), {20 * um, 5 * um}).delta_p / (5 * um),
+              ratio, 1e-12);
   EXPECT_NEAR(run(a, 0, {20 * um, 5 * um}).delta_p / (5 * um), 1.0, 1e-12);
   // for n = chi = 1 the LIGGGHTS formula is SPEC's: no difference
   EXPECT_NEAR(run(l, bit(Fault::adhesive_update_linear), {20 * um, 5 * um, 6 * um}).f_hys,
@@ -135,7 +140,8 @@ TEST(VerifyModel, AdhesiveBranchFaults) {
 TEST(VerifyModel, HistoryFaults) {
   const auto a = law15();
   // virgin-update-linear: delta_p = (1 - k1/k2) delta instead of (1 - k1/k2)^(1/n) delta
-  EXPECT_NEAR(run(a, bit(Fault::virgin_update_linear), {20 * um}).delta_p, (2.5 / 3.5) * 20 * um, 1e-18);
+  EXPECT_NEAR(run(a, bit(Fault::virgin_update_linear), {20 * um}).delta_p, (2.5 / 3.5) * 20 * um,
+              1e-18);
   EXPECT_NEAR(run(a, 0, {20 * um}).delta_p, std::pow(2.5 / 3.5, 1 / 1.5) * 20 * um, 1e-18);
   // no-history-reset: 20 um, separation, 10 um is adhesive on the old line instead of virgin
   const auto l = law1();
@@ -144,7 +150,8 @@ TEST(VerifyModel, HistoryFaults) {
   EXPECT_EQ(r.branch, oracles::Branch::adhesive);
   EXPECT_NEAR(r.f_hys, -0.003 - 500 * 10 * um, 1e-15);
   // unload-on-k1: 20 -> 16 um follows k1 (f0 + 16 mN) instead of k2 (f0 + 6 mN)
-  EXPECT_NEAR(run(l, 0, {20 * um, 16 * um}).f_hys, -0.003 + 3500 * (16 - 20 * 2.5 / 3.5) * um, 1e-15);
+  EXPECT_NEAR(run(l, 0, {20 * um, 16 * um}).f_hys, -0.003 + 3500 * (16 - 20 * 2.5 / 3.5) * um,
+              1e-15);
   EXPECT_NEAR(run(l, bit(Fault::unload_on_k1), {20 * um, 16 * um}).f_hys, -0.003 + 0.016, 1e-15);
 }
 
@@ -176,10 +183,12 @@ TEST(VerifyModel, ParameterFaults) {
   const auto kr = run(l, bit(Fault::kadh_as_ratio), adh);
   EXPECT_EQ(kr.branch, oracles::Branch::unload);
   EXPECT_NEAR(kr.f_hys, -0.003 + 3500 * (5 * um - dp20), 1e-15);
-  EXPECT_NEAR(run(l, bit(Fault::kadh_as_ratio), {20 * um, 0.01 * um}).f_hys, -0.003 - 5e5 * 0.01 * um, 1e-15);
+  EXPECT_NEAR(run(l, bit(Fault::kadh_as_ratio), {20 * um, 0.01 * um}).f_hys,
+              -0.003 - 5e5 * 0.01 * um, 1e-15);
   // k2-as-ratio: k2 = 3.5e6 N/m: 20 -> 19.99 um unloads on the very stiff line
   const double dp = (1 - 1000 / 3.5e6) * 20 * um;
-  EXPECT_NEAR(run(l, bit(Fault::k2_as_ratio), {20 * um, 19.999 * um}).f_hys, -0.003 + 3.5e6 * (19.999 * um - dp), 1e-12);
+  EXPECT_NEAR(run(l, bit(Fault::k2_as_ratio), {20 * um, 19.999 * um}).f_hys,
+              -0.003 + 3.5e6 * (19.999 * um - dp), 1e-12);
   // chi-ignored: n = 1, chi = 1.5: the adhesive branch uses delta^1 instead of delta^1.5
   auto c = l;
   c.chi = 1.5;
@@ -188,9 +197,11 @@ TEST(VerifyModel, ParameterFaults) {
   EXPECT_NEAR(run(c, 0, adh).f_hys, -0.003 - c.kadh * std::pow(5 * um, 1.5), 1e-15);
   // kadh delta = 0.79 N > |k2 (delta - delta_p)| = 0.0325 N: the branch is not reached
   EXPECT_NEAR(run(c, bit(Fault::chi_ignored), adh).f_hys, -0.003 + 3500 * (5 * um - dp20), 1e-15);
-  EXPECT_NEAR(run(c, bit(Fault::chi_ignored), {20 * um, 0.01 * um}).f_hys, -0.003 - c.kadh * 0.01 * um, 1e-15);
+  EXPECT_NEAR(run(c, bit(Fault::chi_ignored), {20 * um, 0.01 * um}).f_hys,
+              -0.003 - c.kadh * 0.01 * um, 1e-15);
   // exponent-ignored: n = 1.5 law evaluated as linear
-  EXPECT_NEAR(run(law15(), bit(Fault::exponent_ignored), {20 * um}).f_hys, law15().k1 * 20 * um, 1e-15);
+  EXPECT_NEAR(run(law15(), bit(Fault::exponent_ignored), {20 * um}).f_hys, law15().k1 * 20 * um,
+              1e-15);
 }
 
 TEST(VerifyModel, ClampFaults) {

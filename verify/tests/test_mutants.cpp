@@ -42,17 +42,20 @@ input::TwoBodyBlock block(Params p) {
 }
 
 struct MutantCase {
-  const char* id;     // plug-in id = fault name, "" for the control
+  const char* id;  // plug-in id = fault name, "" for the control
   Params params;
-  bool tangential;    // caught only on a tangential ramp
+  bool tangential;  // caught only on a tangential ramp
 };
 
 // gtest prints the parameter in test names and failures: the mutant id.
-void PrintTo(const MutantCase& c, std::ostream* os) { *os << c.id; }
+void PrintTo(const MutantCase& c, std::ostream* os) {
+  *os << c.id;
+}
 
 std::string lib(const std::string& id) {
   std::string t = id;
-  for (auto& c : t) c = c == '-' ? '_' : c;
+  for (auto& c : t)
+    c = c == '-' ? '_' : c;
   return std::string(DEMKIT_PLUGIN_DIR) + "/libdemkit_mutant_" + t + ".so";
 }
 
@@ -102,7 +105,8 @@ INSTANTIATE_TEST_SUITE_P(
                       MutantCase{"dashpot-while-sliding", Params::rich, true}),
     [](const ::testing::TestParamInfo<MutantCase>& i) {
       std::string n = i.param.id;
-      for (auto& ch : n) ch = ch == '-' ? '_' : ch;
+      for (auto& ch : n)
+        ch = ch == '-' ? '_' : ch;
       return n;
     });
 
@@ -112,7 +116,8 @@ TEST(MutantControl, UnmutatedSourceAndExamplePass) {
     const LawInput in{b, to_oracle_law(b)};
     FuzzOptions opt;
     opt.paths = 2000;
-    for (const std::string& path : {lib("control"), std::string(DEMKIT_PLUGIN_DIR) + "/libdemkit_plugin_eepa_correct.so"}) {
+    for (const std::string& path :
+         {lib("control"), std::string(DEMKIT_PLUGIN_DIR) + "/libdemkit_plugin_eepa_correct.so"}) {
       const Plugin plugin(path, b);
       const auto r = fuzz_plugin(plugin, in, opt);
       EXPECT_TRUE(r.pass()) << path;

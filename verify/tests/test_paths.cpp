@@ -9,9 +9,9 @@
 #include <utility>
 
 #include "input/input_error.hpp"
+#include "verify/drive_path.hpp"
 #include "verify/model.hpp"
 #include "verify/shrink.hpp"
-#include "verify/drive_path.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
@@ -63,7 +63,8 @@ TEST(VerifyPaths, RandomPathsCoverEveryBranchAndTransition) {
   }
   for (Branch a : {Branch::free, Branch::load, Branch::unload, Branch::adhesive})
     for (Branch b : {Branch::load, Branch::unload, Branch::adhesive, Branch::free}) {
-      if (a == Branch::free && b != Branch::load && b != Branch::free) continue;  // first touch is virgin
+      if (a == Branch::free && b != Branch::load && b != Branch::free)
+        continue;  // first touch is virgin
       // leaving the contact straight from above delta_p needs one big step: rarer
       EXPECT_GE((seen[{a, b}]), b == Branch::free && a != Branch::free ? 10 : 50)
           << oracles::branch_name(a) << " -> " << oracles::branch_name(b);
@@ -86,7 +87,8 @@ TEST(VerifyPaths, StandardPathHasTheDocumentedStages) {
 TEST(VerifyPaths, PathCsvRoundTrips) {
   std::mt19937_64 g(3);
   DrivePath p;
-  do p = random_path(g, {3e-5, 2.5e-6}, 1.0);
+  do
+    p = random_path(g, {3e-5, 2.5e-6}, 1.0);
   while (p.ramp_steps == 0 || p.steps.empty() || !(p.steps.back().delta > 0));
   const auto q = read_path_file(write("rt.csv", path_csv(p)));
   ASSERT_EQ(q.steps.size(), p.steps.size());
@@ -104,13 +106,16 @@ TEST(VerifyPaths, RampRowsMustBeTrailing) {
     read_path_file(write("ramp.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0.1\n2,2e-6,0,0\n"));
     FAIL() << "accepted";
   } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("ramp.csv:2: column 'v_t': a tangential ramp"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ramp.csv:2: column 'v_t': a tangential ramp"),
+              std::string::npos)
+        << e.what();
   }
   try {
     read_path_file(write("ramp2.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0\n2,2e-6,0,0.1\n"));
     FAIL() << "accepted";
   } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("ramp2.csv:3: column 'delta'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ramp2.csv:3: column 'delta'"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -13,9 +13,9 @@
 
 #include "demkit/oracles/path.hpp"
 #include "input/input_error.hpp"
+#include "verify/drive_path.hpp"
 #include "verify/judge.hpp"
 #include "verify/model.hpp"
-#include "verify/drive_path.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
@@ -39,12 +39,14 @@ oracles::Law law(double n, double chi, double f0, double kadh, double e, bool li
 // The trace of the correct law along a path, from the oracle's path and eq. 7 in closed form.
 Trace oracle_trace(const oracles::Law& l, const DrivePath& p) {
   std::vector<double> d;
-  for (const auto& s : p.steps) d.push_back(s.delta);
+  for (const auto& s : p.steps)
+    d.push_back(s.delta);
   const auto o = oracles::path_oracle(l, d);
   const double le = std::log(l.e);
-  const double beta = l.e < 1 ? 2 * (-le / std::sqrt(le * le + std::numbers::pi * std::numbers::pi)) *
-                                    std::sqrt(l.mass_star * l.k1)
-                              : 0.0;
+  const double beta = l.e < 1
+                          ? 2 * (-le / std::sqrt(le * le + std::numbers::pi * std::numbers::pi)) *
+                                std::sqrt(l.mass_star * l.k1)
+                          : 0.0;
   Trace tr;
   for (std::size_t i = 0; i < d.size(); ++i) {
     tr.t.push_back(static_cast<double>(i) * p.dt);
@@ -61,7 +63,8 @@ Trace oracle_trace(const oracles::Law& l, const DrivePath& p) {
 Trace fault_trace(const oracles::Law& l, const DrivePath& p, FaultSet f) {
   Trace tr = oracle_trace(l, p);
   LawModel m(l, f);
-  for (std::size_t i = 0; i < tr.rows(); ++i) tr.f_n[i] = m.step(tr.delta[i], tr.delta_dot[i]).f_n;
+  for (std::size_t i = 0; i < tr.rows(); ++i)
+    tr.f_n[i] = m.step(tr.delta[i], tr.delta_dot[i]).f_n;
   return tr;
 }
 
@@ -80,12 +83,14 @@ std::string write(const std::string& name, const std::string& text) {
 const std::vector<oracles::Law>& laws() {
   static const std::vector<oracles::Law> l = {
       law(1, 1, -0.003, 500, 0.4), law(1.5, 1.5, -0.003, 500, 0.4), law(1, 1.5, -0.003, 500, 0.7),
-      law(1, 1, 0, 0, 0.4, true), law(1.5, 1.5, 0, 0, 1.0), law(1, 1, 0, 500, 0.4, true),
+      law(1, 1, 0, 0, 0.4, true),  law(1.5, 1.5, 0, 0, 1.0),        law(1, 1, 0, 500, 0.4, true),
       law(1, 1, 0, 0, 0.4)};
   return l;
 }
 
-PathScale scale_of(const oracles::Law& l) { return path_scale(l, 1e-5 * 2); }
+PathScale scale_of(const oracles::Law& l) {
+  return path_scale(l, 1e-5 * 2);
+}
 
 }  // namespace
 
@@ -95,7 +100,9 @@ TEST(VerifyTrace, LoadErrorsNameFileLineAndRule) {
         try {
           load_trace(write("nofn.csv", "t,delta,delta_dot\n0,0,0\n"));
         } catch (const input::InputError& e) {
-          EXPECT_NE(std::string(e.what()).find("nofn.csv:1: missing required column 'f_n'"), std::string::npos) << e.what();
+          EXPECT_NE(std::string(e.what()).find("nofn.csv:1: missing required column 'f_n'"),
+                    std::string::npos)
+              << e.what();
           throw;
         }
       },
@@ -104,15 +111,19 @@ TEST(VerifyTrace, LoadErrorsNameFileLineAndRule) {
     load_trace(write("tdec.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n2,1e-6,0,0\n1,1e-6,0,0\n"));
     FAIL() << "decreasing t accepted";
   } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tdec.csv:4: column 't': must not decrease"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("tdec.csv:4: column 't': must not decrease"),
+              std::string::npos)
+        << e.what();
   }
   try {
     load_trace(write("nan.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n1,x,0,0\n"));
     FAIL() << "non-number accepted";
   } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("nan.csv:3: column 'delta'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nan.csv:3: column 'delta'"), std::string::npos)
+        << e.what();
   }
-  const auto tr = load_trace(write("extra.csv", "t,delta,delta_dot,f_n,f_hys,delta_p,step\n0,1e-6,0,0.5,0.5,1e-7,3\n"));
+  const auto tr = load_trace(
+      write("extra.csv", "t,delta,delta_dot,f_n,f_hys,delta_p,step\n0,1e-6,0,0.5,0.5,1e-7,3\n"));
   EXPECT_EQ(tr.rows(), 1u);
   EXPECT_EQ(tr.f_hys.size(), 1u);
   EXPECT_EQ(tr.delta_p[0], 1e-7);
@@ -184,7 +195,8 @@ TEST(VerifyTrace, EveryApplicableFaultIsFarAboveTheDefaultTolerance) {
       }
     }
   }
-  std::printf("%zu fault/law pairs apply; smallest effect %.3g F (%s)\n", applicable, smallest, which.c_str());
+  std::printf("%zu fault/law pairs apply; smallest effect %.3g F (%s)\n", applicable, smallest,
+              which.c_str());
   EXPECT_GE(applicable, 70u);
   EXPECT_GE(smallest, 1e-4);
   EXPECT_EQ(shown.size(), fault_count) << "a fault that no test law exercises";

@@ -38,8 +38,9 @@ oracles::Law law(double n, double chi, double f0, double kadh, double e, double 
 
 const std::vector<oracles::Law>& laws() {
   static const std::vector<oracles::Law> l = {
-      law(1, 1, -0.003, 500, 0.4), law(1.5, 1.5, -0.003, 500, 0.4), law(1, 1.5, -0.003, 500, 0.7),
-      law(1.5, 1.5, 0, 0, 1.0), law(1, 1, 0, 0, 0.4), law(1, 1, -0.003, 500, 0.4, 10)};
+      law(1, 1, -0.003, 500, 0.4),   law(1.5, 1.5, -0.003, 500, 0.4),
+      law(1, 1.5, -0.003, 500, 0.7), law(1.5, 1.5, 0, 0, 1.0),
+      law(1, 1, 0, 0, 0.4),          law(1, 1, -0.003, 500, 0.4, 10)};
   return l;
 }
 
@@ -100,7 +101,8 @@ TEST(VerifyTracePrecision, ReadsThePrintedDigitsOfEachColumn) {
   EXPECT_EQ(t17.digits_f_n, 17);
   // fixed-point columns: the half unit is the cell's last decimal, whatever the magnitude
   const std::string path = std::string(DEMKIT_TEST_TMP) + "/fixed.csv";
-  std::ofstream(path) << "t,delta,delta_dot,f_n\n0,0.000001,0.100,0.5000\n1,0.000002,0.100,0.0001\n";
+  std::ofstream(path)
+      << "t,delta,delta_dot,f_n\n0,0.000001,0.100,0.5000\n1,0.000002,0.100,0.0001\n";
   const auto tf = load_trace(path);
   EXPECT_DOUBLE_EQ(tf.half_unit_delta[0], 5e-7);
   EXPECT_DOUBLE_EQ(tf.half_unit_f_n[1], 5e-5);
@@ -110,7 +112,8 @@ TEST(VerifyTracePrecision, SixDigitCorrectTracesPassWithTheRoundingAddedToTheTol
   for (std::size_t k = 0; k < laws().size(); ++k) {
     const auto& l = laws()[k];
     const auto v = judge_trace(l, printed(rows_of(l), "%.6g", "c6.csv"), {});
-    EXPECT_TRUE(v.pass) << k << ": max error " << v.max_rel << " F, resolution " << v.precision.max_rel;
+    EXPECT_TRUE(v.pass) << k << ": max error " << v.max_rel << " F, resolution "
+                        << v.precision.max_rel;
     EXPECT_TRUE(v.precision.widened) << k;
     EXPECT_LE(v.precision.max_rel, kAutoWidenRel) << k;
     // the rounding really needs the widening: the default tolerance alone is below it

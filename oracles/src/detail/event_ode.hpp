@@ -13,7 +13,7 @@ using Rhs2 = std::function<void(const State2&, State2&)>;
 
 struct Event2 {
   std::function<double(const State2&)> g;
-  int dir;        ///< -1: g falls through 0 (from > 0 to < 0); +1: rises (from < 0 to > 0)
+  int dir;  ///< -1: g falls through 0 (from > 0 to < 0); +1: rises (from < 0 to > 0)
   int id;
   bool terminal;  ///< stop the segment here (a branch switch); else only reported
 };

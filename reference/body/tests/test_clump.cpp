@@ -16,7 +16,9 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+double rel(double a, double b) {
+  return std::abs(a - b) / std::max(std::abs(b), 1e-300);
+}
 
 double mat_rel(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
   return (a - b).norm() / std::max(b.norm(), 1e-300);
@@ -158,20 +160,20 @@ TEST(TripleOverlap, Detection) {
   EXPECT_TRUE(has_triple_overlap(tri(1.7), r));   // 0.981 < 1
   EXPECT_FALSE(has_triple_overlap(tri(1.9), r));  // pairwise lenses only (1.097 > 1)
   // Chain: 1-2 and 2-3 overlap, 1-3 do not.
-  EXPECT_FALSE(has_triple_overlap(
-      std::vector<Eigen::Vector3d>{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1.5, 0, 0),
-                                   Eigen::Vector3d(3, 0, 0)},
-      r));
+  EXPECT_FALSE(has_triple_overlap(std::vector<Eigen::Vector3d>{Eigen::Vector3d(0, 0, 0),
+                                                               Eigen::Vector3d(1.5, 0, 0),
+                                                               Eigen::Vector3d(3, 0, 0)},
+                                  r));
   // Collinear, all overlapping at the middle.
-  EXPECT_TRUE(has_triple_overlap(
-      std::vector<Eigen::Vector3d>{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.5, 0, 0),
-                                   Eigen::Vector3d(1, 0, 0)},
-      r));
+  EXPECT_TRUE(has_triple_overlap(std::vector<Eigen::Vector3d>{Eigen::Vector3d(0, 0, 0),
+                                                              Eigen::Vector3d(0.5, 0, 0),
+                                                              Eigen::Vector3d(1, 0, 0)},
+                                 r));
   // Obtuse triangle: the minimiser lies on an edge, not at the circumcentre.
-  EXPECT_TRUE(has_triple_overlap(
-      std::vector<Eigen::Vector3d>{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1.9, 0, 0),
-                                   Eigen::Vector3d(0.95, 0.3, 0)},
-      r));
+  EXPECT_TRUE(has_triple_overlap(std::vector<Eigen::Vector3d>{Eigen::Vector3d(0, 0, 0),
+                                                              Eigen::Vector3d(1.9, 0, 0),
+                                                              Eigen::Vector3d(0.95, 0.3, 0)},
+                                 r));
   const MassProperties p = props(tri(1.7), r);
   EXPECT_EQ(p.method, MassMethod::surface_quadrature);
   EXPECT_THROW(props(tri(1.7), r, 1.0, MassMethod::pairwise_exact), std::invalid_argument);
@@ -354,7 +356,7 @@ TEST(UnionMass, MonteCarloFiveSigma) {
         in = (x - k.c[i]).squaredNorm() < k.r[i] * k.r[i];
       if (!in) continue;
       const Eigen::Vector3d d = x - p.centre;
-      const std::array<double, 10> f = {1.0,         d.x(),       d.y(),       d.z(),
+      const std::array<double, 10> f = {1.0,           d.x(),         d.y(),         d.z(),
                                         d.x() * d.x(), d.x() * d.y(), d.x() * d.z(), d.y() * d.y(),
                                         d.y() * d.z(), d.z() * d.z()};
       for (int q = 0; q < 10; ++q) {

@@ -143,9 +143,12 @@ TEST(Eepa, ContinuousAtEverySwitch) {
       const auto c = make_eepa_coeffs(p);
       std::vector<double> path;
       const int N = 20000;
-      for (int i = 1; i <= N; ++i) path.push_back(1e-5 * i / N);
-      for (int i = N; i >= N / 20; --i) path.push_back(1e-5 * i / N);
-      for (int i = N / 20; i <= 2 * N; ++i) path.push_back(1e-5 * i / N);
+      for (int i = 1; i <= N; ++i)
+        path.push_back(1e-5 * i / N);
+      for (int i = N; i >= N / 20; --i)
+        path.push_back(1e-5 * i / N);
+      for (int i = N / 20; i <= 2 * N; ++i)
+        path.push_back(1e-5 * i / N);
       NormalState s;
       double prev_f = hys(c, s, path[0]);
       double prev_d = path[0];
@@ -222,7 +225,8 @@ TEST(Eepa, FrictionLimitVariants) {
   auto c = make_eepa_coeffs(p);
   NormalState s;
   auto r = eepa_normal(c, 0, s, 1e-5, 0);
-  EXPECT_NEAR(friction_limit(c, r, 1e-5), 0.5 * (1000 + 500) * 1e-5, 1e-15);  // mu (k1 + kadh) delta
+  EXPECT_NEAR(friction_limit(c, r, 1e-5), 0.5 * (1000 + 500) * 1e-5,
+              1e-15);  // mu (k1 + kadh) delta
   r = eepa_normal(c, 0, s, 2e-6, 0);
   EXPECT_EQ(r.branch, Branch::adhesive);
   EXPECT_NEAR(friction_limit(c, r, 2e-6), 0.0, 1e-18);  // exactly 0 on the adhesive branch

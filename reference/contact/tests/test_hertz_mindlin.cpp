@@ -27,7 +27,8 @@ TEST(HertzMindlin, EffectiveModuliAndForces) {
   const auto t = hertz_mindlin_tangential(c, hn, m, s, nrm, vt, 1e-7);
   const double St = 8 * c.G_star * std::sqrt(R * d);
   EXPECT_NEAR(t.f_t.x(),
-              -St * 1e-3 * 1e-7 - 2 * std::sqrt(5.0 / 6.0) * std::abs(beta) * std::sqrt(St * m) * 1e-3,
+              -St * 1e-3 * 1e-7 -
+                  2 * std::sqrt(5.0 / 6.0) * std::abs(beta) * std::sqrt(St * m) * 1e-3,
               1e-15);
   // Cap at mu_wall * elastic force
   s.f_ts = Eigen::Vector3d(1.0, 0, 0);

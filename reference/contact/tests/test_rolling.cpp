@@ -21,8 +21,7 @@ TEST(Rolling, NeverReversesSpinInOneStep) {
   Vector3d w(0, 0, 2.0);
   bool reached_zero = false;
   for (int i = 0; i < 200000; ++i) {
-    const auto tau =
-        rolling_torque(0.5, 0.02, 5e-4, w, rolling_stop_torque(I, w.norm(), dt));
+    const auto tau = rolling_torque(0.5, 0.02, 5e-4, w, rolling_stop_torque(I, w.norm(), dt));
     w += tau * dt / I;
     ASSERT_GE(w.z(), 0.0);
     if (w.z() == 0.0) reached_zero = true;

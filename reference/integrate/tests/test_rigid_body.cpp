@@ -1,8 +1,8 @@
 // Tests of the velocity Verlet / NO_SQUISH integrator.
 #include "reference/integrate/rigid_body.hpp"
 
-#include <gsl/gsl_sf_elljac.h>
 #include <gsl/gsl_sf_ellint.h>
+#include <gsl/gsl_sf_elljac.h>
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -26,11 +26,11 @@ const Eigen::Quaterniond q_start =
     Eigen::Quaterniond(0.3, -0.5, 0.7, 0.2).normalized();  // an arbitrary initial orientation
 
 struct FreeRunResult {
-  double max_norm_error = 0;   // max | |q| - 1 |
-  double max_energy_error = 0; // max |E - E0| / E0
-  double max_L_error = 0;      // max |L_w - L_w0| / |L_w0|
-  double omega_error = 0;      // |ω_b(T) - ω_exact(T)| / |ω(0)| at the end
-  double rotations = 0;        // turns of the body (∫|ω| dt / 2π)
+  double max_norm_error = 0;    // max | |q| - 1 |
+  double max_energy_error = 0;  // max |E - E0| / E0
+  double max_L_error = 0;       // max |L_w - L_w0| / |L_w0|
+  double omega_error = 0;       // |ω_b(T) - ω_exact(T)| / |ω(0)| at the end
+  double rotations = 0;         // turns of the body (∫|ω| dt / 2π)
   long steps = 0;
 };
 
@@ -45,8 +45,8 @@ FreeRunResult free_run(const Clump& c, double periods, int steps_per_period, boo
   // ω3 so that M² - 2E I2 = 1.5 · I1 (I2 - I1) ω1² (> 0).
   const double w3 = std::sqrt(2.5 * I.x() * (I.y() - I.x()) * w1 * w1 / (I.z() * (I.z() - I.y())));
   const Eigen::Vector3d wb0(w1, 0.0, w3);
-  const double E2 = I.dot(wb0.cwiseAbs2());              // 2E
-  const double M2 = I.cwiseProduct(wb0).squaredNorm();   // M²
+  const double E2 = I.dot(wb0.cwiseAbs2());             // 2E
+  const double M2 = I.cwiseProduct(wb0).squaredNorm();  // M²
   const double lam = std::sqrt((I.z() - I.y()) * (M2 - E2 * I.x()) / (I.x() * I.y() * I.z()));
   const double m = (I.y() - I.x()) * (E2 * I.z() - M2) / ((I.z() - I.y()) * (M2 - E2 * I.x()));
   const double A2 = std::sqrt((E2 * I.z() - M2) / (I.y() * (I.z() - I.y())));
@@ -149,8 +149,10 @@ TEST(NoSquish, ConstantTorqueSpinUpAlongPrincipalAxes) {
     // exponentially (measured 2.5e-12 here, against ~1e-15 for k = 0, 2).
     const double tol = k == 1 ? 1e-10 : 1e-12;
     EXPECT_LT((b.omega[0] - tau * t / Ik * axis).norm() / (tau * t / Ik), tol) << "axis " << k;
-    const Eigen::Quaterniond qe = q0 * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(k)));
-    EXPECT_LT(qe.angularDistance(b.orientation[0]), (k == 1 ? 1e-9 : 1e-11) * angle) << "axis " << k;
+    const Eigen::Quaterniond qe =
+        q0 * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(k)));
+    EXPECT_LT(qe.angularDistance(b.orientation[0]), (k == 1 ? 1e-9 : 1e-11) * angle)
+        << "axis " << k;
     EXPECT_LT(std::abs(b.orientation[0].norm() - 1.0), 1e-13);
     // Translation under constant force: exact parabola.
     const Eigen::Vector3d xe = Eigen::Vector3d(1, 2, 3) + F[0] * t * t / (2 * c.mass);
@@ -172,7 +174,8 @@ TEST(NoSquish, FreeSpinAboutPrincipalAxisAnyStepSize) {
                q_start * (w * Eigen::Vector3d::Unit(k)));
       const std::vector<Eigen::Vector3d> z(1, Eigen::Vector3d::Zero());
       const int n = 40;
-      for (int s = 0; s < n; ++s) leapfrog_step(b, z, z, dt, RotationMode::rigid);
+      for (int s = 0; s < n; ++s)
+        leapfrog_step(b, z, z, dt, RotationMode::rigid);
       const double angle = std::fmod(n * step_angle, 2 * std::numbers::pi);
       const Eigen::Quaterniond qe =
           q_start * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(k)));
@@ -261,7 +264,8 @@ TEST(Verlet, HarmonicOscillatorSecondOrderAndLeapfrogEquivalence) {
 TEST(Bodies, SphereWorldPositionsAndImmovable) {
   const Clump c = paired_particle();
   BodyArrays b;
-  const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()));
+  const Eigen::Quaterniond q =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized()));
   add_body(b, c, Eigen::Vector3d(1e-3, 2e-3, 3e-3), q);
   b.add(std::numeric_limits<double>::infinity(), Eigen::Vector3d::Ones(), Eigen::Vector3d::Zero(),
         Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 0, -1e-3));
@@ -269,12 +273,17 @@ TEST(Bodies, SphereWorldPositionsAndImmovable) {
   std::vector<Eigen::Vector3d> out(2);
   sphere_world_positions(b, body, c.offsets, out, RotationMode::rigid);
   // The input-frame centres were (0, 0, ∓0.25 mm); in the world they are rotated by q.
-  EXPECT_LT((out[0] - (Eigen::Vector3d(1e-3, 2e-3, 3e-3) + q * Eigen::Vector3d(0, 0, -0.25e-3))).norm(), 1e-18);
-  EXPECT_LT((out[1] - (Eigen::Vector3d(1e-3, 2e-3, 3e-3) + q * Eigen::Vector3d(0, 0, 0.25e-3))).norm(), 1e-18);
+  EXPECT_LT(
+      (out[0] - (Eigen::Vector3d(1e-3, 2e-3, 3e-3) + q * Eigen::Vector3d(0, 0, -0.25e-3))).norm(),
+      1e-18);
+  EXPECT_LT(
+      (out[1] - (Eigen::Vector3d(1e-3, 2e-3, 3e-3) + q * Eigen::Vector3d(0, 0, 0.25e-3))).norm(),
+      1e-18);
   // Immovable body: forces do nothing, velocity is kept.
   const std::vector<Eigen::Vector3d> F = {Eigen::Vector3d::Zero(), Eigen::Vector3d(5, 5, 5)};
   const std::vector<Eigen::Vector3d> T = {Eigen::Vector3d::Zero(), Eigen::Vector3d(1, 1, 1)};
-  for (int s = 0; s < 10; ++s) leapfrog_step(b, F, T, 1e-3, RotationMode::rigid);
+  for (int s = 0; s < 10; ++s)
+    leapfrog_step(b, F, T, 1e-3, RotationMode::rigid);
   EXPECT_LT((b.position[1] - Eigen::Vector3d(0, 0, -1e-5)).norm(), 1e-18);
   EXPECT_EQ(b.velocity[1], Eigen::Vector3d(0, 0, -1e-3));
   EXPECT_EQ(b.omega[1], Eigen::Vector3d::Zero());
@@ -290,7 +299,8 @@ TEST(Bodies, StepCost) {
   for (std::size_t i = 0; i < n; ++i)
     add_body(b, c, Eigen::Vector3d(1e-3 * static_cast<double>(i), 0, 0), q_start,
              Eigen::Vector3d::Zero(), Eigen::Vector3d(10, -20, 30));
-  const std::vector<Eigen::Vector3d> F(n, Eigen::Vector3d(0, 0, -1e-4)), T(n, Eigen::Vector3d(1e-9, 0, 0));
+  const std::vector<Eigen::Vector3d> F(n, Eigen::Vector3d(0, 0, -1e-4)),
+      T(n, Eigen::Vector3d(1e-9, 0, 0));
   for (RotationMode mode : {RotationMode::rigid, RotationMode::isotropic}) {
     const int steps = 500;
     const auto t0 = std::chrono::steady_clock::now();

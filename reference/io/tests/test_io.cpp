@@ -73,12 +73,13 @@ TEST(Vtk, RoundTripIsExact) {
   p.k1 = p.k2 = 1000;
   p.e = 0.5;
   set_uniform_law(s, p, 2);
-  add_sphere_body(s, Eigen::Vector3d(1e-3, 2e-3, 3e-3), 5e-4, 1e4, 1, Eigen::Vector3d(0.1, -0.2, 0.3),
-                  Eigen::Vector3d(1, 2, 3));
+  add_sphere_body(s, Eigen::Vector3d(1e-3, 2e-3, 3e-3), 5e-4, 1e4, 1,
+                  Eigen::Vector3d(0.1, -0.2, 0.3), Eigen::Vector3d(1, 2, 3));
   add_clump_body(s, paired_particle(), Eigen::Vector3d(-1e-3, 0, 1e-3),
-                 Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized())), 0,
-                 Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(10, 0, 0));
-  sphere_world_positions(s.bodies, s.spheres.body, s.spheres.offset, s.spheres.position, RotationMode::rigid);
+                 Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 1, 0).normalized())),
+                 0, Eigen::Vector3d(0, 0, -0.5), Eigen::Vector3d(10, 0, 0));
+  sphere_world_positions(s.bodies, s.spheres.body, s.spheres.offset, s.spheres.position,
+                         RotationMode::rigid);
   const std::string path = tmpdir("vtk") + "/snap.vtk";
   io::write_vtk_spheres(path, s, 1.25e-3, 42);
   const auto want = io::vtk_snapshot(s, 1.25e-3, 42);
@@ -95,7 +96,8 @@ TEST(Vtk, RoundTripIsExact) {
   }
   // the velocity of a clump sphere includes the spin: v + omega x (x_s - x_b)
   const Eigen::Vector3d lever = s.spheres.position[1] - s.bodies.position[1];
-  EXPECT_NEAR((got.velocity[1] - (s.bodies.velocity[1] + s.bodies.omega[1].cross(lever))).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((got.velocity[1] - (s.bodies.velocity[1] + s.bodies.omega[1].cross(lever))).norm(),
+              0.0, 1e-15);
   // what ParaView's legacy reader needs
   const std::string text = slurp(path);
   EXPECT_EQ(text.rfind("# vtk DataFile Version 3.0\n", 0), 0u);

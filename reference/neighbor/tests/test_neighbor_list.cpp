@@ -145,7 +145,8 @@ TEST(NeighborList, ExtremeCases) {
   EXPECT_LE(static_cast<double>(gd[0]) * gd[1] * gd[2], 2.0 * 600 * 1.2);
   // Flat layer (one cell thick in z).
   Spheres flat = random_spheres(g, 2000, 30.0, 0.3, 0.6);
-  for (auto& x : flat.x) x.z() = 0.0;
+  for (auto& x : flat.x)
+    x.z() = 0.0;
   nl.build(flat.x, flat.r, flat.body);
   check_list(nl, flat, 0.1, "flat");
   // Invalid input.
@@ -179,8 +180,8 @@ TEST(NeighborList, RebuildTrigger) {
   EXPECT_TRUE(nl.needs_rebuild(x));
   EXPECT_TRUE(nl.update(x, s.r, s.body));
   EXPECT_EQ(nl.build_count(), 2u);
-  EXPECT_TRUE(std::equal(keys0.begin(), keys0.end(), nl.previous_keys().begin(),
-                         nl.previous_keys().end()));
+  EXPECT_TRUE(
+      std::equal(keys0.begin(), keys0.end(), nl.previous_keys().begin(), nl.previous_keys().end()));
   // Sphere count change forces a rebuild.
   x.pop_back();
   EXPECT_TRUE(nl.needs_rebuild(x));
@@ -198,7 +199,8 @@ TEST(NeighborList, ListStaysValidBetweenRebuilds) {
   nl.build(s.x, s.r, s.body);
   std::size_t checks = 0;
   for (int step = 0; step < 400; ++step) {
-    for (auto& x : s.x) x += 0.02 * skin / std::sqrt(3.0) * Eigen::Vector3d(N(g), N(g), N(g));
+    for (auto& x : s.x)
+      x += 0.02 * skin / std::sqrt(3.0) * Eigen::Vector3d(N(g), N(g), N(g));
     nl.update(s.x, s.r, s.body);
     // Every current contact must be listed.
     for (std::uint64_t k : brute_force(s, 0.0)) {
@@ -229,7 +231,8 @@ TEST(History, MatchSortedKeysAgainstMap) {
     const std::vector<std::uint64_t> old_keys = random_keys(trial == 0 ? 0 : 200);
     std::vector<std::uint64_t> new_keys = random_keys(150);
     // Make sure a good share is common.
-    for (std::size_t k = 0; k < old_keys.size(); k += 3) new_keys.push_back(old_keys[k]);
+    for (std::size_t k = 0; k < old_keys.size(); k += 3)
+      new_keys.push_back(old_keys[k]);
     std::sort(new_keys.begin(), new_keys.end());
     new_keys.erase(std::unique(new_keys.begin(), new_keys.end()), new_keys.end());
 

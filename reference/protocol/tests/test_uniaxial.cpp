@@ -34,13 +34,20 @@ UniaxialParams small_params() {
   return p;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 void expect_same(const BranchResult& a, const BranchResult& b) {
-  for (auto [x, y] : {std::pair{a.sigma_u, b.sigma_u}, {a.strain_at_peak, b.strain_at_peak},
-                      {a.porosity_c, b.porosity_c}, {a.Z_peak, b.Z_peak}, {a.f_atp, b.f_atp},
-                      {a.bulk_plasticity, b.bulk_plasticity}, {a.inertial_number_max, b.inertial_number_max},
-                      {a.t_peak, b.t_peak}, {a.H_c, b.H_c}})
+  for (auto [x, y] : {std::pair{a.sigma_u, b.sigma_u},
+                      {a.strain_at_peak, b.strain_at_peak},
+                      {a.porosity_c, b.porosity_c},
+                      {a.Z_peak, b.Z_peak},
+                      {a.f_atp, b.f_atp},
+                      {a.bulk_plasticity, b.bulk_plasticity},
+                      {a.inertial_number_max, b.inertial_number_max},
+                      {a.t_peak, b.t_peak},
+                      {a.H_c, b.H_c}})
     EXPECT_TRUE(same_bits(x, y)) << x << " vs " << y;
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.stop_reason, b.stop_reason);
@@ -60,7 +67,8 @@ TEST(UniaxialRain, EverySphereClearOfWallsAndOthers) {
   const Clump c = paired_particle();
   std::vector<Eigen::Vector3d> x;
   for (std::size_t b = 0; b < s.bodies.size(); ++b)
-    for (const auto& off : c.offsets) x.push_back(s.bodies.position[b] + s.bodies.orientation[b] * off);
+    for (const auto& off : c.offsets)
+      x.push_back(s.bodies.position[b] + s.bodies.orientation[b] * off);
   double min_gap = 1;
   for (std::size_t i = 0; i < x.size(); ++i) {
     EXPECT_LE(std::hypot(x[i].x(), x[i].y()) + 0.5e-3, 7.5e-3 + 1e-15);

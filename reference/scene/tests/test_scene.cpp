@@ -27,8 +27,16 @@ json two_spheres() {
           {"duration", 4e-4},
           {"materials", {{"default", law()}}},
           {"bodies",
-           {{{"name", "a"}, {"sphere", {{"radius", 5e-4}}}, {"density", 1e4}, {"position", {-5.00001e-4, 0, 0}}, {"velocity", {0.05, 0, 0}}},
-            {{"name", "b"}, {"sphere", {{"radius", 5e-4}}}, {"density", 1e4}, {"position", {5.00001e-4, 0, 0}}, {"velocity", {-0.05, 0, 0}}}}}};
+           {{{"name", "a"},
+             {"sphere", {{"radius", 5e-4}}},
+             {"density", 1e4},
+             {"position", {-5.00001e-4, 0, 0}},
+             {"velocity", {0.05, 0, 0}}},
+            {{"name", "b"},
+             {"sphere", {{"radius", 5e-4}}},
+             {"density", 1e4},
+             {"position", {5.00001e-4, 0, 0}},
+             {"velocity", {-0.05, 0, 0}}}}}};
 }
 
 std::string error_of(const json& j) {
@@ -88,7 +96,8 @@ TEST(SceneLoader, RefusesAnUnstableTimeStepAndNamesTheRule) {
   j["dt"] = 3e-5;
   const Scene s = load_scene(j, "t.json: scene");
   ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("scene.dt: dt = 3e-05 s exceeds 0.3 sqrt(m_min / k_max)"), std::string::npos);
+  EXPECT_NE(s.warnings[0].find("scene.dt: dt = 3e-05 s exceeds 0.3 sqrt(m_min / k_max)"),
+            std::string::npos);
   // dt and dt_factor together
   j["dt_factor"] = 0.1;
   EXPECT_NE(error_of(j).find("give either dt (s) or dt_factor"), std::string::npos);
@@ -121,7 +130,8 @@ TEST(SceneLoader, OtherErrors) {
   j["walls"] = {{{"plane", {{"point", {0, 0, -1e-3}}, {"normal", {0, 0, 1}}}},
                  {"law", {{"hertz_mindlin", {{"e", 0.5}}}}},
                  {"program", {{{"move", {0, 0, 1e-3}}, {"until", {{"stress", 1e3}}}}}}}};
-  EXPECT_NE(error_of(j).find("scene.walls[0].program: "), std::string::npos);  // stress needs an area
+  EXPECT_NE(error_of(j).find("scene.walls[0].program: "),
+            std::string::npos);  // stress needs an area
   j["walls"][0]["area"] = 1e-4;
   EXPECT_EQ(error_of(j), "");
   j = two_spheres();
@@ -131,8 +141,12 @@ TEST(SceneLoader, OtherErrors) {
 
 TEST(SceneLoader, GeneratorPlacesNonOverlappingBodiesDeterministically) {
   json gen = {{"count", 60}, {"clump", "pair"}, {"density", 1e4}};
-  gen["region"]["cylinder"] = {{"base", {0, 0, -1e-3}}, {"axis", {0, 0, 1}}, {"radius", 4e-3}, {"height", 14e-3}};
-  json big = {{"name", "big"}, {"sphere", {{"radius", 2e-3}}}, {"density", 1e4}, {"position", {0, 0, 5e-3}}};
+  gen["region"]["cylinder"] = {
+      {"base", {0, 0, -1e-3}}, {"axis", {0, 0, 1}}, {"radius", 4e-3}, {"height", 14e-3}};
+  json big = {{"name", "big"},
+              {"sphere", {{"radius", 2e-3}}},
+              {"density", 1e4},
+              {"position", {0, 0, 5e-3}}};
   json floor = {{"name", "floor"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}};
   floor["law"]["hertz_mindlin"] = {{"e", 0.4}};
   json j = {{"dt_factor", 0.1}, {"steps", 1}};
@@ -148,7 +162,8 @@ TEST(SceneLoader, GeneratorPlacesNonOverlappingBodiesDeterministically) {
     EXPECT_GE(B.position[i].z(), rb - 1e-15);  // keeps off the floor
     EXPECT_LE(std::hypot(B.position[i].x(), B.position[i].y()), 4e-3 - rb + 1e-15);
     EXPECT_GE((B.position[i] - B.position[0]).norm(), 2e-3 + rb);  // clear of the explicit body
-    for (std::size_t k = 1; k < i; ++k) EXPECT_GE((B.position[i] - B.position[k]).norm(), 2 * rb);
+    for (std::size_t k = 1; k < i; ++k)
+      EXPECT_GE((B.position[i] - B.position[k]).norm(), 2 * rb);
   }
   const Scene b = load_scene(j, "g");
   for (std::size_t i = 0; i < B.size(); ++i) {
@@ -173,10 +188,21 @@ TEST(SceneRun, HeadOnCollisionRestitution) {
 
 TEST(SceneRun, FixedBodyFollowsItsProgramAndOutputsAreWritten) {
   json j = two_spheres();
-  j["bodies"][1] = {{"name", "plate"}, {"fixed", true}, {"position", {5e-3, 0, 0}},
-                    {"clump", {{"spheres", {{{"centre", {0, 0, 0}}, {"radius", 5e-4}}, {{"centre", {0, 1e-3, 0}}, {"radius", 5e-4}}}}}},
-                    {"program", {{{"move", {0, 0, 1}}, {"for", 1e-4}}, {{"hold", 1e-4}}, {{"move", {0, 0, -1}}, {"for", 1e-4}}}}};
-  j["outputs"] = {{"csv", {{"file", "s.csv"}, {"every", 100}, {"columns", {"t", "body:plate.z", "body:a.x", "coordination"}}}},
+  j["bodies"][1] = {{"name", "plate"},
+                    {"fixed", true},
+                    {"position", {5e-3, 0, 0}},
+                    {"clump",
+                     {{"spheres",
+                       {{{"centre", {0, 0, 0}}, {"radius", 5e-4}},
+                        {{"centre", {0, 1e-3, 0}}, {"radius", 5e-4}}}}}},
+                    {"program",
+                     {{{"move", {0, 0, 1}}, {"for", 1e-4}},
+                      {{"hold", 1e-4}},
+                      {{"move", {0, 0, -1}}, {"for", 1e-4}}}}};
+  j["outputs"] = {{"csv",
+                   {{"file", "s.csv"},
+                    {"every", 100},
+                    {"columns", {"t", "body:plate.z", "body:a.x", "coordination"}}}},
                   {"vtk", {{"prefix", "vtk/snap"}, {"every", 1000}}}};
   const std::string dir = tmpdir("outputs");
   SceneRun run(load_scene(j, "t"), dir);
@@ -188,7 +214,8 @@ TEST(SceneRun, FixedBodyFollowsItsProgramAndOutputsAreWritten) {
   std::getline(in, header);
   EXPECT_EQ(header, "t,body:plate.z,body:a.x,coordination");
   int rows = 0;
-  for (std::string l; std::getline(in, l);) ++rows;
+  for (std::string l; std::getline(in, l);)
+    ++rows;
   EXPECT_EQ(rows, 21);  // steps 0, 100, ..., 2000
   EXPECT_TRUE(fs::exists(dir + "/vtk/snap_000000000.vtk"));
   EXPECT_TRUE(fs::exists(dir + "/vtk/snap_000002000.vtk"));
@@ -203,7 +230,9 @@ TEST(SceneRun, FixedBodyFollowsItsProgramAndOutputsAreWritten) {
 
 TEST(SceneLoader, HertzMindlinPairLaw) {
   json j = two_spheres();
-  j["materials"] = {{"pairs", {{{"types", {0, 0}}, {"hertz_mindlin", {{"G", 1e7}, {"nu", 0.3}, {"mu", 0.2}, {"e", 0.5}}}}}}};
+  j["materials"] = {{"pairs",
+                     {{{"types", {0, 0}},
+                       {"hertz_mindlin", {{"G", 1e7}, {"nu", 0.3}, {"mu", 0.2}, {"e", 0.5}}}}}}};
   const Scene s = load_scene(j, "t.json: scene");
   ASSERT_TRUE(s.system.pair_is_hertz_mindlin(0, 0));
   const double E = 2e7 * 1.3;
@@ -215,7 +244,8 @@ TEST(SceneLoader, HertzMindlinPairLaw) {
   EXPECT_NE(error_of(j).find("scene.materials.pairs[0].hertz_mindlin"), std::string::npos);
   j["materials"]["pairs"][0]["hertz_mindlin"].erase("mu_wall");
   j["materials"]["pairs"][0]["law"] = law();
-  EXPECT_NE(error_of(j).find("give exactly one of law (EEPA) and hertz_mindlin"), std::string::npos);
+  EXPECT_NE(error_of(j).find("give exactly one of law (EEPA) and hertz_mindlin"),
+            std::string::npos);
 }
 
 // Issue 8: a one-sided disk gives no contact for a centre behind it, so a generator that checked

@@ -50,7 +50,7 @@ bool bed(DemSystem& s) {
   std::ifstream in(DEMKIT_BED_CSV);
   if (!in) return false;
   std::string line;
-  std::getline(in, line); // id,x,y,z,diameter,density
+  std::getline(in, line);  // id,x,y,z,diameter,density
   set_uniform_law(s, hooke());
   while (std::getline(in, line)) {
     for (char& c : line)
@@ -82,7 +82,7 @@ std::uint64_t checksum(const Solver& solver) {
 // Value of the trajectory at commit "bed checksum test" (before the contact-law refactor).
 constexpr std::uint64_t kBedChecksum = 0x0523cd1e94ab6f37ull;
 
-} // namespace
+}  // namespace
 
 TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
   DemSystem s;

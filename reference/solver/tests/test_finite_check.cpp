@@ -18,9 +18,9 @@ TEST(FiniteCheck, NanStopsTheRunNamingStepBodyAndContact) {
   p.e = 0.4;
   DemSystem s;
   set_uniform_law(s, p);
-  add_sphere_body(s, V3(0, 0, 5e-3), 0.5e-3, 1e4);        // far away, stays finite
-  add_sphere_body(s, V3::Zero(), 0.5e-3, 1e4);            // body 1
-  add_sphere_body(s, V3(1e-3 - 1e-5, 0, 0), 0.5e-3, 1e4); // touching body 1
+  add_sphere_body(s, V3(0, 0, 5e-3), 0.5e-3, 1e4);         // far away, stays finite
+  add_sphere_body(s, V3::Zero(), 0.5e-3, 1e4);             // body 1
+  add_sphere_body(s, V3(1e-3 - 1e-5, 0, 0), 0.5e-3, 1e4);  // touching body 1
   s.dt = 1e-7;
   SolverOptions opt;
   opt.finite_check_every = 16;
@@ -33,7 +33,7 @@ TEST(FiniteCheck, NanStopsTheRunNamingStepBodyAndContact) {
   } catch (const NumericalError& e) {
     const std::string m = e.what();
     EXPECT_EQ(e.body, 1u) << m;
-    EXPECT_EQ(e.step, 32u) << m; // the first check after the NaN (steps 16, 32, ...)
+    EXPECT_EQ(e.step, 32u) << m;  // the first check after the NaN (steps 16, 32, ...)
     EXPECT_NE(m.find("step 32"), std::string::npos) << m;
     EXPECT_NE(m.find("body 1 "), std::string::npos) << m;
     EXPECT_NE(m.find("contact: spheres 1 and 2"), std::string::npos) << m;

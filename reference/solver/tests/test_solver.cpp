@@ -44,7 +44,10 @@ DemSystem falling_bed(int n, bool clumps, unsigned seed) {
         if (std::hypot(x.x(), x.y()) > 6.5e-3) continue;
         const V3 v(0.3 * u(rng), 0.3 * u(rng), -0.1 + 0.3 * u(rng));
         if (clumps)
-          add_clump_body(s, pair, x, Eigen::Quaterniond(Eigen::AngleAxisd(3 * u(rng), V3(u(rng), u(rng), 1).normalized())), 0, v);
+          add_clump_body(
+              s, pair, x,
+              Eigen::Quaterniond(Eigen::AngleAxisd(3 * u(rng), V3(u(rng), u(rng), 1).normalized())),
+              0, v);
         else
           add_sphere_body(s, x, 0.5e-3, 1e4, 0, v);
         ++placed;
@@ -98,7 +101,8 @@ TEST(Solver, LinearMomentumConservedWithoutWallsOrGravity) {
   s.gravity.setZero();
   s.walls = WallSet{};
   // converge the bodies so they collide
-  for (std::size_t i = 0; i < s.bodies.size(); ++i) s.bodies.velocity[i] = -20.0 * s.bodies.position[i] + V3(0, 0, 0.06);
+  for (std::size_t i = 0; i < s.bodies.size(); ++i)
+    s.bodies.velocity[i] = -20.0 * s.bodies.position[i] + V3(0, 0, 0.06);
   Solver solver(std::move(s));
   auto momentum = [&] {
     V3 p = V3::Zero();
@@ -162,8 +166,9 @@ TEST(Solver, SpecialisesOnWhatTheSceneHolds) {
 TEST(Solver, HertzMindlinPairHeadOnImpactMatchesHertz) {
   // Two identical glass spheres (G = 20 GPa, nu = 0.2, R = 10 mm, rho = 2800) at 10 m/s each,
   // through the Hertz–Mindlin pair law with e = 1: R* = R/2, m* = m/2, E* = E/(2 (1 - nu^2)).
-  // Hertz: delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), F_max = (4/3) E* sqrt(R*) delta_max^1.5,
-  // t_c = 2.86782 (m*^2 / (R* E*^2 v))^(1/5), v the approach speed. Then e = 0.5: restitution e.
+  // Hertz: delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), F_max = (4/3) E* sqrt(R*)
+  // delta_max^1.5, t_c = 2.86782 (m*^2 / (R* E*^2 v))^(1/5), v the approach speed. Then e = 0.5:
+  // restitution e.
   const double G = 2e10, nu = 0.2, R = 0.01, rho = 2800, v = 20;
   const double E = 2 * G * (1 + nu), Es = E / (2 * (1 - nu * nu)), Rs = R / 2;
   for (double e : {1.0, 0.5}) {

@@ -46,15 +46,15 @@ void hold_still(DemSystem& s) {
   }
 }
 
-} // namespace
+}  // namespace
 
 // Faults: the solver keeping the tangential spring, or the plastic overlap, of a pair that
 // separated (the kernels' own reset is tested elsewhere; this is the solver's).
 TEST(SolverFaults, ContactHistoryEndsWhenAPairSeparates) {
   DemSystem s;
   set_uniform_law(s, law(3500, 0.4, 0.5));
-  const double d1 = 2e-5, d2 = 5e-6; // first overlap; second, below lambda_p d1 = 1.43e-5
-  add_sphere_body(s, V3::Zero(), kR, kRho, 0, V3(0, 0.01, 0)); // slides along y: spring builds
+  const double d1 = 2e-5, d2 = 5e-6;  // first overlap; second, below lambda_p d1 = 1.43e-5
+  add_sphere_body(s, V3::Zero(), kR, kRho, 0, V3(0, 0.01, 0));  // slides along y: spring builds
   add_sphere_body(s, V3(2 * kR - d1, 0, 0), kR, kRho);
   s.dt = 1e-7;
   Solver solver(std::move(s));
@@ -134,13 +134,13 @@ TEST(SolverFaults, RollingWithoutSlipNeedsThePredictedSpin) {
   const double th = 20 * std::numbers::pi / 180, g = 9.81, dt = 1e-6, k = 1000;
   DemSystem s;
   set_uniform_law(s, law(1000, 0.4, 10));
-  const double delta = kMass * g * std::cos(th) / k; // static overlap of the linear floor
+  const double delta = kMass * g * std::cos(th) / k;  // static overlap of the linear floor
   add_sphere_body(s, V3(0, 0, kR - delta), kR, kRho);
   add_linear_wall(s, WallGeometry::plane(V3::Zero(), V3(0, 0, 1)), law(1000, 0.4, 10), "floor");
   s.gravity = V3(g * std::sin(th), 0, -g * std::cos(th));
   s.dt = dt;
   Solver solver(std::move(s));
-  solver.run(10000); // 10 ms
+  solver.run(10000);  // 10 ms
   const auto& b = solver.system().bodies;
   const double a = kR - delta;
   const double acc = g * std::sin(th) / (1 + kInertia / (kMass * a * a));
@@ -170,7 +170,7 @@ TEST(SolverFaults, WallCandidatesRebuiltEveryHalfSkinOfWallTravel) {
   opt.skin = 1e-4;
   Solver solver(std::move(s), opt);
   const std::size_t first = solver.wall_list_builds();
-  solver.run(10000); // 1 mm = 10 skins of travel
+  solver.run(10000);  // 1 mm = 10 skins of travel
   EXPECT_EQ(solver.neighbor_builds(), 1u);
   const std::size_t builds = solver.wall_list_builds() - first;
   EXPECT_GE(builds, 19u);

@@ -19,9 +19,9 @@ using V3 = Eigen::Vector3d;
 
 TEST(WallRolling, SpinningPairedParticleDeceleratesWithTheTrueArm) {
   const double r = 0.5e-3, a = 0.25e-3, g = 9.81, mu_r = 0.05, omega0 = 10.0, dt = 1e-6;
-  HertzMindlinParams hm; // SPEC §4 defaults: Gp 1e7, nu 0.3, Gw 1e10, nu_w 0.25
+  HertzMindlinParams hm;  // SPEC §4 defaults: Gp 1e7, nu 0.3, Gw 1e10, nu_w 0.25
   hm.e = 0.4;
-  hm.mu_wall = 0.0; // frictionless: the contact points slide freely, only the couple acts
+  hm.mu_wall = 0.0;  // frictionless: the contact points slide freely, only the couple acts
   const WallLaw platen = make_wall_law(hm, false, mu_r);
   DemSystem s;
   EepaParams none;
@@ -39,7 +39,7 @@ TEST(WallRolling, SpinningPairedParticleDeceleratesWithTheTrueArm) {
   Solver solver(std::move(s));
   const double R = std::hypot(a, r - delta0);
   const double alpha = mu_r * m * g * R / I3;
-  const std::uint64_t steps = 3000; // 3 ms, about half of the stopping time
+  const std::uint64_t steps = 3000;  // 3 ms, about half of the stopping time
   solver.run(steps);
   const V3 w = solver.system().bodies.omega[0];
   const double t = static_cast<double>(steps) * dt;

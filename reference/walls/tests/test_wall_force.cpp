@@ -37,8 +37,7 @@ void compute_forces(WallSet& walls, Ball& b, const Vector3d& g, double dt) {
   b.hist.resize(walls.size());
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const WallContact c = walls.contact(w, b.x, kR);
-    const WallForce f =
-        wall_contact_force(walls.law[w], kMass, kR, c, b.v, b.w, b.hist[w], dt);
+    const WallForce f = wall_contact_force(walls.law[w], kMass, kR, c, b.v, b.w, b.hist[w], dt);
     if (!c.touching) continue;
     b.F += f.force;
     b.T += f.torque;
@@ -109,7 +108,8 @@ TEST(WallForce, ClampTensionAndRollingHook) {
   // The arm and the no-reversal cap are the caller's: a clump's arm, and a cap below the couple.
   const WallForce arm = wall_contact_force(clamped, kMass, kR, gc, leaving, spin, h, 1e-7, 2e-3);
   EXPECT_NEAR(arm.torque.z(), 0.01 * arm.f_hys * 2e-3, 1e-22);
-  const WallForce capped = wall_contact_force(clamped, kMass, kR, gc, leaving, spin, h, 1e-7, 2e-3, 1e-13);
+  const WallForce capped =
+      wall_contact_force(clamped, kMass, kR, gc, leaving, spin, h, 1e-7, 2e-3, 1e-13);
   EXPECT_NEAR(capped.torque.z(), 1e-13, 1e-25);  // the couple alone would be 5.4e-13
 }
 
@@ -123,7 +123,8 @@ TEST(WallForce, SphereRestsAtStaticHertzOverlap) {
   const double dt = 1e-7;
   Ball b{Vector3d(0, 0, kR), Vector3d::Zero()};
   compute_forces(walls, b, g, dt);
-  for (int i = 0; i < 80000; ++i) step(walls, b, g, dt);  // 8 ms ~ 12 periods of 0.64 ms
+  for (int i = 0; i < 80000; ++i)
+    step(walls, b, g, dt);  // 8 ms ~ 12 periods of 0.64 ms
   const double E = walls.law[bottom].hm.E_star;
   const double expected = std::pow(3 * kMass * 9.81 / (4 * E * std::sqrt(kR)), 2.0 / 3.0);
   const double delta = kR - b.x.z();

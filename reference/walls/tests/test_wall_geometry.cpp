@@ -87,7 +87,7 @@ TEST(WallGeometry, DiskFaceRimAndBack) {
     expect_vec(c.point, Vector3d(s, s, 0));
     EXPECT_NEAR(c.delta, 0.6 - std::sqrt(2 * (0.9 - s) * (0.9 - s) + 0.0025), 1e-14);
   }
-  EXPECT_FALSE(wall_contact(g, kVw, Vector3d(1.4, 0, 0.1), 0.3).touching);  // beyond the rim
+  EXPECT_FALSE(wall_contact(g, kVw, Vector3d(1.4, 0, 0.1), 0.3).touching);   // beyond the rim
   EXPECT_FALSE(wall_contact(g, kVw, Vector3d(0.5, 0, -0.1), 0.4).touching);  // behind the plate
   EXPECT_FALSE(wall_contact(g, kVw, Vector3d(0.5, 0, 0.0), 0.4).touching);   // centre in plane
   EXPECT_FALSE(wall_contact(g, kVw, Vector3d(0.5, 0, 0.4), 0.4).touching);   // d == r

@@ -10,7 +10,9 @@ using namespace demkit::ref;
 using Eigen::Vector3d;
 
 namespace {
-WallLaw law() { return make_wall_law(HertzMindlinParams{}); }
+WallLaw law() {
+  return make_wall_law(HertzMindlinParams{});
+}
 
 // A fake sample under a top platen: a linear spring of stiffness k whose free top is at z_top.
 // Feeds the platen's accumulator as one contact while the platen is below z_top.
@@ -26,8 +28,8 @@ TEST(WallMotion, StressStopThenLeaveSample) {
   // 5 mm/s until no particle touches it.
   const double R = 7.5e-3, A = M_PI * R * R, k = 1e6, z_top = 10e-3, dt = 1e-5, v = 5e-3;
   WallSet walls;
-  const auto top = walls.add(WallGeometry::disk(Vector3d(0, 0, 11e-3), Vector3d(0, 0, -1), R),
-                             law(), "top");
+  const auto top =
+      walls.add(WallGeometry::disk(Vector3d(0, 0, 11e-3), Vector3d(0, 0, -1), R), law(), "top");
   EXPECT_NEAR(walls.area[top], A, 1e-18);
   walls.set_program(top, {MotionSegment::until_stress(Vector3d(0, 0, -v), 1e5),
                           MotionSegment::until_free(Vector3d(0, 0, v))});
@@ -42,8 +44,10 @@ TEST(WallMotion, StressStopThenLeaveSample) {
   while (!walls.program_done(top) && steps < 100000) {
     const int t = walls.step_motion(dt);
     ++steps;
-    if (t && reversal_step < 0) reversal_step = steps;
-    else if (t) free_step = steps;
+    if (t && reversal_step < 0)
+      reversal_step = steps;
+    else if (t)
+      free_step = steps;
     transitions += t;
     load_platen(walls, top, k, z_top);
     max_stress = std::max(max_stress, walls.stress(top));
@@ -119,8 +123,8 @@ TEST(WallMotion, TimeAndTravelStopsAreExactInSteps) {
 TEST(WallMotion, RemoveDeactivates) {
   WallSet walls;
   const auto side = walls.add(
-      WallGeometry::cylinder_inside(Vector3d::Zero(), Vector3d(0, 0, 1), 7.5e-3, 0.0, 0.02),
-      law(), "side");
+      WallGeometry::cylinder_inside(Vector3d::Zero(), Vector3d(0, 0, 1), 7.5e-3, 0.0, 0.02), law(),
+      "side");
   EXPECT_NEAR(walls.area[side], 2 * M_PI * 7.5e-3 * 0.02, 1e-18);
   const Vector3d x(7.2e-3, 0, 5e-3);
   EXPECT_TRUE(walls.contact(side, x, 5e-4).touching);
@@ -135,7 +139,8 @@ TEST(WallMotion, RemoveDeactivates) {
   EXPECT_EQ(steps, 11);  // 10 steps of hold, removed at the next step boundary
   EXPECT_FALSE(walls.contact(side, x, 5e-4).touching);
   EXPECT_TRUE(walls.program_done(side));
-  for (int i = 0; i < 5; ++i) walls.step_motion(1e-4);  // the segment after `remove` never runs
+  for (int i = 0; i < 5; ++i)
+    walls.step_motion(1e-4);  // the segment after `remove` never runs
   EXPECT_EQ(walls.position(side), Vector3d::Zero());
   EXPECT_EQ(walls.velocity[side], Vector3d::Zero());
 
@@ -148,10 +153,10 @@ TEST(WallMotion, RemoveDeactivates) {
 
 TEST(WallMotion, CylinderLoadIsSumOfNormalForces) {
   WallSet walls;
-  const auto side = walls.add(
-      WallGeometry::cylinder_inside(Vector3d::Zero(), Vector3d(0, 0, 1), 1.0), law());
+  const auto side =
+      walls.add(WallGeometry::cylinder_inside(Vector3d::Zero(), Vector3d(0, 0, 1), 1.0), law());
   walls.begin_step();
-  walls.load[side].add(Vector3d(2, 0, 0), 2.0);   // two opposite contacts: resultant 0
+  walls.load[side].add(Vector3d(2, 0, 0), 2.0);  // two opposite contacts: resultant 0
   walls.load[side].add(Vector3d(-2, 0, 0), 2.0);
   EXPECT_EQ(walls.normal_load(side), 4.0);
   EXPECT_TRUE(std::isnan(walls.stress(side)));  // infinite cylinder: no default area

@@ -72,11 +72,11 @@ double tangential_damping_coefficient(const Law& law, double kt);
 
 // ---- rolling spin-down (SPEC §3) ---------------------------------------------------------
 struct RollingSpinDown {
-  double torque;        ///< mu_r |f_hys| R (N m)
-  double time_to_rest;  ///< I |w0| / torque (s); +inf for zero torque
-  double angle_to_rest; ///< w0 t_rest / 2 (rad, signed)
-  double inertia;       ///< I (kg m^2)
-  double w0;            ///< initial spin (rad/s, signed)
+  double torque;         ///< mu_r |f_hys| R (N m)
+  double time_to_rest;   ///< I |w0| / torque (s); +inf for zero torque
+  double angle_to_rest;  ///< w0 t_rest / 2 (rad, signed)
+  double inertia;        ///< I (kg m^2)
+  double w0;             ///< initial spin (rad/s, signed)
   /// spin at time t >= 0: w0 - sign(w0) torque t / I until rest, 0 afterwards.
   double spin(double t) const;
 };

@@ -30,7 +30,8 @@ struct CollisionResult {
   double contact_time = 0;  ///< s; NaN when stuck
   double max_overlap = 0;   ///< m, over the computed part of the motion
   double max_force = 0;     ///< N, largest (signed) f_n over the computed part of the motion
-  /// Dense samples (delta, delta_dot, f_n), uniform in time over [0, end_time]; only when requested.
+  /// Dense samples (delta, delta_dot, f_n), uniform in time over [0, end_time]; only when
+  /// requested.
   std::vector<std::array<double, 3>> trajectory;
   std::vector<double> trajectory_time;  ///< sample times (s), same length as trajectory
   // Extensions beyond the brief:
@@ -39,7 +40,7 @@ struct CollisionResult {
 };
 
 struct CollisionOptions {
-  double rel_tol = 1e-12;      ///< integrator tolerance (odeint); the analytic oracle ignores it
+  double rel_tol = 1e-12;  ///< integrator tolerance (odeint); the analytic oracle ignores it
   bool want_trajectory = false;
   std::size_t samples = 400;
   /// Extension: when false, keep integrating a stuck collision (reload paths included) until

@@ -22,7 +22,7 @@ struct Law {
   double kadh = 0;  ///< adhesive stiffness, >= 0
   double n = 1;
   double chi = std::numeric_limits<double>::quiet_NaN();  ///< NaN: chi = n
-  double e = 1;     ///< restitution parameter of the dashpot, in (0, 1]
+  double e = 1;              ///< restitution parameter of the dashpot, in (0, 1]
   bool limit_force = false;  ///< LIGGGHTS variant: fn = max(fn, 0) when f0 = kadh = 0
   double mass_star = 0;      ///< reduced mass m* (kg), needed for damping / collisions
 };
@@ -33,7 +33,8 @@ double chi_of(const Law& law) noexcept;
 /// Contact plasticity lambda_p = 1 - k1/k2 (eq. 16).
 double lambda_p(const Law& law) noexcept;
 
-/// True when the `limit_force` clamp fn = max(fn, 0) is in force (limit_force && f0 == 0 && kadh == 0).
+/// True when the `limit_force` clamp fn = max(fn, 0) is in force (limit_force && f0 == 0 && kadh ==
+/// 0).
 bool clamp_active(const Law& law) noexcept;
 
 /// Throws std::invalid_argument unless k1 > 0, k2 >= k1, f0 <= 0, kadh >= 0, n > 0, chi > 0,

@@ -45,10 +45,10 @@ struct ObliqueLaw {
 };
 
 struct ObliqueImpact {
-  double mass = 0;     ///< kg, the moving sphere (m* = mass: the target is fixed)
-  double inertia = 0;  ///< kg m^2, about its centre
-  double radius = 0;   ///< m
-  double target_radius = 0;  ///< m; 0 = a plane
+  double mass = 0;            ///< kg, the moving sphere (m* = mass: the target is fixed)
+  double inertia = 0;         ///< kg m^2, about its centre
+  double radius = 0;          ///< m
+  double target_radius = 0;   ///< m; 0 = a plane
   double lever_fraction = 1;  ///< lambda: contact point at R - lambda delta from the centre
   double v_normal = 0;        ///< m/s, initial approach speed along -w (> 0)
   double v_tangent = 0;       ///< m/s, initial centre velocity along u
@@ -56,9 +56,9 @@ struct ObliqueImpact {
 };
 
 struct ObliqueEvent {
-  double t;       ///< s from first touch
-  bool to_slip;   ///< true: stick -> slip; false: slip -> stick
-  double delta;   ///< m, overlap there
+  double t;      ///< s from first touch
+  bool to_slip;  ///< true: stick -> slip; false: slip -> stick
+  double delta;  ///< m, overlap there
 };
 
 struct ObliqueResult {
