@@ -7,8 +7,8 @@
 //
 //  * pairwise_exact — inclusion–exclusion truncated after the pair terms: sum over spheres minus
 //    one lens per overlapping pair, each lens split by the radical plane into two spherical caps
-//    (cap formulas derived in clump.cpp). This is exact when no point lies in the interior of
-//    three or more spheres (all triple intersections have zero volume).
+//    (cap formulas derived in mass_pairwise.cpp). This is exact when no point lies in the interior
+//    of three or more spheres (all triple intersections have zero volume).
 //
 //  * surface_quadrature — valid for any union. Divergence theorem over the exposed part of every
 //    sphere surface, e.g. V = (1/3) ∮ x·n dS; on sphere i the exposed set is the sphere minus the
