@@ -1,7 +1,7 @@
 # Contact plug-ins (include/demkit/contact_plugin.h), built as MODULE libraries:
 #   demkit_plugin_eepa_correct  plugins/example/eepa_correct.c, SPEC §1/§2 (must pass)
 #   demkit_plugin_eepa_faulty   the LAMMPS-epa mistake (reload from the adhesive branch on the
-#                               old k2 line), from plugins/mutants/eepa_mutant.c
+#                               old k2 line), eepa_correct.c with DEMKIT_MUTANT=1
 #   demkit_mutant_<id>          the mutation self-test catalogue (plugins/README.md)
 enable_language(C)
 
@@ -23,7 +23,7 @@ function(demkit_add_plugin target)
 endfunction()
 
 demkit_add_plugin(demkit_plugin_eepa_correct example/eepa_correct.c)
-demkit_add_plugin(demkit_plugin_eepa_faulty mutants/eepa_mutant.c)
+demkit_add_plugin(demkit_plugin_eepa_faulty example/eepa_correct.c)
 target_compile_definitions(demkit_plugin_eepa_faulty PRIVATE DEMKIT_MUTANT=1
                            "DEMKIT_MUTANT_NAME=\"eepa-faulty\"")
 
@@ -57,7 +57,7 @@ foreach(m IN LISTS DEMKIT_MUTANTS)
   list(GET m 0 num)
   list(GET m 1 id)
   string(REPLACE "-" "_" tid ${id})
-  demkit_add_plugin(demkit_mutant_${tid} mutants/eepa_mutant.c)
+  demkit_add_plugin(demkit_mutant_${tid} example/eepa_correct.c)
   target_compile_definitions(demkit_mutant_${tid} PRIVATE DEMKIT_MUTANT=${num} "DEMKIT_MUTANT_NAME=\"${id}\"")
   list(APPEND DEMKIT_MUTANT_TARGETS demkit_mutant_${tid})
 endforeach()

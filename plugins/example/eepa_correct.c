@@ -2,6 +2,10 @@
  * written directly from SPEC as a template for your own adapter. `demkit verify plugin` must
  * pass it (tests/verify_cli.cmake).
  *
+ * The same source builds the seeded faults of the mutation self-test: with -DDEMKIT_MUTANT=<n>
+ * one FAULT(<name>) test below is true (plugins/mutants/eepa_faults.h); without it every one
+ * is 0 and the compiler drops it. In a copy for your own code, delete them.
+ *
  * History (in demkit_contact_state): slot[0] = delta_p^n, slot[1] = last total normal force,
  * spring[] = tangential spring.
  */
@@ -9,6 +13,13 @@
 #include <stdlib.h>
 
 #include "demkit/contact_plugin.h"
+
+#ifdef DEMKIT_MUTANT
+#include "../mutants/eepa_faults.h"
+#else
+#define FAULT(m) 0
+#define DEMKIT_MUTANT_NAME "eepa-correct"
+#endif
 
 static const double pi = 3.14159265358979323846;
 
@@ -30,7 +41,15 @@ static void* create(const demkit_law_params* p) {
   eepa* h = malloc(sizeof *h);
   if (!h) return NULL;
   h->p = *p;
-  h->beta_n = dashpot(p->mass_star, p->k1, p->e);
+  if (FAULT(KADH_AS_RATIO)) h->p.kadh = p->kadh * p->k1;
+  if (FAULT(K2_AS_RATIO)) h->p.k2 = p->k2 * p->k1;
+  if (FAULT(UNLOAD_ON_K1)) h->p.k2 = p->k1;
+  if (FAULT(CHI_IGNORED)) h->p.chi = p->n;
+  if (FAULT(F0_SIGN)) h->p.f0 = -p->f0;
+  h->beta_n = dashpot(FAULT(DAMPING_BODY_MASS) ? 2 * p->mass_star : p->mass_star,
+                      FAULT(DAMPING_K2) ? p->k2 : p->k1, p->e);
+  if (FAULT(DAMPING_SIGN)) h->beta_n = -h->beta_n;
+  if (FAULT(DAMPING_MISSING)) h->beta_n = 0;
   h->beta_t = dashpot(p->mass_star, p->kt, p->e);
   return h;
 }
@@ -46,28 +65,35 @@ static double normal_force(void* handle, demkit_contact_state* s, double delta, 
   (void)dt;
   s->delta = delta;
   if (!(delta > 0)) { /* separation: the contact and all its history end */
-    s->slot[0] = s->slot[1] = 0;
-    s->delta_p = 0;
+    if (!FAULT(NO_HISTORY_RESET)) s->slot[0] = s->delta_p = 0;
+    s->slot[1] = 0;
     s->f_hys = 0;
     s->spring[0] = s->spring[1] = s->spring[2] = 0;
     return 0.0;
   }
   const double dn = pow(delta, p->n), dc = pow(delta, p->chi);
+  const double lambda_p = 1.0 - p->k1 / p->k2;
   const double trial = p->k2 * (dn - s->slot[0]);
   double f;
   if (trial >= p->k1 * dn) { /* virgin loading: the k2 line through the k1 curve */
     f = p->f0 + p->k1 * dn;
-    s->slot[0] = (1.0 - p->k1 / p->k2) * dn;
+    s->slot[0] = FAULT(VIRGIN_UPDATE_LINEAR) ? pow(lambda_p * delta, p->n) : lambda_p * dn;
   } else if (trial > -p->kadh * dc) { /* unloading / reloading on the k2 line */
     f = p->f0 + trial;
   } else { /* adhesive branch: a new k2 line through the current point */
     f = p->f0 - p->kadh * dc;
-    s->slot[0] = dn + (p->kadh / p->k2) * dc;
+    if (FAULT(ADHESIVE_UPDATE_LINEAR))
+      s->slot[0] = lambda_p * pow((p->k2 + p->kadh) / (p->k2 - p->k1) * delta, p->n);
+    else if (!FAULT(ADHESIVE_NO_UPDATE))
+      s->slot[0] = dn + (p->kadh / p->k2) * dc;
   }
   s->delta_p = s->slot[0] > 0 ? pow(s->slot[0], 1.0 / p->n) : 0.0;
   s->f_hys = f;
   double fn = f + h->beta_n * delta_dot;
-  if (p->limit_force && p->f0 == 0 && p->kadh == 0 && fn < 0) fn = 0;
+  int clamp = p->limit_force && p->f0 == 0 && p->kadh == 0;
+  if (FAULT(LIMIT_FORCE_IGNORES_KADH)) clamp = p->limit_force && p->f0 == 0;
+  if (FAULT(LIMIT_FORCE_MISSING)) clamp = 0;
+  if (clamp && fn < 0) fn = 0;
   s->slot[1] = fn;
   return fn;
 }
@@ -98,14 +124,15 @@ static int tangential_force(void* handle, demkit_contact_state* s, const double 
   for (i = 0; i < 3; ++i)
     s->spring[i] -= p->kt * v_t[i] * dt;
   /* Coulomb limit: eq. 13, or the total normal force of this step */
-  const double limit = p->friction_limit == DEMKIT_FRICTION_TOTAL_NORMAL
-                           ? p->mu * fabs(s->slot[1])
-                           : p->mu * fabs(s->f_hys + p->kadh * pow(s->delta, p->chi) - p->f0);
+  const int total =
+      p->friction_limit == DEMKIT_FRICTION_TOTAL_NORMAL || FAULT(FRICTION_TOTAL_NORMAL);
+  const double limit = total ? p->mu * fabs(s->slot[1])
+                             : p->mu * fabs(s->f_hys + p->kadh * pow(s->delta, p->chi) - p->f0);
   const double mag = sqrt(dot3(s->spring, s->spring));
   if (mag > limit) { /* sliding: the spring is capped, no dashpot */
     for (i = 0; i < 3; ++i) {
       s->spring[i] = mag > 0 ? s->spring[i] * limit / mag : 0;
-      f_t[i] = s->spring[i];
+      f_t[i] = s->spring[i] - (FAULT(DASHPOT_WHILE_SLIDING) ? h->beta_t * v_t[i] : 0.0);
     }
   } else {
     for (i = 0; i < 3; ++i)
@@ -116,7 +143,7 @@ static int tangential_force(void* handle, demkit_contact_state* s, const double 
 
 static const demkit_contact_plugin table = {DEMKIT_PLUGIN_ABI_VERSION,
                                             sizeof(demkit_contact_plugin),
-                                            "eepa-correct",
+                                            DEMKIT_MUTANT_NAME,
                                             create,
                                             destroy,
                                             normal_force,

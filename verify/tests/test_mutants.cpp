@@ -1,7 +1,7 @@
-// The mutation self-test: every seeded fault of plugins/mutants/eepa_mutant.c (independent C
-// code) is caught by verify plugin with a counterexample of at most 10 steps, and every
-// normal-force fault is named by the trace recogniser on the standard path; the unmutated
-// control and the example plug-in pass.
+// The mutation self-test: every seeded fault of plugins/example/eepa_correct.c (independent C
+// code; the faults are listed in plugins/mutants/eepa_faults.h) is caught by verify plugin with a
+// counterexample of at most 10 steps, and every normal-force fault is named by the trace recogniser
+// on the standard path; the unmutated control and the example plug-in pass.
 #include <gtest/gtest.h>
 
 #include <ostream>
