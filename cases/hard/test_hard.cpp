@@ -8,69 +8,13 @@
 #include <numbers>
 #include <string>
 
+#include "cases/hard/hard_scene.hpp"
 #include "demkit/oracles/collision.hpp"
-#include "input/input_error.hpp"
-#include "reference/scene/scene.hpp"
 #include "reference/scene/scene_run.hpp"
 
 using namespace demkit::ref;
 using namespace demkit::ref::scene;
-using nlohmann::json;
-using V3 = Eigen::Vector3d;
-
-namespace {
-
-constexpr double kR = 5e-4, kRho = 1e4, kG = 9.81;
-const double kMass = 4.0 / 3.0 * std::numbers::pi * kR * kR * kR * kRho;
-const double kInertia = 0.4 * kMass * kR * kR;
-
-json sphere(const std::string& name, V3 x, V3 v = V3::Zero(), V3 w = V3::Zero(), double r = kR,
-            double rho = kRho) {
-  return {{"name", name},
-          {"sphere", {{"radius", r}}},
-          {"density", rho},
-          {"position", {x.x(), x.y(), x.z()}},
-          {"velocity", {v.x(), v.y(), v.z()}},
-          {"omega", {w.x(), w.y(), w.z()}}};
-}
-json linear_law(double k, double e, double f0 = 0) {
-  return {{"k1", k}, {"k2", k}, {"f0", f0}, {"kadh", 0}, {"e", e}};
-}
-// SPEC §6 wall values (G_p = 10 MPa, nu_p = 0.3, G_w = 10 GPa, nu_w = 0.25).
-json paper_wall(double e, double mu_wall) {
-  return {{"G", 1e7},        {"nu", 0.3},          {"G_wall", 1e10},
-          {"nu_wall", 0.25}, {"mu_wall", mu_wall}, {"e", e}};
-}
-double paper_wall_E_star() {
-  const double Ep = 2 * 1e7 * 1.3, Ew = 2 * 1e10 * 1.25;
-  return 1 / ((1 - 0.09) / Ep + (1 - 0.0625) / Ew);
-}
-// Static Hertz overlap of a sphere of weight m g on the paper wall.
-double hertz_static_overlap() {
-  return std::pow(3 * kMass * kG / (4 * paper_wall_E_star() * std::sqrt(kR)), 2.0 / 3.0);
-}
-
-json platen(const json& law, double mu_r = 0) {
-  json w = {
-      {"name", "platen"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}, {"law", law}};
-  if (mu_r > 0) w["mu_r"] = mu_r;
-  return w;
-}
-
-Scene load(const json& j) {
-  return load_scene(j, "hard.json: scene");
-}
-
-std::string refusal(const json& j) {
-  try {
-    load(j);
-  } catch (const demkit::input::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
+using namespace demkit::hard_test;
 
 // ---- f0 = -1 N on milligram bodies ------------------------------------------------------------
 // Two 1 mg spheres (rho = 1e4, R = 0.29 mm) touch at 1 um/s; the pull-off force -1 N accelerates

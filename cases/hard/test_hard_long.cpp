@@ -6,50 +6,12 @@
 #include <numbers>
 #include <string>
 
-#include "reference/scene/scene.hpp"
+#include "cases/hard/hard_scene.hpp"
 #include "reference/scene/scene_run.hpp"
 
 using namespace demkit::ref;
 using namespace demkit::ref::scene;
-using nlohmann::json;
-using V3 = Eigen::Vector3d;
-
-namespace {
-
-constexpr double kR = 5e-4, kRho = 1e4, kG = 9.81;
-const double kMass = 4.0 / 3.0 * std::numbers::pi * kR * kR * kR * kRho;
-const double kInertia = 0.4 * kMass * kR * kR;
-
-json sphere(const std::string& name, V3 x, V3 v = V3::Zero(), V3 w = V3::Zero()) {
-  return {{"name", name},
-          {"sphere", {{"radius", kR}}},
-          {"density", kRho},
-          {"position", {x.x(), x.y(), x.z()}},
-          {"velocity", {v.x(), v.y(), v.z()}},
-          {"omega", {w.x(), w.y(), w.z()}}};
-}
-json paper_wall(double e, double mu_wall) {
-  return {{"G", 1e7},        {"nu", 0.3},          {"G_wall", 1e10},
-          {"nu_wall", 0.25}, {"mu_wall", mu_wall}, {"e", e}};
-}
-double paper_wall_E_star() {
-  const double Ep = 2 * 1e7 * 1.3, Ew = 2 * 1e10 * 1.25;
-  return 1 / ((1 - 0.09) / Ep + (1 - 0.0625) / Ew);
-}
-double hertz_static_overlap() {
-  return std::pow(3 * kMass * kG / (4 * paper_wall_E_star() * std::sqrt(kR)), 2.0 / 3.0);
-}
-json platen(const json& law, double mu_r = 0) {
-  json w = {
-      {"name", "platen"}, {"plane", {{"point", {0, 0, 0}}, {"normal", {0, 0, 1}}}}, {"law", law}};
-  if (mu_r > 0) w["mu_r"] = mu_r;
-  return w;
-}
-Scene load(const json& j) {
-  return load_scene(j, "hard.json: scene");
-}
-
-}  // namespace
+using namespace demkit::hard_test;
 
 // ---- a sphere resting on a platen for 1e6 steps -------------------------------------------------
 // Started at the closed-form static overlap: velocity Verlet has the equilibrium as a fixed point,
