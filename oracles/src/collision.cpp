@@ -6,7 +6,9 @@
 // ended after 200 of these either is caught in a potential well or creeps towards delta = 0 with
 // a velocity below exp(-200) of its initial value, i.e. with restitution indistinguishable from
 // capture. Both oracles use the same bound so their stuck verdicts agree.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "detail/collision_common.hpp"
@@ -29,6 +31,67 @@ bool edge_finish(double y, double a, double& dtau, double& y_end) {
   dtau = 2 * kEdge / (-y + sq);  // root of kEdge + y t + a t^2/2 = 0 (stable form)
   y_end = -sq;
   return true;
+}
+
+bool finish_at_edge(const Rhs2& rhs, State2& x, double& tau) {
+  State2 ds{};
+  rhs(x, ds);
+  double dtau = 0, y_end = 0;
+  if (!edge_finish(x[1], ds[1], dtau, y_end)) return false;
+  tau += dtau;
+  x = {0.0, y_end};
+  return true;
+}
+
+double graded_dt_limit(const State2& s) {
+  if (!(s[0] < 0.5)) return std::numeric_limits<double>::infinity();
+  return kGrade * std::max(s[0], kEdge) / std::max(std::abs(s[1]), 1e-300);
+}
+
+void set_outcome(CollisionResult& res, bool separated, double end_time, double restitution) {
+  res.end_time = end_time;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (separated && !res.stuck) {
+    res.restitution = restitution;
+    res.contact_time = end_time;
+  } else {
+    res.stuck = true;
+    res.restitution = nan;
+    res.contact_time = nan;
+  }
+}
+
+EventEffect apply_event(Ev e, Mode& mode) {
+  EventEffect fx;
+  switch (e) {
+  case Ev::separation:
+    fx.separated = true;
+    break;
+  case Ev::to_unload:
+    fx.at_rest = fx.virgin_update = true;
+    mode.br = Branch::unload;
+    break;
+  case Ev::to_adhesive:
+    mode.br = Branch::adhesive;
+    break;
+  case Ev::to_load:
+    mode.br = Branch::load;
+    break;
+  case Ev::turn:
+    fx.at_rest = fx.stuck = true;
+    break;
+  case Ev::reload:
+    fx.at_rest = fx.stuck = fx.adhesive_update = true;
+    mode.br = Branch::unload;
+    break;
+  case Ev::clamp_on:
+    mode.clamped = true;
+    break;
+  case Ev::clamp_off:
+    mode.clamped = false;
+    break;
+  }
+  return fx;
 }
 
 double k1_time_scale(const Law& law, double v0) {

@@ -278,11 +278,6 @@ double first_crossing(const LinSeg& s, double ca, double cb, double cc, int dir,
   return kInf;
 }
 
-struct Mode {
-  Branch br;
-  bool clamped;
-};
-
 struct EvSpec {
   double ca, cb, cc;
   int dir;
@@ -315,7 +310,7 @@ CollisionResult collide_analytic(const Law& law, double v0, const CollisionOptio
   const double t_bound = collision_time_bound(law, v0);
 
   CollisionResult res;
-  Mode mode{Branch::load, false};
+  detail::Mode mode{Branch::load, false};
   double t = 0, d = 0, v = v0, dp = 0;
   double t_limit = t_bound;
   bool separated = false, stop = false;
@@ -416,55 +411,18 @@ CollisionResult collide_analytic(const Law& law, double v0, const CollisionOptio
       if (!res.stuck) res.stuck = true;  // never separated within the bound
       break;
     }
-    switch (which) {
-    case Ev::separation:
-      separated = true;
-      stop = true;
-      break;
-    case Ev::to_unload:
-      v = 0;
-      dp = lam * d;
-      mode.br = Branch::unload;
-      break;
-    case Ev::to_adhesive:
-      mode.br = Branch::adhesive;
-      break;
-    case Ev::to_load:
-      mode.br = Branch::load;
-      break;
-    case Ev::turn:
-    case Ev::reload:
-      v = 0;
-      if (which == Ev::reload) {
-        dp = d + (kadh / k2) * d;
-        mode.br = Branch::unload;
-      }
+    const detail::EventEffect fx = detail::apply_event(which, mode);
+    if (fx.at_rest) v = 0;
+    if (fx.virgin_update) dp = lam * d;
+    if (fx.adhesive_update) dp = d + (kadh / k2) * d;
+    if (fx.separated) separated = stop = true;
+    if (fx.stuck) {
       res.stuck = true;
-      if (opt.stop_when_stuck)
-        stop = true;
-      else
-        t_limit = opt.t_end;
-      if (t >= t_limit) stop = true;
-      break;
-    case Ev::clamp_on:
-      mode.clamped = true;
-      break;
-    case Ev::clamp_off:
-      mode.clamped = false;
-      break;
+      if (!opt.stop_when_stuck) t_limit = opt.t_end;
+      stop = opt.stop_when_stuck || t >= t_limit;
     }
   }
-
-  res.end_time = t;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (separated && !res.stuck) {
-    res.restitution = -v / v0;
-    res.contact_time = t;
-  } else {
-    res.stuck = true;
-    res.restitution = nan;
-    res.contact_time = nan;
-  }
+  detail::set_outcome(res, separated, t, -v / v0);
 
   if (opt.want_trajectory && !recs.empty()) {
     res.trajectory_time = detail::sample_times(res.end_time, opt.samples);

@@ -52,10 +52,7 @@ double dpow(double d, double p) {
   return p * std::pow(std::abs(d), p - 1);
 }  // d/dd |d|^p (odd ext.)
 
-struct Mode {
-  Branch br;
-  bool clamped;
-};
+using detail::Mode;
 
 struct SegStore {
   detail::Rhs2 rhs;
@@ -116,10 +113,7 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
   integ.rel_tol = opt.rel_tol;
   integ.dt_init = 1e-4;
   integ.record_steps = opt.want_trajectory;
-  integ.dt_limit = [](const State2& s) {
-    if (!(s[0] < 0.5)) return std::numeric_limits<double>::infinity();
-    return detail::kGrade * std::max(s[0], detail::kEdge) / std::max(std::abs(s[1]), 1e-300);
-  };
+  integ.dt_limit = detail::graded_dt_limit;
 
   CollisionResult res;
   Mode mode{Branch::load, false};
@@ -238,12 +232,7 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
       break;
     }
     if (run.terminal.id == kEdgeEvent) {
-      State2 ds{};
-      rhs(x, ds);
-      double dtau = 0, y_end = 0;
-      if (detail::edge_finish(x[1], ds[1], dtau, y_end)) {
-        tau += dtau;
-        x = {0.0, y_end};
+      if (detail::finish_at_edge(rhs, x, tau)) {
         res.segments.back().t_end = tau * T;
         separated = true;
         stop = true;
@@ -253,56 +242,18 @@ CollisionResult collide_odeint(const Law& law, double v0, const CollisionOptions
       }
       continue;
     }
-    switch (static_cast<Ev>(run.terminal.id)) {
-    case Ev::separation:
-      separated = true;
-      stop = true;
-      break;
-    case Ev::to_unload:
-      x[1] = 0;
-      dpn = lam * opow(L * x[0], n);
-      mode.br = Branch::unload;
-      break;
-    case Ev::to_adhesive:
-      mode.br = Branch::adhesive;
-      break;
-    case Ev::to_load:
-      mode.br = Branch::load;
-      break;
-    case Ev::turn:
-    case Ev::reload:
-      x[1] = 0;
-      if (static_cast<Ev>(run.terminal.id) == Ev::reload) {
-        const double d = L * x[0];
-        dpn = opow(d, n) + (kadh / k2) * opow(d, chi);
-        mode.br = Branch::unload;
-      }
+    const detail::EventEffect fx = detail::apply_event(static_cast<Ev>(run.terminal.id), mode);
+    if (fx.at_rest) x[1] = 0;
+    if (fx.virgin_update) dpn = lam * opow(L * x[0], n);
+    if (fx.adhesive_update) dpn = opow(L * x[0], n) + (kadh / k2) * opow(L * x[0], chi);
+    if (fx.separated) separated = stop = true;
+    if (fx.stuck) {
       res.stuck = true;
-      if (opt.stop_when_stuck)
-        stop = true;
-      else
-        tau_limit = opt.t_end / T;
-      if (tau >= tau_limit) stop = true;
-      break;
-    case Ev::clamp_on:
-      mode.clamped = true;
-      break;
-    case Ev::clamp_off:
-      mode.clamped = false;
-      break;
+      if (!opt.stop_when_stuck) tau_limit = opt.t_end / T;
+      stop = opt.stop_when_stuck || tau >= tau_limit;
     }
   }
-
-  res.end_time = tau * T;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (separated && !res.stuck) {
-    res.restitution = -x[1];
-    res.contact_time = tau * T;
-  } else {
-    res.stuck = true;
-    res.restitution = nan;
-    res.contact_time = nan;
-  }
+  detail::set_outcome(res, separated, tau * T, -x[1]);
 
   if (opt.want_trajectory && !stores.empty()) {
     res.trajectory_time = detail::sample_times(res.end_time, opt.samples);

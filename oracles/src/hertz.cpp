@@ -100,10 +100,7 @@ CollisionResult hertz_mindlin_collision(double E, double R, double m, double e, 
   integ.dt_init = 1e-5;
   integ.dt_max = 0.05;
   integ.record_steps = opt.want_trajectory;
-  integ.dt_limit = [](const State2& s) {
-    if (!(s[0] < 0.5)) return std::numeric_limits<double>::infinity();
-    return detail::kGrade * std::max(s[0], detail::kEdge) / std::max(std::abs(s[1]), 1e-300);
-  };
+  integ.dt_limit = detail::graded_dt_limit;
   evs.push_back({[](const State2& s) { return s[0] - detail::kEdge; }, -1, 4, true});
 
   CollisionResult res;
@@ -122,12 +119,7 @@ CollisionResult hertz_mindlin_collision(double E, double R, double m, double e, 
   State2 x_end = run.x_end;
   bool separated = run.hit && run.terminal.id == 0;
   if (run.hit && run.terminal.id == 4) {
-    State2 ds{};
-    rhs(x_end, ds);
-    double dtau = 0, y_end = 0;
-    if (detail::edge_finish(x_end[1], ds[1], dtau, y_end)) {
-      t_end += dtau;
-      x_end = {0.0, y_end};
+    if (detail::finish_at_edge(rhs, x_end, t_end)) {
       separated = true;
     } else {  // turning back at the edge: integrate on without the edge event
       evs.pop_back();
@@ -142,18 +134,8 @@ CollisionResult hertz_mindlin_collision(double E, double R, double m, double e, 
     }
   }
   track(x_end);
-  res.end_time = t_end * T;
-  res.segments.push_back({Branch::load, false, 0.0, res.end_time});
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  if (separated) {
-    res.stuck = false;
-    res.restitution = -x_end[1];
-    res.contact_time = res.end_time;
-  } else {
-    res.stuck = true;
-    res.restitution = nan;
-    res.contact_time = nan;
-  }
+  res.segments.push_back({Branch::load, false, 0.0, t_end * T});
+  detail::set_outcome(res, separated, t_end * T, -x_end[1]);
   if (opt.want_trajectory) {
     res.trajectory_time = detail::sample_times(res.end_time, opt.samples);
     std::size_t k = 0;

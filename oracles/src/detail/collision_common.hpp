@@ -7,6 +7,7 @@
 
 #include "demkit/oracles/collision.hpp"
 #include "demkit/oracles/law.hpp"
+#include "detail/event_ode.hpp"
 
 namespace demkit::oracles::detail {
 
@@ -33,6 +34,17 @@ inline constexpr double kGrade = 0.25;
 /// there; false if the body turns back first.
 bool edge_finish(double y, double a, double& dtau, double& y_end);
 
+/// edge_finish with the acceleration rhs(x) at the edge event: on success the scaled state x
+/// becomes (0, y_end) and tau advances by the time to get there.
+bool finish_at_edge(const Rhs2& rhs, State2& x, double& tau);
+
+/// Step cap (ii) above, for EventIntegrator::dt_limit (scaled state).
+double graded_dt_limit(const State2& s);
+
+/// The outcome of a collision that ended at end_time: separated (restitution as given, unless
+/// already stuck) or stuck (restitution and contact time NaN).
+void set_outcome(CollisionResult& res, bool separated, double end_time, double restitution);
+
 /// Events of the collision state machine (shared vocabulary of both oracles).
 enum class Ev {
   separation,   ///< delta reaches 0 from above
@@ -44,5 +56,24 @@ enum class Ev {
   clamp_on,     ///< f_hys + beta delta' falls through 0 (limit_force)
   clamp_off,    ///< f_hys + beta delta' rises through 0 while clamped
 };
+
+/// The state of the collision state machine: the SPEC §1 branch, and whether limit_force holds
+/// f_n at 0.
+struct Mode {
+  Branch br;
+  bool clamped;
+};
+
+/// What an event does besides changing the mode (apply_event), for the integrator to carry out.
+struct EventEffect {
+  bool separated = false;        ///< the contact has ended
+  bool at_rest = false;          ///< delta' is exactly 0 here (a turning point)
+  bool stuck = false;            ///< delta' turned positive inside the contact
+  bool virgin_update = false;    ///< delta_p^n <- lambda_p delta^n (maximum overlap on k1)
+  bool adhesive_update = false;  ///< delta_p^n <- delta^n + (kadh/k2) delta^chi (reload)
+};
+
+/// The transitions of the state machine (both oracles): mode after event e, and its effects.
+EventEffect apply_event(Ev e, Mode& mode);
 
 }  // namespace demkit::oracles::detail
