@@ -8,43 +8,17 @@
 
 #include "demkit/oracles/closed_forms.hpp"
 #include "demkit/oracles/collision.hpp"
+#include "test_laws.hpp"
 
 using namespace demkit::oracles;
+using namespace demkit::oracles::test;
 
-namespace {
-
-constexpr double kM = 2.618e-6;
-
-Law law(double k2, double f0, double kadh, double e, bool limit = false) {
-  Law l;
-  l.k1 = 1000;
-  l.k2 = k2;
-  l.f0 = f0;
-  l.kadh = kadh;
-  l.n = 1;
-  l.chi = 1;
-  l.e = e;
-  l.limit_force = limit;
-  l.mass_star = kM;
-  return l;
-}
-
-std::string sequence(const CollisionResult& r) {
-  std::string s;
-  for (const auto& g : r.segments) {
-    if (!s.empty()) s += ' ';
-    s += branch_name(g.branch);
-    if (g.clamped) s += "*";
-  }
-  return s;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 // Must hold (issue): k1 = k2 = 1000 N/m, f0 = kadh = 0, e = 0.4, m* = 2.618e-6 kg, v0 = 0.1 m/s.
 TEST(CollisionAnalytic, MustHoldLinearElastic) {
-  for (const auto& r :
-       {collide_analytic(law(1000, 0, 0, 0.4), 0.1), collide(law(1000, 0, 0, 0.4), 0.1)}) {
+  for (const auto& r : {collide_analytic(linear_law(1000, 0, 0, 0.4), 0.1),
+                        collide(linear_law(1000, 0, 0, 0.4), 0.1)}) {
     ASSERT_FALSE(r.stuck);
     EXPECT_NEAR(r.restitution, 0.4, 1e-12);
     EXPECT_NEAR(r.contact_time, 1.6744e-4, 0.5e-8);  // to the printed digits
@@ -56,11 +30,11 @@ TEST(CollisionAnalytic, LinearElasticRestitutionIsEForAllE) {
   for (double e : {0.01, 0.05, 0.1, 0.25, 0.4, 0.6, 0.8, 0.9, 0.99, 1.0}) {
     for (double v0 : {1e-3, 0.1, 10.0}) {
       SCOPED_TRACE(e);
-      const auto r = collide_analytic(law(1000, 0, 0, e), v0);
-      const auto c = linear_impact(1000, kM, e, v0);
+      const auto r = collide_analytic(linear_law(1000, 0, 0, e), v0);
+      const auto c = linear_impact(1000, kMassStar, e, v0);
       ASSERT_FALSE(r.stuck);
       EXPECT_NEAR(r.restitution, e, 1e-12);
-      EXPECT_NEAR(r.contact_time, linear_contact_time(1000, kM, e), 1e-12 * r.contact_time);
+      EXPECT_NEAR(r.contact_time, linear_contact_time(1000, kMassStar, e), 1e-12 * r.contact_time);
       EXPECT_NEAR(r.max_overlap, c.max_overlap, 1e-12 * c.max_overlap);
       EXPECT_NEAR(r.max_force, c.max_force, 1e-12 * c.max_force);
     }
@@ -69,11 +43,11 @@ TEST(CollisionAnalytic, LinearElasticRestitutionIsEForAllE) {
 
 TEST(CollisionAnalytic, WaltonBraun) {
   for (double k2 : {1000.0, 1250.0, 3500.0, 10000.0, 100000.0}) {
-    const auto r = collide_analytic(law(k2, 0, 0, 1.0), 0.1);
+    const auto r = collide_analytic(linear_law(k2, 0, 0, 1.0), 0.1);
     ASSERT_FALSE(r.stuck);
     EXPECT_NEAR(r.restitution, walton_braun_restitution(1000, k2), 1e-13);
     // undamped loading to v0 sqrt(m/k1); force k1 delta_max
-    EXPECT_NEAR(r.max_overlap, 0.1 * std::sqrt(kM / 1000), 1e-19);
+    EXPECT_NEAR(r.max_overlap, 0.1 * std::sqrt(kMassStar / 1000), 1e-19);
     EXPECT_NEAR(r.max_force, 1000 * r.max_overlap, 1e-15);
   }
 }
@@ -85,14 +59,14 @@ TEST(CollisionAnalytic, WaltonBraun) {
 //   with    limit_force 0.29618050303216     (free flight once f_n would turn attractive)
 TEST(CollisionAnalytic, SpecPlasticRestitutionVariants) {
   for (double v0 : {0.01, 0.1, 1.0}) {
-    const auto a = collide_analytic(law(3500, 0, 0, 0.4, false), v0);
-    const auto b = collide_analytic(law(3500, 0, 0, 0.4, true), v0);
+    const auto a = collide_analytic(linear_law(3500, 0, 0, 0.4, false), v0);
+    const auto b = collide_analytic(linear_law(3500, 0, 0, 0.4, true), v0);
     ASSERT_FALSE(a.stuck);
     ASSERT_FALSE(b.stuck);
     EXPECT_NEAR(a.restitution, 0.0082006491157353, 1e-14);
     EXPECT_NEAR(b.restitution, 0.29618050303216, 1e-13);
-    EXPECT_EQ(sequence(a), "load unload adhesive");
-    EXPECT_EQ(sequence(b), "load unload unload* adhesive*");
+    EXPECT_EQ(branch_sequence(a), "load unload adhesive");
+    EXPECT_EQ(branch_sequence(b), "load unload unload* adhesive*");
     // same approach (the clamp only acts on the way out): same switch time to unloading
     EXPECT_EQ(a.segments[1].t_begin, b.segments[1].t_begin);
     // with the clamp the bodies fly free before the plateau: they leave sooner
@@ -103,22 +77,22 @@ TEST(CollisionAnalytic, SpecPlasticRestitutionVariants) {
 }
 
 TEST(CollisionAnalytic, ThrowsForNonLinearExponents) {
-  Law l = law(3500, 0, 0, 0.4);
+  Law l = linear_law(3500, 0, 0, 0.4);
   l.n = 1.5;
   l.chi = 1.5;
   EXPECT_THROW(collide_analytic(l, 0.1), std::invalid_argument);
   l.n = 1;
   l.chi = 1.2;
   EXPECT_THROW(collide_analytic(l, 0.1), std::invalid_argument);
-  EXPECT_THROW(collide_analytic(law(3500, 0, 0, 0.4), -1.0), std::invalid_argument);
-  Law nm = law(3500, 0, 0, 0.4);
+  EXPECT_THROW(collide_analytic(linear_law(3500, 0, 0, 0.4), -1.0), std::invalid_argument);
+  Law nm = linear_law(3500, 0, 0, 0.4);
   nm.mass_star = 0;
   EXPECT_THROW(collide_analytic(nm, 0.1), std::invalid_argument);
 }
 
 TEST(CollisionAnalytic, StuckCollision) {
   // Strong adhesion: the bodies turn back inside the contact.
-  const auto r = collide_analytic(law(3500, -0.05, 500, 0.4), 0.1);
+  const auto r = collide_analytic(linear_law(3500, -0.05, 500, 0.4), 0.1);
   EXPECT_TRUE(r.stuck);
   EXPECT_TRUE(std::isnan(r.restitution));
   EXPECT_TRUE(std::isnan(r.contact_time));
@@ -126,26 +100,26 @@ TEST(CollisionAnalytic, StuckCollision) {
   EXPECT_GT(r.max_force, 0);
   // Plateau creep that never reaches delta = 0 (f0 = kadh = 0, viscous tension, heavy damping):
   // stuck by the time bound, the last segment is the adhesive plateau.
-  const auto p = collide_analytic(law(100000, 0, 0, 0.1), 0.1);
+  const auto p = collide_analytic(linear_law(100000, 0, 0, 0.1), 0.1);
   EXPECT_TRUE(p.stuck);
   EXPECT_EQ(p.segments.back().branch, Branch::adhesive);
-  EXPECT_NEAR(p.end_time, collision_time_bound(law(100000, 0, 0, 0.1), 0.1), 1e-12);
+  EXPECT_NEAR(p.end_time, collision_time_bound(linear_law(100000, 0, 0, 0.1), 0.1), 1e-12);
 }
 
 TEST(CollisionAnalytic, AdhesiveSequenceAndPullOff) {
   // f0 < 0, kadh > 0, fast enough to separate: load, unload, adhesive; attractive force at the
   // end of contact (f_hys -> f0 as delta -> 0).
   // (capture velocity 1.8167 m/s, see test_capture.cpp)
-  const Law l = law(3500, -0.003, 500, 1.0);
+  const Law l = linear_law(3500, -0.003, 500, 1.0);
   const double v0 = 3.0;
   const auto r = collide_analytic(l, v0);
   ASSERT_FALSE(r.stuck);
-  EXPECT_EQ(sequence(r), "load unload adhesive");
+  EXPECT_EQ(branch_sequence(r), "load unload adhesive");
   // e = 1: energy balance  m v_end^2/2 = m v0^2/2 - D(delta_max)
   const double D = cycle_dissipation(l, r.max_overlap);
-  EXPECT_NEAR(r.restitution, std::sqrt(1 - D / (0.5 * kM * v0 * v0)), 1e-12);
+  EXPECT_NEAR(r.restitution, std::sqrt(1 - D / (0.5 * kMassStar * v0 * v0)), 1e-12);
   // delta_max from  m v0^2/2 = f0 d + k1 d^2/2
-  const double dm = (0.003 + std::sqrt(0.003 * 0.003 + 1000 * kM * v0 * v0)) / 1000;
+  const double dm = (0.003 + std::sqrt(0.003 * 0.003 + 1000 * kMassStar * v0 * v0)) / 1000;
   EXPECT_NEAR(r.max_overlap, dm, 1e-12 * dm);
 }
 
@@ -153,7 +127,7 @@ TEST(CollisionAnalytic, Trajectory) {
   CollisionOptions o;
   o.want_trajectory = true;
   o.samples = 101;
-  const Law l = law(3500, -0.003, 100, 0.9);  // capture velocity 0.576 m/s
+  const Law l = linear_law(3500, -0.003, 100, 0.9);  // capture velocity 0.576 m/s
   const auto r = collide_analytic(l, 2.0, o);
   ASSERT_FALSE(r.stuck);
   ASSERT_EQ(r.trajectory.size(), 101u);
@@ -174,7 +148,7 @@ TEST(CollisionAnalytic, Trajectory) {
 }
 
 TEST(CollisionAnalytic, SegmentsTileTheContact) {
-  const auto r = collide_analytic(law(3500, 0, 0, 0.4, true), 0.1);
+  const auto r = collide_analytic(linear_law(3500, 0, 0, 0.4, true), 0.1);
   ASSERT_FALSE(r.segments.empty());
   EXPECT_EQ(r.segments.front().t_begin, 0.0);
   for (std::size_t i = 1; i < r.segments.size(); ++i)

@@ -8,56 +8,26 @@
 #include "demkit/oracles/capture.hpp"
 #include "demkit/oracles/closed_forms.hpp"
 #include "demkit/oracles/collision.hpp"
+#include "test_laws.hpp"
 
 using namespace demkit::oracles;
-
-namespace {
-
-constexpr double kM = 2.618e-6;
-
-// k1 in N/m^n chosen so that k1 delta^n = 1000 N/m * delta at delta = 10 um.
-Law law(double n, double chi, double k2_over_k1, double f0, double kadh_lin, double e,
-        bool limit = false) {
-  Law l;
-  l.n = n;
-  l.chi = chi;
-  l.k1 = 1000 * std::pow(1e-5, 1 - n);
-  l.k2 = k2_over_k1 * l.k1;
-  l.kadh = kadh_lin * std::pow(1e-5, 1 - chi);
-  l.f0 = f0;
-  l.e = e;
-  l.limit_force = limit;
-  l.mass_star = kM;
-  return l;
-}
-
-std::string sequence(const CollisionResult& r) {
-  std::string s;
-  for (const auto& g : r.segments) {
-    if (!s.empty()) s += ' ';
-    s += branch_name(g.branch);
-    if (g.clamped) s += "*";
-  }
-  return s;
-}
-
-}  // namespace
+using namespace demkit::oracles::test;
 
 TEST(CollisionOdeint, LinearElasticRestitutionIsE) {
   for (double e : {0.05, 0.1, 0.4, 0.9, 1.0}) {
-    const auto r = collide_odeint(law(1, 1, 1, 0, 0, e), 0.1);
+    const auto r = collide_odeint(scaled_law(1, 1, 1, 0, 0, e), 0.1);
     ASSERT_FALSE(r.stuck);
     EXPECT_NEAR(r.restitution, e, 1e-10 * e);
-    EXPECT_NEAR(r.contact_time, linear_contact_time(1000, kM, e), 1e-10 * r.contact_time);
+    EXPECT_NEAR(r.contact_time, linear_contact_time(1000, kMassStar, e), 1e-10 * r.contact_time);
   }
 }
 
 TEST(CollisionOdeint, SpecPlasticRestitutionVariants) {
-  EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 0.4), 0.1).restitution, 0.0082006491157353,
+  EXPECT_NEAR(collide_odeint(scaled_law(1, 1, 3.5, 0, 0, 0.4), 0.1).restitution, 0.0082006491157353,
               1e-12);
-  EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 0.4, true), 0.1).restitution, 0.29618050303216,
-              1e-11);
-  EXPECT_NEAR(collide_odeint(law(1, 1, 3.5, 0, 0, 1.0), 0.1).restitution,
+  EXPECT_NEAR(collide_odeint(scaled_law(1, 1, 3.5, 0, 0, 0.4, true), 0.1).restitution,
+              0.29618050303216, 1e-11);
+  EXPECT_NEAR(collide_odeint(scaled_law(1, 1, 3.5, 0, 0, 1.0), 0.1).restitution,
               walton_braun_restitution(1, 3.5), 1e-11);
 }
 
@@ -77,10 +47,10 @@ TEST(CollisionOdeint, EnergyBalanceUndampedNonlinear) {
   };
   for (const C& c : cases) {
     SCOPED_TRACE(std::to_string(c.n) + " " + std::to_string(c.chi) + " " + std::to_string(c.f0));
-    const Law l = law(c.n, c.chi, c.r, c.f0, c.kadh, 1.0);
+    const Law l = scaled_law(c.n, c.chi, c.r, c.f0, c.kadh, 1.0);
     const auto r = collide_odeint(l, c.v0);
     ASSERT_FALSE(r.stuck);
-    const double Ein = 0.5 * kM * c.v0 * c.v0;
+    const double Ein = 0.5 * kMassStar * c.v0 * c.v0;
     const double dm = r.max_overlap;
     EXPECT_NEAR(c.f0 * dm + l.k1 * std::pow(dm, c.n + 1) / (c.n + 1), Ein, 1e-11 * Ein);
     EXPECT_NEAR(r.restitution, std::sqrt(1 - cycle_dissipation(l, dm) / Ein), 1e-10);
@@ -98,9 +68,11 @@ TEST(CollisionOdeint, ConvergesWithTolerance) {
     double v0;
   };
   const C cases[] = {
-      {law(1.5, 1.5, 3.5, 0, 0, 0.9, true), 0.7},  {law(2.0, 2.0, 3.5, 0, 0, 0.9, true), 0.7},
-      {law(1.5, 1.2, 3.5, -0.003, 20, 0.99), 1.5}, {law(1.5, 1.2, 3.5, -0.003, 0, 0.9), 100.0},
-      {law(0.8, 1.0, 3.5, 0, 0, 0.9, true), 0.5},
+      {scaled_law(1.5, 1.5, 3.5, 0, 0, 0.9, true), 0.7},
+      {scaled_law(2.0, 2.0, 3.5, 0, 0, 0.9, true), 0.7},
+      {scaled_law(1.5, 1.2, 3.5, -0.003, 20, 0.99), 1.5},
+      {scaled_law(1.5, 1.2, 3.5, -0.003, 0, 0.9), 100.0},
+      {scaled_law(0.8, 1.0, 3.5, 0, 0, 0.9, true), 0.5},
   };
   for (const C& c : cases) {
     SCOPED_TRACE(c.l.n * 10 + c.l.e);
@@ -119,45 +91,45 @@ TEST(CollisionOdeint, ConvergesWithTolerance) {
 }
 
 TEST(CollisionOdeint, LimitForceNonlinear) {
-  const auto a = collide_odeint(law(1.5, 1.5, 3.5, 0, 0, 0.9, false), 0.7);
-  const auto b = collide_odeint(law(1.5, 1.5, 3.5, 0, 0, 0.9, true), 0.7);
-  EXPECT_EQ(sequence(b), "load unload unload* adhesive*");
+  const auto a = collide_odeint(scaled_law(1.5, 1.5, 3.5, 0, 0, 0.9, false), 0.7);
+  const auto b = collide_odeint(scaled_law(1.5, 1.5, 3.5, 0, 0, 0.9, true), 0.7);
+  EXPECT_EQ(branch_sequence(b), "load unload unload* adhesive*");
   ASSERT_FALSE(b.stuck);
   EXPECT_GT(b.restitution, 0);
   // without the clamp the viscous tension on the plateau holds the bodies far longer
   if (!a.stuck) {
-    EXPECT_EQ(sequence(a), "load unload adhesive");
+    EXPECT_EQ(branch_sequence(a), "load unload adhesive");
     EXPECT_LT(a.restitution, b.restitution);
   }
   EXPECT_EQ(a.max_overlap, b.max_overlap);  // same approach
   // The clamp is inert with adhesion (SPEC §1: only when f0 = kadh = 0).
-  const auto c = collide_odeint(law(1.5, 1.2, 3.5, -0.003, 20, 0.99, false), 1.5);
-  const auto d = collide_odeint(law(1.5, 1.2, 3.5, -0.003, 20, 0.99, true), 1.5);
+  const auto c = collide_odeint(scaled_law(1.5, 1.2, 3.5, -0.003, 20, 0.99, false), 1.5);
+  const auto d = collide_odeint(scaled_law(1.5, 1.2, 3.5, -0.003, 20, 0.99, true), 1.5);
   ASSERT_FALSE(c.stuck);
   EXPECT_EQ(c.restitution, d.restitution);
-  EXPECT_EQ(sequence(c), sequence(d));
+  EXPECT_EQ(branch_sequence(c), branch_sequence(d));
 }
 
 TEST(CollisionOdeint, DispatchUsesAnalyticForLinearLaw) {
-  const Law lin = law(1, 1, 3.5, -0.003, 0, 0.9);  // capture velocity 0.446 m/s
+  const Law lin = scaled_law(1, 1, 3.5, -0.003, 0, 0.9);  // capture velocity 0.446 m/s
   ASSERT_FALSE(collide(lin, 1.0).stuck);
   EXPECT_EQ(collide(lin, 1.0).restitution, collide_analytic(lin, 1.0).restitution);
-  const Law nl = law(1.5, 1.2, 3.5, -0.003, 20, 0.99);
+  const Law nl = scaled_law(1.5, 1.2, 3.5, -0.003, 20, 0.99);
   ASSERT_FALSE(collide(nl, 1.5).stuck);
   EXPECT_EQ(collide(nl, 1.5).restitution, collide_odeint(nl, 1.5).restitution);
-  Law chi = law(1, 1.3, 3.5, -0.003, 50, 1.0);
+  Law chi = scaled_law(1, 1.3, 3.5, -0.003, 50, 1.0);
   EXPECT_EQ(collide(chi, 2.0).max_overlap, collide_odeint(chi, 2.0).max_overlap);
   EXPECT_EQ(collide(chi, 2.0).stuck, collide_odeint(chi, 2.0).stuck);
 }
 
 TEST(CollisionOdeint, StuckByTimeBoundAgrees) {
   // Plateau creep (f0 = kadh = 0, viscous tension, e = 0.1, k2 = 100 k1): never reaches 0.
-  const Law l = law(1, 1, 100, 0, 0, 0.1);
+  const Law l = scaled_law(1, 1, 100, 0, 0, 0.1);
   const auto a = collide_analytic(l, 0.1);
   const auto o = collide_odeint(l, 0.1);
   EXPECT_TRUE(a.stuck);
   EXPECT_TRUE(o.stuck);
-  EXPECT_EQ(sequence(o), "load unload adhesive");
+  EXPECT_EQ(branch_sequence(o), "load unload adhesive");
   EXPECT_NEAR(o.max_overlap, a.max_overlap, 1e-12 * a.max_overlap);
 }
 
@@ -167,7 +139,7 @@ TEST(CollisionOdeint, StuckByTimeBoundAgrees) {
 // carries them back in far enough to meet k1 again (more plastic flow), then they oscillate on
 // the last k2 line. Both oracles must agree on the branch sequence, the switch times and the state.
 TEST(CollisionOdeint, ContinuedStuckMotionAgreesWithAnalytic) {
-  const Law l = law(1, 1, 3.5, -0.003, 100, 0.95);
+  const Law l = scaled_law(1, 1, 3.5, -0.003, 100, 0.95);
   const double vc = capture_velocity(l);
   CollisionOptions opt;
   opt.stop_when_stuck = false;
@@ -179,8 +151,8 @@ TEST(CollisionOdeint, ContinuedStuckMotionAgreesWithAnalytic) {
   ASSERT_TRUE(a.stuck);
   ASSERT_TRUE(o.stuck);
   ASSERT_GE(a.segments.size(), 5u);
-  EXPECT_EQ(sequence(a).substr(0, 35), "load unload adhesive unload load un");
-  EXPECT_EQ(sequence(a), sequence(o));
+  EXPECT_EQ(branch_sequence(a).substr(0, 35), "load unload adhesive unload load un");
+  EXPECT_EQ(branch_sequence(a), branch_sequence(o));
   ASSERT_EQ(a.segments.size(), o.segments.size());
   for (std::size_t i = 0; i < a.segments.size(); ++i)
     EXPECT_NEAR(a.segments[i].t_end, o.segments[i].t_end, 1e-9 * opt.t_end);
@@ -199,7 +171,7 @@ TEST(CollisionOdeint, Trajectory) {
   CollisionOptions o;
   o.want_trajectory = true;
   o.samples = 50;
-  const Law l = law(1.5, 1.2, 3.5, -0.003, 20, 0.99);
+  const Law l = scaled_law(1.5, 1.2, 3.5, -0.003, 20, 0.99);
   const auto r = collide_odeint(l, 1.5, o);
   ASSERT_FALSE(r.stuck);
   ASSERT_EQ(r.trajectory.size(), 50u);

@@ -15,8 +15,10 @@
 #include <cstdio>
 
 #include "demkit/oracles/collision.hpp"
+#include "test_laws.hpp"
 
 using namespace demkit::oracles;
+using namespace demkit::oracles::test;
 
 namespace {
 
@@ -36,15 +38,7 @@ TEST(CollisionSweep, AnalyticAgreesWithOdeint) {
         for (double kadh : {0.0, 500.0, 1e5})
           for (bool lim : {false, true})
             for (double v0 : {0.01, 0.03, 0.1, 0.3, 1.0}) {
-              Law l;
-              l.k1 = 1000;
-              l.k2 = 1000 * r;
-              l.f0 = f0;
-              l.kadh = kadh;
-              l.e = e;
-              l.chi = 1;
-              l.limit_force = lim;
-              l.mass_star = 2.618e-6;
+              const Law l = linear_law(1000 * r, f0, kadh, e, lim);
               char tag[160];
               std::snprintf(tag, sizeof tag, "e=%g k2/k1=%g f0=%g kadh=%g limit=%d v0=%g", e, r, f0,
                             kadh, lim ? 1 : 0, v0);

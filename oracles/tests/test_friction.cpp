@@ -11,16 +11,9 @@
 using namespace demkit::oracles;
 
 namespace {
-Law law() {
-  Law l;
-  l.k1 = 1000;
-  l.k2 = 3500;
-  l.f0 = -0.003;
-  l.kadh = 500;
-  l.e = 0.4;
-  l.chi = 1;
-  l.mass_star = 2.618e-6;
-  return l;
+Law law() {  // the ESKAL set with kadh = 500 N/m
+  return {
+      .k1 = 1000, .k2 = 3500, .f0 = -0.003, .kadh = 500, .chi = 1, .e = 0.4, .mass_star = 2.618e-6};
 }
 }  // namespace
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -14,16 +15,32 @@ using namespace demkit::oracles;
 namespace {
 
 Law make(double k1, double k2, double f0, double kadh, double n, double chi, double e = 1) {
-  Law l;
-  l.k1 = k1;
-  l.k2 = k2;
-  l.f0 = f0;
-  l.kadh = kadh;
-  l.n = n;
-  l.chi = chi;
-  l.e = e;
-  l.mass_star = 2.618e-6;
-  return l;
+  return {.k1 = k1,
+          .k2 = k2,
+          .f0 = f0,
+          .kadh = kadh,
+          .n = n,
+          .chi = chi,
+          .e = e,
+          .mass_star = 2.618e-6};
+}
+
+// A hand-computed row of the path oracle.
+struct Row {
+  Branch b;
+  double f, dp;
+};
+
+// The oracle's rows p equal ex: branch exactly, f_hys to tol_f, delta_p to tol_dp.
+void expect_rows(const std::vector<PathPoint>& p, std::span<const Row> ex, double tol_f,
+                 double tol_dp) {
+  ASSERT_EQ(p.size(), ex.size());
+  for (std::size_t i = 0; i < ex.size(); ++i) {
+    SCOPED_TRACE(i);
+    EXPECT_EQ(p[i].branch, ex[i].b);
+    EXPECT_NEAR(p[i].f_hys, ex[i].f, tol_f);
+    EXPECT_NEAR(p[i].delta_p, ex[i].dp, tol_dp);
+  }
 }
 
 }  // namespace
@@ -90,11 +107,7 @@ TEST(Path, HandComputedLinear) {
   const std::vector<double> d = {1.0e-3, 0.8e-3, 1.2e-3, 0.4e-3, 0.45e-3, 1.1e-3, 0.0, 0.2e-3};
   const auto p = path_oracle(l, d);
   ASSERT_EQ(p.size(), d.size());
-  struct Exp {
-    Branch b;
-    double f, dp;
-  };
-  const Exp ex[] = {
+  const Row ex[] = {
       // 1.0 mm: t = 2000*1e-3 = 2 >= k1 d = 1 -> load, f = -0.001 + 1, dp = 0.5 d
       {Branch::load, 0.999, 0.5e-3},
       // 0.8 mm: t = 2000*(0.8-0.5)e-3 = 0.6 < 0.8, > -0.4 -> unload, f = 0.599
@@ -115,12 +128,7 @@ TEST(Path, HandComputedLinear) {
       // 0.2 mm after reset: virgin loading again, f = -0.001 + 0.2
       {Branch::load, 0.199, 0.1e-3},
   };
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    SCOPED_TRACE(i);
-    EXPECT_EQ(p[i].branch, ex[i].b);
-    EXPECT_NEAR(p[i].f_hys, ex[i].f, 1e-12);
-    EXPECT_NEAR(p[i].delta_p, ex[i].dp, 1e-16);
-  }
+  expect_rows(p, ex, 1e-12, 1e-16);
 }
 
 // n = 1.5, chi = 1.2 (chi != n), k1 = 1, k2 = 4 (lambda_p = 3/4), kadh = 0.3, f0 = -0.002.
@@ -129,11 +137,7 @@ TEST(Path, HandComputedNonlinearChiNotN) {
   const Law l = make(1, 4, -0.002, 0.3, 1.5, 1.2);
   const std::vector<double> d = {0.5, 0.4, 0.6, 0.2, 0.21, 0.3, 0.0, 0.1};
   const auto p = path_oracle(l, d);
-  struct Exp {
-    Branch b;
-    double f, dp;
-  };
-  const Exp ex[] = {
+  const Row ex[] = {
       // 0.5: t = 4*0.5^1.5 = 1.41421 >= 0.353553 -> load; dp^1.5 = 0.75*0.5^1.5
       {Branch::load, 0.35155339059327378, 0.4127409061118284},
       // 0.4: t = -0.0487313 in (-0.3*0.4^1.2 = -0.0999064, 0.252982) -> unload below dp (tensile)
@@ -149,12 +153,7 @@ TEST(Path, HandComputedNonlinearChiNotN) {
       {Branch::free, 0.0, 0.0},
       {Branch::load, 0.029622776601683797, 0.08254818122236568},
   };
-  for (std::size_t i = 0; i < d.size(); ++i) {
-    SCOPED_TRACE(i);
-    EXPECT_EQ(p[i].branch, ex[i].b);
-    EXPECT_NEAR(p[i].f_hys, ex[i].f, 1e-14);
-    EXPECT_NEAR(p[i].delta_p, ex[i].dp, 1e-14);
-  }
+  expect_rows(p, ex, 1e-14, 1e-14);
 }
 
 TEST(Path, FirstTouchGivesF0) {

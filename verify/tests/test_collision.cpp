@@ -17,15 +17,8 @@ using namespace demkit::verify;
 
 namespace {
 
-oracles::Law law(double k2, double f0, double kadh, double e) {
-  oracles::Law l{};
-  l.k1 = 1000;
-  l.k2 = k2;
-  l.f0 = f0;
-  l.kadh = kadh;
-  l.e = e;
-  l.mass_star = 2.618e-6;
-  return l;
+oracles::Law law(double k2, double f0, double kadh, double e) {  // k1 = 1000 N/m, paper m*
+  return {.k1 = 1000, .k2 = k2, .f0 = f0, .kadh = kadh, .e = e, .mass_star = 2.618e-6};
 }
 
 }  // namespace

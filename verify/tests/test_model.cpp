@@ -12,23 +12,17 @@
 #include "demkit/oracles/path.hpp"
 #include "verify/faults.hpp"
 #include "verify/model.hpp"
+#include "verify/tests/test_support.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
+using namespace demkit::verify::test;
 
 namespace {
 
 // The paper's ESKAL-like set with adhesion: k1 = 1 kN/m, k2 = 3.5 kN/m, f0 = -3 mN, kadh = 500 N/m.
 oracles::Law law1(double e = 1.0) {
-  oracles::Law l{};
-  l.k1 = 1000;
-  l.k2 = 3500;
-  l.f0 = -0.003;
-  l.kadh = 500;
-  l.n = 1;
-  l.e = e;
-  l.mass_star = 2.618e-6;
-  return l;
+  return eskal_adhesive(e);
 }
 
 // The LIGGGHTS peer's n = 1.5 set: k scaled at 10 um, kadh = 0, f0 = 0.

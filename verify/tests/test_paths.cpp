@@ -12,28 +12,17 @@
 #include "verify/drive_path.hpp"
 #include "verify/model.hpp"
 #include "verify/shrink.hpp"
+#include "verify/tests/test_support.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
+using namespace demkit::verify::test;
 using oracles::Branch;
 
 namespace {
 
 oracles::Law law1() {
-  oracles::Law l{};
-  l.k1 = 1000;
-  l.k2 = 3500;
-  l.f0 = -0.003;
-  l.kadh = 500;
-  l.e = 0.4;
-  l.mass_star = 2.618e-6;
-  return l;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = std::string(DEMKIT_TEST_TMP) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
+  return eskal_adhesive(0.4);
 }
 
 }  // namespace
@@ -90,7 +79,7 @@ TEST(VerifyPaths, PathCsvRoundTrips) {
   do
     p = random_path(g, {3e-5, 2.5e-6}, 1.0);
   while (p.ramp_steps == 0 || p.steps.empty() || !(p.steps.back().delta > 0));
-  const auto q = read_path_file(write("rt.csv", path_csv(p)));
+  const auto q = read_path_file(write_tmp("rt.csv", path_csv(p)));
   ASSERT_EQ(q.steps.size(), p.steps.size());
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
     EXPECT_EQ(q.steps[i].delta, p.steps[i].delta);
@@ -102,21 +91,16 @@ TEST(VerifyPaths, PathCsvRoundTrips) {
 }
 
 TEST(VerifyPaths, RampRowsMustBeTrailing) {
-  try {
-    read_path_file(write("ramp.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0.1\n2,2e-6,0,0\n"));
-    FAIL() << "accepted";
-  } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("ramp.csv:2: column 'v_t': a tangential ramp"),
-              std::string::npos)
-        << e.what();
-  }
-  try {
-    read_path_file(write("ramp2.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0\n2,2e-6,0,0.1\n"));
-    FAIL() << "accepted";
-  } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("ramp2.csv:3: column 'delta'"), std::string::npos)
-        << e.what();
-  }
+  expect_refusal(
+      [] {
+        read_path_file(write_tmp("ramp.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0.1\n2,2e-6,0,0\n"));
+      },
+      "ramp.csv:2: column 'v_t': a tangential ramp");
+  expect_refusal(
+      [] {
+        read_path_file(write_tmp("ramp2.csv", "t,delta,delta_dot,v_t\n1,1e-6,0,0\n2,2e-6,0,0.1\n"));
+      },
+      "ramp2.csv:3: column 'delta'");
 }
 
 // Synthetic failure: a step above 0.5 delta_c followed later by one in (0, 0.1 delta_c).

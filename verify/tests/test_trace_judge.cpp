@@ -16,24 +16,16 @@
 #include "verify/drive_path.hpp"
 #include "verify/judge.hpp"
 #include "verify/model.hpp"
+#include "verify/tests/test_support.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
+using namespace demkit::verify::test;
 
 namespace {
 
 oracles::Law law(double n, double chi, double f0, double kadh, double e, bool limit = false) {
-  oracles::Law l{};
-  l.n = n;
-  l.chi = chi;
-  l.k1 = 1000 * std::pow(1e-5, 1 - n);
-  l.k2 = 3.5 * l.k1;
-  l.f0 = f0;
-  l.kadh = kadh * std::pow(1e-5, 1 - chi);
-  l.e = e;
-  l.limit_force = limit;
-  l.mass_star = 2.618e-6;
-  return l;
+  return scaled_law(n, chi, f0, kadh, e, 3.5, limit);
 }
 
 // The trace of the correct law along a path, from the oracle's path and eq. 7 in closed form.
@@ -74,12 +66,6 @@ double round_sig(double x, int digits) {
   return std::strtod(b, nullptr);
 }
 
-std::string write(const std::string& name, const std::string& text) {
-  const std::string path = std::string(DEMKIT_TEST_TMP) + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-
 const std::vector<oracles::Law>& laws() {
   static const std::vector<oracles::Law> l = {
       law(1, 1, -0.003, 500, 0.4), law(1.5, 1.5, -0.003, 500, 0.4), law(1, 1.5, -0.003, 500, 0.7),
@@ -95,35 +81,19 @@ PathScale scale_of(const oracles::Law& l) {
 }  // namespace
 
 TEST(VerifyTrace, LoadErrorsNameFileLineAndRule) {
-  EXPECT_THROW(
-      {
-        try {
-          load_trace(write("nofn.csv", "t,delta,delta_dot\n0,0,0\n"));
-        } catch (const input::InputError& e) {
-          EXPECT_NE(std::string(e.what()).find("nofn.csv:1: missing required column 'f_n'"),
-                    std::string::npos)
-              << e.what();
-          throw;
-        }
+  expect_refusal([] { load_trace(write_tmp("nofn.csv", "t,delta,delta_dot\n0,0,0\n")); },
+                 "nofn.csv:1: missing required column 'f_n'");
+  expect_refusal(
+      [] {
+        load_trace(
+            write_tmp("tdec.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n2,1e-6,0,0\n1,1e-6,0,0\n"));
       },
-      input::InputError);
-  try {
-    load_trace(write("tdec.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n2,1e-6,0,0\n1,1e-6,0,0\n"));
-    FAIL() << "decreasing t accepted";
-  } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("tdec.csv:4: column 't': must not decrease"),
-              std::string::npos)
-        << e.what();
-  }
-  try {
-    load_trace(write("nan.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n1,x,0,0\n"));
-    FAIL() << "non-number accepted";
-  } catch (const input::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("nan.csv:3: column 'delta'"), std::string::npos)
-        << e.what();
-  }
-  const auto tr = load_trace(
-      write("extra.csv", "t,delta,delta_dot,f_n,f_hys,delta_p,step\n0,1e-6,0,0.5,0.5,1e-7,3\n"));
+      "tdec.csv:4: column 't': must not decrease");
+  expect_refusal(
+      [] { load_trace(write_tmp("nan.csv", "t,delta,delta_dot,f_n\n0,0,0,0\n1,x,0,0\n")); },
+      "nan.csv:3: column 'delta'");
+  const auto tr = load_trace(write_tmp(
+      "extra.csv", "t,delta,delta_dot,f_n,f_hys,delta_p,step\n0,1e-6,0,0.5,0.5,1e-7,3\n"));
   EXPECT_EQ(tr.rows(), 1u);
   EXPECT_EQ(tr.f_hys.size(), 1u);
   EXPECT_EQ(tr.delta_p[0], 1e-7);

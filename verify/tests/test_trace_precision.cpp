@@ -17,23 +17,16 @@
 #include "verify/model.hpp"
 #include "verify/precision.hpp"
 #include "verify/report_trace.hpp"
+#include "verify/tests/test_support.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
+using namespace demkit::verify::test;
 
 namespace {
 
 oracles::Law law(double n, double chi, double f0, double kadh, double e, double k2_over_k1 = 3.5) {
-  oracles::Law l{};
-  l.n = n;
-  l.chi = chi;
-  l.k1 = 1000 * std::pow(1e-5, 1 - n);
-  l.k2 = k2_over_k1 * l.k1;
-  l.f0 = f0;
-  l.kadh = kadh * std::pow(1e-5, 1 - chi);
-  l.e = e;
-  l.mass_star = 2.618e-6;
-  return l;
+  return scaled_law(n, chi, f0, kadh, e, k2_over_k1);
 }
 
 const std::vector<oracles::Law>& laws() {
