@@ -90,6 +90,8 @@ struct WallGeometry {
   }
 };
 
+// An aggregate: the contact functions below build it as {true, feature, delta, normal, point,
+// wall_velocity}, and {} is "not touching".
 struct WallContact {
   bool touching = false;
   WallFeature feature = WallFeature::none;
@@ -103,78 +105,49 @@ namespace detail {
 // Contact with a point q of a wall edge (disk rim, cylinder end circle).
 inline WallContact edge_contact(const Eigen::Vector3d& x, double r, const Eigen::Vector3d& q,
                                 const Eigen::Vector3d& vw) {
-  WallContact c;
   const Eigen::Vector3d d = x - q;
   const double dist2 = d.squaredNorm();
-  if (!(dist2 < r * r) || dist2 == 0.0) return c;
+  if (!(dist2 < r * r) || dist2 == 0.0) return {};
   const double dist = std::sqrt(dist2);
-  c.touching = true;
-  c.feature = WallFeature::rim;
-  c.delta = r - dist;
-  c.normal = d / dist;
-  c.point = q;
-  c.wall_velocity = vw;
-  return c;
+  return {true, WallFeature::rim, r - dist, d / dist, q, vw};
 }
 }  // namespace detail
 
 inline WallContact plane_contact(const WallGeometry& g, const Eigen::Vector3d& vw,
                                  const Eigen::Vector3d& x, double r) {
-  WallContact c;
   const double d = (x - g.point).dot(g.normal);
-  if (!(d < r)) return c;
-  c.touching = true;
-  c.feature = WallFeature::face;
-  c.delta = r - d;
-  c.normal = g.normal;
-  c.point = x - d * g.normal;
-  c.wall_velocity = vw;
-  return c;
+  if (!(d < r)) return {};
+  return {true, WallFeature::face, r - d, g.normal, x - d * g.normal, vw};
 }
 
 inline WallContact disk_contact(const WallGeometry& g, const Eigen::Vector3d& vw,
                                 const Eigen::Vector3d& x, double r) {
-  WallContact c;
   const Eigen::Vector3d rel = x - g.point;
   const double d = rel.dot(g.normal);
-  if (!(d > 0.0) || !(d < r)) return c;
+  if (!(d > 0.0) || !(d < r)) return {};
   const Eigen::Vector3d radial = rel - d * g.normal;
   const double rho2 = radial.squaredNorm();
-  if (rho2 <= g.radius * g.radius) {
-    c.touching = true;
-    c.feature = WallFeature::face;
-    c.delta = r - d;
-    c.normal = g.normal;
-    c.point = x - d * g.normal;
-    c.wall_velocity = vw;
-    return c;
-  }
+  if (rho2 <= g.radius * g.radius)
+    return {true, WallFeature::face, r - d, g.normal, x - d * g.normal, vw};
   const Eigen::Vector3d q = g.point + (g.radius / std::sqrt(rho2)) * radial;
   return detail::edge_contact(x, r, q, vw);
 }
 
 inline WallContact cylinder_inside_contact(const WallGeometry& g, const Eigen::Vector3d& vw,
                                            const Eigen::Vector3d& x, double r) {
-  WallContact c;
   const Eigen::Vector3d rel = x - g.point;
   const double s = rel.dot(g.normal);
   const Eigen::Vector3d radial = rel - s * g.normal;
   const double rho2 = radial.squaredNorm();
-  if (rho2 == 0.0) return c;
+  if (rho2 == 0.0) return {};
   const double rho = std::sqrt(rho2);
   const Eigen::Vector3d u = radial / rho;  // outward radial unit vector
   if (s >= g.zmin && s <= g.zmax) {
     const double gap = g.radius - rho;  // centre-to-wall distance (negative if escaped)
-    if (!(gap < r)) return c;
-    c.touching = true;
-    c.feature = WallFeature::face;
-    c.delta = r - gap;
-    c.normal = -u;
-    c.point = g.point + s * g.normal + g.radius * u;
-    c.wall_velocity = vw;
-    return c;
+    if (!(gap < r)) return {};
+    return {true, WallFeature::face, r - gap, -u, g.point + s * g.normal + g.radius * u, vw};
   }
-  if (!(rho < g.radius)) return c;
+  if (!(rho < g.radius)) return {};
   const double s_end = s < g.zmin ? g.zmin : g.zmax;
   const Eigen::Vector3d q = g.point + s_end * g.normal + g.radius * u;
   return detail::edge_contact(x, r, q, vw);

@@ -27,16 +27,22 @@ void expect_consistent(const WallContact& c, const Vector3d& x, double r) {
   expect_vec(x - c.point, (r - c.delta) * c.normal, 1e-14);
   expect_vec(c.wall_velocity, kVw, 0.0);
 }
+
+// The contact of the sphere (x, r) with g: consistent, of feature f and overlap delta (1e-14).
+WallContact expect_contact(const WallGeometry& g, const Vector3d& x, double r, WallFeature f,
+                           double delta) {
+  const WallContact c = wall_contact(g, kVw, x, r);
+  expect_consistent(c, x, r);
+  EXPECT_EQ(c.feature, f);
+  EXPECT_NEAR(c.delta, delta, 1e-14);
+  return c;
+}
 }  // namespace
 
 TEST(WallGeometry, PlaneFaceAndHalfSpace) {
   const auto g = WallGeometry::plane(Vector3d(0, 0, 1), Vector3d(0, 0, 2));  // normalised
   {
-    const Vector3d x(0.3, 0.2, 1.4);
-    const auto c = wall_contact(g, kVw, x, 0.5);
-    expect_consistent(c, x, 0.5);
-    EXPECT_EQ(c.feature, WallFeature::face);
-    EXPECT_NEAR(c.delta, 0.1, 1e-14);
+    const auto c = expect_contact(g, Vector3d(0.3, 0.2, 1.4), 0.5, WallFeature::face, 0.1);
     expect_vec(c.normal, Vector3d(0, 0, 1));
     expect_vec(c.point, Vector3d(0.3, 0.2, 1.0));
   }
@@ -62,19 +68,12 @@ TEST(WallGeometry, PlaneFaceAndHalfSpace) {
 TEST(WallGeometry, DiskFaceRimAndBack) {
   const auto g = WallGeometry::disk(Vector3d::Zero(), Vector3d(0, 0, 1), 1.0);
   {
-    const Vector3d x(0.5, 0, 0.3);
-    const auto c = wall_contact(g, kVw, x, 0.4);
-    expect_consistent(c, x, 0.4);
-    EXPECT_EQ(c.feature, WallFeature::face);
-    EXPECT_NEAR(c.delta, 0.1, 1e-14);
+    const auto c = expect_contact(g, Vector3d(0.5, 0, 0.3), 0.4, WallFeature::face, 0.1);
     expect_vec(c.point, Vector3d(0.5, 0, 0));
   }
   {  // projection outside the radius: contact with the edge circle at (1,0,0)
-    const Vector3d x(1.2, 0, 0.1);
-    const auto c = wall_contact(g, kVw, x, 0.3);
-    expect_consistent(c, x, 0.3);
-    EXPECT_EQ(c.feature, WallFeature::rim);
-    EXPECT_NEAR(c.delta, 0.3 - std::sqrt(0.05), 1e-14);
+    const auto c =
+        expect_contact(g, Vector3d(1.2, 0, 0.1), 0.3, WallFeature::rim, 0.3 - std::sqrt(0.05));
     expect_vec(c.point, Vector3d(1, 0, 0));
     expect_vec(c.normal, Vector3d(0.2, 0, 0.1) / std::sqrt(0.05));
   }
@@ -116,11 +115,7 @@ TEST(WallGeometry, CylinderInside) {
   EXPECT_FALSE(wall_contact(g, kVw, Vector3d(0, 0, 1), 2.0).touching);    // degenerate: none
   EXPECT_FALSE(wall_contact(g, kVw, Vector3d(0.6, 0, 1), 0.4).touching);  // gap == r
   {
-    const Vector3d x(0.7, 0, 1);
-    const auto c = wall_contact(g, kVw, x, 0.4);
-    expect_consistent(c, x, 0.4);
-    EXPECT_EQ(c.feature, WallFeature::face);
-    EXPECT_NEAR(c.delta, 0.1, 1e-14);
+    const auto c = expect_contact(g, Vector3d(0.7, 0, 1), 0.4, WallFeature::face, 0.1);
     expect_vec(c.normal, Vector3d(-1, 0, 0));
     expect_vec(c.point, Vector3d(1, 0, 1));
   }
@@ -139,11 +134,8 @@ TEST(WallGeometry, CylinderInside) {
     expect_vec(c.normal, Vector3d(-1, 0, 0));
   }
   {  // above zmax: edge circle at (1,0,2)
-    const Vector3d x(0.8, 0, 2.1);
-    const auto c = wall_contact(g, kVw, x, 0.3);
-    expect_consistent(c, x, 0.3);
-    EXPECT_EQ(c.feature, WallFeature::rim);
-    EXPECT_NEAR(c.delta, 0.3 - std::sqrt(0.05), 1e-14);
+    const auto c =
+        expect_contact(g, Vector3d(0.8, 0, 2.1), 0.3, WallFeature::rim, 0.3 - std::sqrt(0.05));
     expect_vec(c.normal, Vector3d(-0.2, 0, 0.1) / std::sqrt(0.05));
     expect_vec(c.point, Vector3d(1, 0, 2));
   }
