@@ -126,27 +126,16 @@ public:
       }
       flush(lo, hi);
     }
+    // Component c (order of Vec20) = its power of s and u times the azimuthal integral of its
+    // trigonometric monomial J[trig[c]], since x = s cos φ, y = s sin φ, z = u.
     const double s2 = s * s, s3 = s2 * s, u2 = u * u;
-    out[0] = J[0];
-    out[1] = s * J[1];
-    out[2] = s * J[2];
-    out[3] = u * J[0];
-    out[4] = s2 * J[3];
-    out[5] = s2 * J[4];
-    out[6] = s * u * J[1];
-    out[7] = s2 * J[5];
-    out[8] = s * u * J[2];
-    out[9] = u2 * J[0];
-    out[10] = s3 * J[6];
-    out[11] = s3 * J[7];
-    out[12] = s2 * u * J[3];
-    out[13] = s3 * J[8];
-    out[14] = s2 * u * J[4];
-    out[15] = s * u2 * J[1];
-    out[16] = s3 * J[9];
-    out[17] = s2 * u * J[5];
-    out[18] = s * u2 * J[2];
-    out[19] = u2 * u * J[0];
+    const std::array<double, 20> su = {1.0,    s,      s,  u,      s2,     s2,     s * u,
+                                       s2,     s * u,  u2, s3,     s3,     s2 * u, s3,
+                                       s2 * u, s * u2, s3, s2 * u, s * u2, u2 * u};
+    static constexpr std::array<int, 20> trig = {0, 1, 2, 0, 3, 4, 1, 5, 2, 0,
+                                                 6, 7, 3, 8, 4, 1, 9, 5, 2, 0};
+    for (int c = 0; c < 20; ++c)
+      out[c] = su[c] * J[trig[c]];
   }
 
   const std::vector<LocalCap>& caps() const { return caps_; }

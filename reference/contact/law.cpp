@@ -4,14 +4,23 @@
 
 namespace demkit::ref {
 
-PairLaw make_pair_law(const EepaParams& p) {
-  PairLaw l;
+namespace {
+
+// The EEPA law of p, for a pair or a wall (the same coefficients either way).
+ContactLaw eepa_law(const EepaParams& p) {
+  ContactLaw l;
   l.kind = LawKind::eepa;
   l.eepa = make_eepa_coeffs(p);
   l.tangential = p.mu > 0 && p.kt > 0;
   l.clamp_tension = l.eepa.clamp_tension;
   l.mu_r = p.mu_r;
   return l;
+}
+
+}  // namespace
+
+PairLaw make_pair_law(const EepaParams& p) {
+  return {eepa_law(p)};
 }
 
 PairLaw make_hertz_mindlin_pair_law(double G, double nu, double mu, double e) {
@@ -42,13 +51,7 @@ WallLaw make_linear_wall_law(const EepaParams& p) {
   if (p.k1 != p.k2 || p.f0 != 0 || p.kadh != 0)
     throw std::invalid_argument(
         "make_linear_wall_law: a wall law is elastic without adhesion (k1 = k2, f0 = kadh = 0)");
-  WallLaw l;
-  l.kind = LawKind::eepa;
-  l.eepa = make_eepa_coeffs(p);
-  l.tangential = p.mu > 0 && p.kt > 0;
-  l.clamp_tension = l.eepa.clamp_tension;
-  l.mu_r = p.mu_r;
-  return l;
+  return {eepa_law(p)};
 }
 
 }  // namespace demkit::ref

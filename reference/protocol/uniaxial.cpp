@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "reference/io/text.hpp"
+
 namespace demkit::ref::protocol {
 namespace {
 
@@ -18,11 +20,8 @@ using V3 = Eigen::Vector3d;
 constexpr std::uint64_t kStateMagic = 0x3158414955ull;  // "UIAX1"
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(double x) {
-  std::ostringstream o;
-  o.precision(4);
-  o << x;
-  return o.str();
+std::string fmt(double x) {  // 4 significant digits
+  return io::with_digits(x, 4);
 }
 
 }  // namespace

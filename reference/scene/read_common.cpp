@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "input/input_error.hpp"
+#include "reference/io/text.hpp"
 
 namespace demkit::ref::scene::detail {
 
@@ -12,10 +13,7 @@ using input::ObjectReader;
 using nlohmann::json;
 
 std::string num(double x) {
-  std::ostringstream o;
-  o.precision(6);
-  o << x;
-  return o.str();
+  return io::with_digits(x, 6);
 }
 
 std::string indexed(const std::string& field, std::size_t i) {

@@ -1,5 +1,8 @@
+#include <algorithm>
 #include <map>
-#include <set>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "input/input_error.hpp"
 #include "reference/scene/read_common.hpp"
@@ -11,31 +14,19 @@ namespace {
 using input::InputError;
 using input::ObjectReader;
 
-OutputColumn wall_column(OutputColumn col, const std::string& c, const std::string& name,
-                         const Scene& s, const std::string& where) {
-  static const std::set<std::string> f = {"load", "stress", "contacts", "x", "y",
-                                          "z",    "fx",     "fy",       "fz"};
-  const auto w = s.find_wall(name);
-  if (!w) throw InputError(where + ": \"" + c + "\": no wall named \"" + name + "\"");
-  if (!f.contains(col.field))
-    throw InputError(where + ": \"" + c +
-                     "\": wall fields are load, stress, contacts, x, y, z, fx, fy, fz");
-  col.kind = OutputColumn::Kind::wall;
-  col.index = static_cast<std::uint32_t>(*w);
-  return col;
-}
-
-OutputColumn body_column(OutputColumn col, const std::string& c, const std::string& name,
-                         const Scene& s, const std::string& where) {
-  static const std::set<std::string> f = {"x",  "y",  "z",  "vx", "vy", "vz",
-                                          "wx", "wy", "wz", "fx", "fy", "fz"};
-  const auto b = s.find_body(name);
-  if (!b) throw InputError(where + ": \"" + c + "\": no body named \"" + name + "\"");
-  if (!f.contains(col.field))
-    throw InputError(where + ": \"" + c +
-                     "\": body fields are x, y, z, vx, vy, vz, wx, wy, wz, fx, fy, fz");
-  col.kind = OutputColumn::Kind::body;
-  col.index = *b;
+// The column "wall:NAME.FIELD" or "body:NAME.FIELD" (kind "wall" or "body"), the object found
+// (index) or not, and the fields that kind of object has.
+OutputColumn object_column(OutputColumn col, const std::string& c, const char* kind,
+                           const std::string& name, std::optional<std::uint32_t> index,
+                           const std::vector<std::string>& fields, const std::string& where) {
+  if (!index) throw InputError(where + ": \"" + c + "\": no " + kind + " named \"" + name + "\"");
+  if (std::find(fields.begin(), fields.end(), col.field) == fields.end()) {
+    std::string list;
+    for (const std::string& f : fields)
+      list += (list.empty() ? "" : ", ") + f;
+    throw InputError(where + ": \"" + c + "\": " + kind + " fields are " + list);
+  }
+  col.index = *index;
   return col;
 }
 
@@ -61,7 +52,17 @@ OutputColumn read_column(const std::string& c, const Scene& s, const std::string
   if ((wall || body) && dot != std::string::npos && dot > 5) {
     const std::string name = c.substr(5, dot - 5);
     col.field = c.substr(dot + 1);
-    return wall ? wall_column(col, c, name, s, where) : body_column(col, c, name, s, where);
+    if (body) {
+      col.kind = OutputColumn::Kind::body;
+      return object_column(col, c, "body", name, s.find_body(name),
+                           {"x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz"},
+                           where);
+    }
+    col.kind = OutputColumn::Kind::wall;
+    const auto w = s.find_wall(name);
+    return object_column(col, c, "wall", name,
+                         w ? std::optional(static_cast<std::uint32_t>(*w)) : std::nullopt,
+                         {"load", "stress", "contacts", "x", "y", "z", "fx", "fy", "fz"}, where);
   }
   throw InputError(where + ": unknown column \"" + c +
                    "\" (t, step, kinetic_energy, potential_energy, coordination, "
