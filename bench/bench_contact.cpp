@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "bench/kernel_params.hpp"
 #include "reference/contact/eepa.hpp"
 
 using namespace demkit::ref;
@@ -25,13 +26,7 @@ static void run(benchmark::State& st, EepaParams p) {
 }
 
 static EepaParams base() {
-  EepaParams p;
-  p.k1 = 1000;
-  p.k2 = 3500;
-  p.f0 = -0.003;
-  p.e = 0.4;
-  p.kt = 2000.0 / 7;
-  return p;
+  return demkit::bench::kernel_eskal();
 }
 
 static void BM_eepa_n1(benchmark::State& st) {

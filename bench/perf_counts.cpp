@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "bench/bed.hpp"
+#include "bench/kernel_params.hpp"
 #include "reference/contact/eepa.hpp"
 #include "reference/contact/tangential.hpp"
 #include "reference/solver/solver.hpp"
@@ -52,14 +53,7 @@ struct Pad {
 }
 
 EepaParams eskal() {
-  EepaParams p;
-  p.k1 = 1000;
-  p.k2 = 3500;
-  p.f0 = -0.003;
-  p.e = 0.4;
-  p.kt = 2000.0 / 7;
-  p.mu = 0.5;
-  return p;
+  return bench::kernel_eskal();
 }
 
 // A loading / unloading / re-loading overlap path through every EEPA branch (4096 points).

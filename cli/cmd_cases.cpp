@@ -1,14 +1,13 @@
 // Case commands:
-//   demkit check CASE.json...                 run, compare with the golden (exit 0 pass, 1 fail, 2
-//   bad input) demkit run CASE.json [--out DIR]           run, print the quantities (JSON); --out
-//   also writes files
-//                                             (scene cases: the scene's CSV/VTK outputs in
-//                                             DIR/<case>/)
+//   demkit check CASE.json...                   run, compare with the golden (exit 0 pass, 1 fail,
+//                                               2 bad input)
+//   demkit run CASE.json [--out DIR]            run, print the quantities (JSON); --out also
+//                                               writes files (scene cases: the scene's CSV/VTK
+//                                               outputs in DIR/<case>/)
 //   demkit goldens --regenerate CASE... [--cases DIR] | --all   recompute goldens, print the diff
-//   demkit report --cases DIR --out DIR        run everything with convergence studies (for ./kit
-//   run);
-//                                             scene cases are run once each ("scene_cases" in
-//                                             summary.json)
+//   demkit report --cases DIR --out DIR         run everything with convergence studies (for
+//                                               ./kit run); scene cases are run once each
+//                                               ("scene_cases" in summary.json)
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -58,6 +57,14 @@ int check(const std::vector<std::string>& files) {
   return all ? 0 : 1;
 }
 
+// --jobs and --quiet, for a subcommand that may run uniaxial cases.
+void add_uniaxial_options(CLI::App* sub) {
+  sub->add_option("--jobs", cases::uniaxial_settings().jobs,
+                  "uniaxial cases: processes at a time (default: cores)");
+  sub->add_flag("--quiet", cases::uniaxial_settings().quiet,
+                "uniaxial cases: no progress on stderr");
+}
+
 }  // namespace
 
 void add_case_commands(CLI::App& app, Action& action) {
@@ -67,10 +74,7 @@ void add_case_commands(CLI::App& app, Action& action) {
 
   auto* chk = app.add_subcommand("check", "Run case(s) and compare with their goldens");
   chk->add_option("cases", files, "case JSON files")->required();
-  chk->add_option("--jobs", cases::uniaxial_settings().jobs,
-                  "uniaxial cases: processes at a time (default: cores)");
-  chk->add_flag("--quiet", cases::uniaxial_settings().quiet,
-                "uniaxial cases: no progress on stderr");
+  add_uniaxial_options(chk);
   chk->callback([&action] { action = [] { return check(files); }; });
 
   auto* run = app.add_subcommand("run", "Run a case and print its quantities");
@@ -78,10 +82,7 @@ void add_case_commands(CLI::App& app, Action& action) {
   run->add_option("--out", out_dir,
                   "also write <DIR>/<case>.json and the loop CSV (single cases) or the scene's "
                   "outputs (scene cases)");
-  run->add_option("--jobs", cases::uniaxial_settings().jobs,
-                  "uniaxial cases: processes at a time (default: cores)");
-  run->add_flag("--quiet", cases::uniaxial_settings().quiet,
-                "uniaxial cases: no progress on stderr");
+  add_uniaxial_options(run);
   run->callback([&action] {
     action = [] {
       const auto c = cases::load_case(files.at(0));
@@ -130,10 +131,7 @@ void add_case_commands(CLI::App& app, Action& action) {
   gold->add_option("cases", files, "case ids (single/<name>) or files");
   gold->add_option("--cases", cases_dir, "the cases/ directory");
   gold->add_flag("--all", all, "every case (all groups)");
-  gold->add_option("--jobs", cases::uniaxial_settings().jobs,
-                   "uniaxial cases: processes at a time (default: cores)");
-  gold->add_flag("--quiet", cases::uniaxial_settings().quiet,
-                 "uniaxial cases: no progress on stderr");
+  add_uniaxial_options(gold);
   gold->callback([&action] {
     action = [] {
       std::vector<std::string> list;

@@ -1,6 +1,8 @@
 #include "cases/lib/case_file.hpp"
 
 #include <filesystem>
+#include <initializer_list>
+#include <utility>
 
 #include "input/json_reader.hpp"
 
@@ -20,6 +22,12 @@ double positive(ObjectReader& r, const char* key) {
   const double x = r.number(key);
   if (!(x > 0)) r.fail(key, "must be > 0");
   return x;
+}
+
+// Required numbers > 0, read in the order given (the first bad one is the error).
+void read_positive(ObjectReader& r, std::initializer_list<std::pair<const char*, double*>> fields) {
+  for (const auto& [key, x] : fields)
+    *x = positive(r, key);
 }
 
 int positive_int(ObjectReader& r, const char* key) {
@@ -65,10 +73,7 @@ KindSpec read_kind(const std::string& kind, ObjectReader& r, const std::string& 
   if (kind == "tangential") {
     TangentialSpec s;
     s.body = law_block(r, true);
-    s.load_to = positive(r, "load_to");
-    s.hold = positive(r, "hold");
-    s.v_t = positive(r, "v_t");
-    s.dt = positive(r, "dt");
+    read_positive(r, {{"load_to", &s.load_to}, {"hold", &s.hold}, {"v_t", &s.v_t}, {"dt", &s.dt}});
     s.steps = positive_int(r, "steps");
     return s;
   }
@@ -76,10 +81,8 @@ KindSpec read_kind(const std::string& kind, ObjectReader& r, const std::string& 
     RollingSpec s;
     s.body = law_block(r, false);
     if (!s.body.radius) r.fail("law", "rolling cases need law.radius");
-    s.delta = positive(r, "delta");
-    s.omega0 = positive(r, "omega0");
-    s.inertia = positive(r, "inertia");
-    s.dt = positive(r, "dt");
+    read_positive(
+        r, {{"delta", &s.delta}, {"omega0", &s.omega0}, {"inertia", &s.inertia}, {"dt", &s.dt}});
     s.steps = positive_int(r, "steps");
     return s;
   }
@@ -88,9 +91,7 @@ KindSpec read_kind(const std::string& kind, ObjectReader& r, const std::string& 
     ObjectReader h(r.value("hertz_mindlin"), r.field("hertz_mindlin"));
     s.hm = input::read_hertz_mindlin(h);
     h.finish();
-    s.mass = positive(r, "mass");
-    s.radius = positive(r, "radius");
-    s.v0 = positive(r, "v0");
+    read_positive(r, {{"mass", &s.mass}, {"radius", &s.radius}, {"v0", &s.v0}});
     s.dt_factor = r.has("dt_factor") ? positive(r, "dt_factor") : 0.01;
     return s;
   }

@@ -18,6 +18,13 @@ using input::ObjectReader;
 using nlohmann::json;
 using namespace scene_view;
 
+TruthValue truth(double value, std::string why) {
+  TruthValue t;
+  t.value = value;
+  t.why = std::move(why);
+  return t;
+}
+
 class Based : public Truth {
 public:
   explicit Based(std::string where) : where_(std::move(where)) {}
@@ -46,15 +53,14 @@ public:
     const auto& r = c.result;
     if (r.stuck)
       throw InputError(where_ + ": the oracle says the bodies stick (no " + output_ + ")");
-    TruthValue t;
-    t.value = output_ == "restitution"    ? r.restitution
-              : output_ == "contact_time" ? r.contact_time
-              : output_ == "max_overlap"  ? r.max_overlap
-                                          : c.contacts * r.max_force;
-    t.why = "oracle: " +
+    return truth(
+        output_ == "restitution"    ? r.restitution
+        : output_ == "contact_time" ? r.contact_time
+        : output_ == "max_overlap"  ? r.max_overlap
+                                    : c.contacts * r.max_force,
+        "oracle: " +
             std::string(c.hertz ? "oracles::hertz_mindlin_collision" : "oracles::collide") + " (" +
-            c.law_text + ", v0 = " + num(c.v0) + " m/s)";
-    return t;
+            c.law_text + ", v0 = " + num(c.v0) + " m/s)");
   }
 
 private:
@@ -113,12 +119,10 @@ public:
       }
     }
     const auto h = oracles::hertz_impact(E, R, m, ap.v0);
-    TruthValue t;
-    t.value = output_ == "contact_time"  ? h.contact_time
-              : output_ == "max_overlap" ? h.max_overlap
-                                         : h.max_force;
-    t.why = kForm + law + ", v0 = " + num(ap.v0) + " m/s";
-    return t;
+    return truth(output_ == "contact_time"  ? h.contact_time
+                 : output_ == "max_overlap" ? h.max_overlap
+                                            : h.max_force,
+                 kForm + law + ", v0 = " + num(ap.v0) + " m/s");
   }
 
 private:
@@ -162,10 +166,7 @@ public:
       : ImpactOf(r, s, std::move(where), false) {}
   TruthValue evaluate(const Scene& s) const override {
     const SlidingAnswer a = sliding_impact(s, between_, q_, where_);
-    TruthValue t;
-    t.value = a.value;
-    t.why = a.why;
-    return t;
+    return truth(a.value, a.why);
   }
 };
 
@@ -187,6 +188,12 @@ public:
     in.position = B.position[a];
     in.velocity = B.velocity[a];
     in.omega = B.omega[a];
+    auto law = [&in](double E_star, double G_star, double e, double mu) {  // SPEC §4 contact
+      in.E_star = E_star;
+      in.G_star = G_star;
+      in.e = e;
+      in.mu = mu;
+    };
     if (between_.wall) {
       const auto& w = s.wall_blocks[between_.w];
       const auto& g = sys.walls.geometry[between_.w];
@@ -197,10 +204,8 @@ public:
       const auto& hm = *w.hertz_mindlin;
       in.wall = true;
       in.wall_normal = g.normal;
-      in.E_star = e_star_of(hm);
-      in.G_star = oracles::effective_shear_modulus(hm.G, hm.nu, hm.G_wall, hm.nu_wall);
-      in.e = hm.e;
-      in.mu = hm.mu_wall;
+      law(e_star_of(hm), oracles::effective_shear_modulus(hm.G, hm.nu, hm.G_wall, hm.nu_wall), hm.e,
+          hm.mu_wall);
     } else {
       const std::uint32_t b = between_.b;
       const auto sb = spheres_of(sys, b);
@@ -212,21 +217,11 @@ public:
       in.wall = false;
       in.target_position = B.position[b];
       in.target_radius = sys.spheres.radius[sb[0]];
-      in.E_star = e_star_of_pair(*hm);
-      in.G_star = oracles::effective_shear_modulus(hm->G, hm->nu, hm->G, hm->nu);
-      in.e = hm->e;
-      in.mu = hm->mu;
+      law(e_star_of_pair(*hm), oracles::effective_shear_modulus(hm->G, hm->nu, hm->G, hm->nu),
+          hm->e, hm->mu);
     }
-    ObliqueQuery q;
-    q.of = q_.of;
-    q.along = q_.along;
-    q.normal = q_.normal;
-    q.tangent = q_.tangent;
-    const ObliqueAnswer ans = oblique_truth(in, q, where_);
-    TruthValue t;
-    t.value = ans.value;
-    t.why = ans.why;
-    return t;
+    const ObliqueAnswer ans = oblique_truth(in, {q_.of, q_.along, q_.normal, q_.tangent}, where_);
+    return truth(ans.value, ans.why);
   }
 };
 
@@ -297,10 +292,8 @@ public:
   }
   TruthValue evaluate(const Scene& s) const override {
     const auto& B = s.system.bodies;
-    TruthValue t;
-    t.value = (of_ == "velocity" ? B.velocity[body_] : B.omega[body_]).dot(along_);
-    t.why = "closed form: unchanged from the initial " + of_;
-    return t;
+    return truth((of_ == "velocity" ? B.velocity[body_] : B.omega[body_]).dot(along_),
+                 "closed form: unchanged from the initial " + of_);
   }
 
 private:
@@ -317,10 +310,8 @@ public:
     double W = 0;
     for (std::size_t b = 0; b < B.size(); ++b)
       if (std::isfinite(B.mass[b])) W += B.mass[b];
-    TruthValue t;
-    t.value = W * s.system.gravity.norm();
-    t.why = "closed form: total weight sum m |g| of the free bodies (static equilibrium)";
-    return t;
+    return truth(W * s.system.gravity.norm(),
+                 "closed form: total weight sum m |g| of the free bodies (static equilibrium)");
   }
 };
 
@@ -328,10 +319,7 @@ public:
 class Zero : public Truth {
 public:
   TruthValue evaluate(const Scene&) const override {
-    TruthValue t;
-    t.value = 0;
-    t.why = "conservation law: the exact value is 0";
-    return t;
+    return truth(0, "conservation law: the exact value is 0");
   }
 };
 
@@ -340,10 +328,7 @@ class Published : public Truth {
 public:
   explicit Published(ObjectReader& r) : value_(r.number("value")), source_(r.string("source")) {}
   TruthValue evaluate(const Scene&) const override {
-    TruthValue t;
-    t.value = value_;
-    t.why = "published: " + source_;
-    return t;
+    return truth(value_, "published: " + source_);
   }
 
 private:
