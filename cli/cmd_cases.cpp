@@ -5,6 +5,7 @@
 //                                             (scene cases: the scene's CSV/VTK outputs in
 //                                             DIR/<case>/)
 //   demkit goldens --regenerate CASE... [--cases DIR] | --all   recompute goldens, print the diff
+//   demkit goldens --regenerate CASE --from-result DIR/result.json   (uniaxial: no re-run)
 //   demkit report --cases DIR --out DIR        run everything with convergence studies (for ./kit
 //   run);
 //                                             scene cases are run once each ("scene_cases" in
@@ -64,6 +65,7 @@ void add_case_commands(CLI::App& app, Action& action) {
   static std::vector<std::string> files;
   static std::string out_dir, cases_dir = "cases";
   static bool regenerate = false, all = false;
+  static std::string from_result;
 
   auto* chk = app.add_subcommand("check", "Run case(s) and compare with their goldens");
   chk->add_option("cases", files, "case JSON files")->required();
@@ -130,6 +132,8 @@ void add_case_commands(CLI::App& app, Action& action) {
   gold->add_option("cases", files, "case ids (single/<name>) or files");
   gold->add_option("--cases", cases_dir, "the cases/ directory");
   gold->add_flag("--all", all, "every case (all groups)");
+  gold->add_option("--from-result", from_result,
+                   "uniaxial: the golden from a run's result.json (one case, no re-run)");
   gold->add_option("--jobs", cases::uniaxial_settings().jobs,
                    "uniaxial cases: processes at a time (default: cores)");
   gold->add_flag("--quiet", cases::uniaxial_settings().quiet,
@@ -141,9 +145,13 @@ void add_case_commands(CLI::App& app, Action& action) {
       for (const auto& a : files)
         list.push_back(resolve_case(a, cases_dir));
       if (list.empty()) throw input::InputError("goldens: name at least one case, or --all");
+      if (!from_result.empty() && list.size() != 1)
+        throw input::InputError("goldens: --from-result: name exactly one case");
       for (const auto& f : list) {
         const auto c = cases::load_case(f);
-        const json g = cases::make_golden(c);
+        const json g = from_result.empty()
+                           ? cases::make_golden(c)
+                           : cases::make_golden_from_result(c, input::load_json_file(from_result));
         json old;
         if (fs::exists(c.golden_file())) old = input::load_json_file(c.golden_file());
         std::cout << "== " << c.id << " -> " << c.golden_file() << "\n";

@@ -148,6 +148,12 @@ double observed_order(const ConvergencePoint& coarse, const ConvergencePoint& fi
   return std::log(ea / eb) / std::log(coarse.dt_factor / fine.dt_factor);
 }
 
+json make_golden_from_result(const Case& c, const json& result) {
+  if (const auto* s = std::get_if<UniaxialSpec>(&c.spec))
+    return uniaxial_golden_from_result(c, *s, result);
+  throw input::InputError("--from-result: " + c.id + ": only uniaxial cases");
+}
+
 json make_golden(const Case& c) {
   if (const auto* s = std::get_if<SceneSpec>(&c.spec)) return make_scene_golden(c, *s);
   if (const auto* s = std::get_if<UniaxialSpec>(&c.spec)) return make_uniaxial_golden(c, *s);

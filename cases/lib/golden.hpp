@@ -47,5 +47,7 @@ double observed_order(const ConvergencePoint& coarse, const ConvergencePoint& fi
 
 // Builds the golden of a case (oracle values, tolerances with their reasons).
 nlohmann::json make_golden(const Case& c);
+// Uniaxial cases only: the golden from a run's result.json (`goldens --from-result`).
+nlohmann::json make_golden_from_result(const Case& c, const nlohmann::json& result);
 
 }  // namespace demkit::cases

@@ -31,10 +31,6 @@ struct Fields {
     x = r.number_or(key, x);
     echo[key] = x;
   }
-  void positive(const char* key, double& x) {
-    num(key, x);
-    if (!(x > 0)) r.fail(key, "must be > 0");
-  }
 };
 
 ObjectReader sub(ObjectReader& top, const char* key) {
@@ -184,27 +180,63 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
     }
   }
   echo["seeds"] = p.seeds;
-  {
-    Fields f{sub(top, "particle")};
-    f.positive("diameter", p.particle_diameter);
-    f.num("centre_distance", p.centre_distance);
-    f.positive("density", p.density);
-    if (!(p.centre_distance >= 0 && p.centre_distance < p.particle_diameter))
-      f.r.fail("centre_distance", "must be in [0, diameter)");
-    f.r.finish();
-    echo["particle"] = f.echo;
-  }
+  // The numbers of the sub-objects "particle", "geometry" and "stages", by name (unknown keys
+  // are errors); each echoed into result.json as used.
   {
     auto& g = p.geometry;
-    Fields f{sub(top, "geometry")};
-    f.positive("mould_radius", g.mould_radius);
-    f.positive("rain_margin", g.rain_margin);
-    f.positive("rain_solid_fraction", g.rain_solid_fraction);
-    f.positive("mould_above_rain", g.mould_above_rain);
-    f.positive("platen_radius", g.platen_radius);
-    f.positive("platen_gap", g.platen_gap);
-    f.r.finish();
-    echo["geometry"] = f.echo;
+    auto& st = p.stages;
+    enum Rule { any, positive, non_negative };
+    struct Number {
+      const char* section;
+      const char* key;
+      double* x;
+      Rule rule;
+    };
+    const Number numbers[] = {
+        {"particle", "diameter", &p.particle_diameter, positive},
+        {"particle", "centre_distance", &p.centre_distance, any},
+        {"particle", "density", &p.density, positive},
+        {"geometry", "mould_radius", &g.mould_radius, positive},
+        {"geometry", "rain_margin", &g.rain_margin, positive},
+        {"geometry", "rain_solid_fraction", &g.rain_solid_fraction, positive},
+        {"geometry", "mould_above_rain", &g.mould_above_rain, positive},
+        {"geometry", "platen_radius", &g.platen_radius, positive},
+        {"geometry", "platen_gap", &g.platen_gap, positive},
+        {"stages", "consolidation_speed", &st.consolidation_speed, positive},
+        {"stages", "unconfined_speed", &st.unconfined_speed, positive},
+        {"stages", "relax_time", &st.relax_time, non_negative},
+        {"stages", "settle_ke_pe", &st.settle_ke_pe, positive},
+        {"stages", "settle_z_change", &st.settle_z_change, positive},
+        {"stages", "settle_window", &st.settle_window, positive},
+        {"stages", "settle_check_interval", &st.settle_check_interval, positive},
+        {"stages", "fill_max_time", &st.fill_max_time, positive},
+        {"stages", "drop_fraction", &st.drop_fraction, positive},
+        {"stages", "post_peak_strain", &st.post_peak_strain, positive},
+        {"stages", "max_strain", &st.max_strain, positive},
+        {"stages", "peak_arm_stress", &st.peak_arm_stress, any},
+        {"stages", "eta_f_stress", &st.eta_f_stress, positive},
+        {"stages", "eta_f_stress_alt", &st.eta_f_stress_alt, positive},
+        {"stages", "inertial_min_stress", &st.inertial_min_stress, positive},
+        {"stages", "inertial_limit", &st.inertial_limit, positive},
+        {"stages", "rumpf_diameter", &st.rumpf_diameter, positive},
+        {"stages", "sample_interval", &st.sample_interval, positive},
+        {"stages", "balance_rel_tol", &st.balance_rel_tol, positive},
+        {"stages", "balance_window", &st.balance_window, positive},
+    };
+    for (const std::string section : {"particle", "geometry", "stages"}) {
+      Fields f{sub(top, section.c_str())};
+      for (const auto& n : numbers) {
+        if (section != n.section) continue;
+        f.num(n.key, *n.x);
+        if (n.rule == positive && !(*n.x > 0)) f.r.fail(n.key, "must be > 0");
+        if (n.rule == non_negative && !(*n.x >= 0)) f.r.fail(n.key, "must be >= 0");
+      }
+      if (section == "particle" &&
+          !(p.centre_distance >= 0 && p.centre_distance < p.particle_diameter))
+        f.r.fail("centre_distance", "must be in [0, diameter)");
+      f.r.finish();
+      echo[section] = f.echo;
+    }
   }
   {
     ObjectReader w = sub(top, "walls");
@@ -214,33 +246,6 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
     p.top = wall_block(w, "top", p.top, we);
     w.finish();
     echo["walls"] = we;
-  }
-  {
-    auto& st = p.stages;
-    Fields f{sub(top, "stages")};
-    f.positive("consolidation_speed", st.consolidation_speed);
-    f.positive("unconfined_speed", st.unconfined_speed);
-    f.num("relax_time", st.relax_time);
-    f.positive("settle_ke_pe", st.settle_ke_pe);
-    f.positive("settle_z_change", st.settle_z_change);
-    f.positive("settle_window", st.settle_window);
-    f.positive("settle_check_interval", st.settle_check_interval);
-    f.positive("fill_max_time", st.fill_max_time);
-    f.positive("drop_fraction", st.drop_fraction);
-    f.positive("post_peak_strain", st.post_peak_strain);
-    f.positive("max_strain", st.max_strain);
-    f.num("peak_arm_stress", st.peak_arm_stress);
-    f.positive("eta_f_stress", st.eta_f_stress);
-    f.positive("eta_f_stress_alt", st.eta_f_stress_alt);
-    f.positive("inertial_min_stress", st.inertial_min_stress);
-    f.positive("inertial_limit", st.inertial_limit);
-    f.positive("rumpf_diameter", st.rumpf_diameter);
-    f.positive("sample_interval", st.sample_interval);
-    f.positive("balance_rel_tol", st.balance_rel_tol);
-    f.positive("balance_window", st.balance_window);
-    if (!(st.relax_time >= 0)) f.r.fail("relax_time", "must be >= 0");
-    f.r.finish();
-    echo["stages"] = f.echo;
   }
   if (top.has("dt") && top.has("dt_factor")) top.fail("dt", "give at most one of dt and dt_factor");
   if (top.has("dt")) {
@@ -440,8 +445,16 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
 }
 
 json make_uniaxial_golden(const Case& c, const UniaxialSpec& s) {
-  const CaseResult r = run_case(c);
-  const auto& res = r.extra;
+  return uniaxial_golden_from_result(c, s, run_case(c).extra);
+}
+
+json uniaxial_golden_from_result(const Case& c, const UniaxialSpec& s, const json& res) {
+  if (!res.is_object() || res.value("case", std::string()) != c.id || !res.contains("parameters"))
+    throw input::InputError("--from-result: case: the result is not one of " + c.id);
+  if (res["parameters"] != s.resolved)
+    throw input::InputError("--from-result: parameters: the result was run with other "
+                            "parameters than " +
+                            c.file + " has now");
   const std::size_t n = s.params.seeds.size();
   json qs = json::object();
   auto add = [&](const std::string& name, const json& st) {
@@ -458,6 +471,8 @@ json make_uniaxial_golden(const Case& c, const UniaxialSpec& s) {
                     "the physics, not of the packing)",
                     n, st["per_seed"].dump().c_str(), s.golden_k, st["sd"].get<double>());
       e["why"] = why;
+    } else if (name.rfind("strain_at_peak", 0) == 0) {
+      return;  // see the golden's "one_seed" note
     } else {
       e["rel_tol"] = 0.1;
       e["why"] = "regression value of one seed (" + st["per_seed"].dump() +
@@ -474,6 +489,15 @@ json make_uniaxial_golden(const Case& c, const UniaxialSpec& s) {
   g["quantities"] = qs;
   g["oracle_rel_tol"] = 1e-9;
   g["produced_by"] = "./kit goldens --regenerate " + c.id;
+  if (n == 1)
+    g["one_seed"] =
+        "one seed: no scatter measured, so every quantity gets 10 % relative (3x the paper's "
+        "repeatability COV of 3.4 %) and strain_at_peak has no golden: the peak's strain is the "
+        "most packing-dependent quantity (COV 53 % at 16 kPa over the reduced case's 3 seeds), so "
+        "a one-seed value cannot carry a tolerance that could fail for a reason";
+  if (res.contains("wall_seconds"))
+    g["source_run"] = {{"wall_seconds", res["wall_seconds"]},
+                       {"sphere_steps", res["timing"]["sphere_steps"]}};
   return g;
 }
 

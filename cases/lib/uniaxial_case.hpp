@@ -56,5 +56,9 @@ UniaxialSpec read_uniaxial_spec(input::ObjectReader& top, const std::string& fil
 CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOptions& opt);
 
 nlohmann::json make_uniaxial_golden(const Case& c, const UniaxialSpec& s);
+// The same golden from the result.json of an earlier `demkit run CASE --out DIR` (no re-run);
+// InputError when the result is of another case or of other parameters.
+nlohmann::json uniaxial_golden_from_result(const Case& c, const UniaxialSpec& s,
+                                           const nlohmann::json& result);
 
 }  // namespace demkit::cases

@@ -227,9 +227,7 @@ void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext&
                {"ke_pe", f.ke_pe},
                {"z_change", f.z_change},
                {"highest", f.highest},
-               {"steps", f.steps},
-               {"rain_top", t.layout().rain_top},
-               {"mould_top", t.layout().mould_top}};
+               {"steps", f.steps}};  // the layout (rain_top, mould_top, ...): result.json geometry
   const std::uint64_t fill_steps = t.solver().steps();
   json levels = json::array();
   if (!s.branching) {

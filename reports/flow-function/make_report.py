@@ -1,0 +1,539 @@
+#!/usr/bin/env python3
+"""Writes reports/flow-function.md and its PNG plots from the outputs of uniaxial runs
+(`demkit run cases/uniaxial/<name>.json --out RUNS/<name>`: RUNS/<name>/result.json and the
+per-seed CSV curves; RUNS/<name>/meta.json from run_case.sh: command, machine, load).
+
+    /usr/bin/python3 reports/flow-function/make_report.py [--runs DIR] [--out FILE]
+
+Defaults: --runs reports/flow-function/runs, --out reports/flow-function.md (plots next to this
+script). Every number of the report is read from those files; a run that is missing is reported
+as missing. Called by `./kit run`. Debian's /usr/bin/python3 (matplotlib, numpy)."""
+import argparse
+import csv
+import glob
+import json
+import math
+import os
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+PAPER_SIZE = ["eskal-flow-function", "repeatability", "no-adhesion", "elastic",
+              "fig22-case1-eq13", "fig22-case1-total-normal", "fig22-case2-eq13",
+              "fig22-case2-total-normal", "k2-scan-1.25kN", "k2-scan-2kN", "k2-scan-5kN",
+              "k2-scan-10kN", "k2-scan-100kN"]
+DT_POINTS = ["dt-0.3", "dt-0.2", "dt-0.1", "dt-0.05", "dt-2e-6s", "half-speed"]
+TOL = 0.15  # a paper comparison differing by more than this needs its cause (issue 8 item 8)
+
+
+# ---------------------------------------------------------------- reading
+def load_runs(runs):
+    out = {}
+    for res in sorted(glob.glob(os.path.join(runs, "*", "result.json"))):
+        d = os.path.dirname(res)
+        name = os.path.basename(d)
+        with open(res) as f:
+            r = json.load(f)
+        meta = {}
+        if os.path.exists(os.path.join(d, "meta.json")):
+            with open(os.path.join(d, "meta.json")) as f:
+                meta = json.load(f)
+        r["_dir"], r["_meta"] = d, meta
+        r["_reduced"] = r["parameters"]["particles"] < 2200
+        out[name] = r
+    return out
+
+
+def read_csv(path):
+    if not os.path.exists(path):
+        return None
+    cols = {}
+    with open(path) as f:
+        for row in csv.DictReader(f):
+            for k, v in row.items():
+                cols.setdefault(k, []).append(float(v))
+    return {k: np.array(v) for k, v in cols.items()}
+
+
+def kpa(s):
+    return f"{s / 1000:g}"
+
+
+def level_dir(r, seed, sigma1):
+    return os.path.join(r["_dir"], f"seed{seed}", f"sigma{kpa(sigma1)}kPa")
+
+
+def mean(st):
+    return st["mean"] if st and st.get("mean") is not None else float("nan")
+
+
+def fmt(x, p=3):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "–"
+    return f"{x:.{p}g}"
+
+
+def label(name, r):
+    return name + (" [reduced size]" if r["_reduced"] else "")
+
+
+def flow(r):
+    s1 = np.array([e["sigma1"] for e in r["flow_function"]])
+    su = np.array([mean(e["sigma_u"]) for e in r["flow_function"]])
+    sd = np.array([e["sigma_u"]["sd"] if e["sigma_u"]["sd"] is not None else 0.0
+                   for e in r["flow_function"]])
+    return s1, su, sd
+
+
+def cpu_seconds(r):
+    return r["timing"]["task_seconds"]
+
+
+# ---------------------------------------------------------------- plots
+def savefig(fig, name, outdir):
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, name), dpi=90)
+    plt.close(fig)
+    return name
+
+
+def plot_flow_functions(runs, outdir):
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    shown = 0
+    for name, r in runs.items():
+        if len(r["flow_function"]) < 2:
+            continue
+        s1, su, sd = flow(r)
+        ax.errorbar(s1 / 1e3, su / 1e3, yerr=sd / 1e3, marker="o", capsize=3,
+                    label=label(name, r))
+        shown += 1
+    if not shown:
+        plt.close(fig)
+        return None
+    ax.set_xlabel("consolidation stress σ1 (kPa)")
+    ax.set_ylabel("unconfined strength σu (kPa)")
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7)
+    ax.set_title("flow functions (error bars: sample sd over seeds)")
+    return savefig(fig, "flow-functions.png", outdir)
+
+
+def plot_curves(name, r, outdir):
+    """σa–εa confined and unconfined, η–σa, Z and f_at against εa for every level of seed 1."""
+    seed = r["seeds"][0]["seed"]
+    levels = [e["sigma1"] for e in r["flow_function"]]
+    fig, axs = plt.subplots(2, 3, figsize=(15, 8))
+    cmap = plt.get_cmap("viridis")
+    any_curve = False
+    for i, s1 in enumerate(levels):
+        c = cmap(i / max(1, len(levels) - 1))
+        d = level_dir(r, seed, s1)
+        conf, unl, unc = (read_csv(os.path.join(d, f)) for f in
+                          ("confined.csv", "unloading.csv", "unconfined.csv"))
+        lab = f"σ1 = {kpa(s1)} kPa"
+        if conf is not None:
+            any_curve = True
+            axs[0, 0].plot(conf["eps_a"], conf["sigma_a"] / 1e3, color=c, label=lab)
+            axs[0, 2].plot(conf["sigma_a"] / 1e3, conf["eta"], color=c, label=lab)
+            axs[1, 0].plot(conf["eps_a"], conf["Z"], color=c, ls="-")
+            axs[1, 1].plot(conf["eps_a"], conf["f_at"] * 1e3, color=c, ls="-")
+        if unl is not None and conf is not None:
+            # unloading strain continues the loading's (same reference height H0)
+            h0 = conf["H"][0] / (1 - conf["eps_a"][0]) if len(conf["H"]) else float("nan")
+            e_unl = (h0 - unl["H"]) / h0
+            axs[0, 0].plot(e_unl, unl["sigma_a"] / 1e3, color=c, ls="--")
+            axs[0, 2].plot(unl["sigma_a"] / 1e3, unl["eta"], color=c, ls="--")
+        if unc is not None:
+            m = unc["stage"] == 4
+            axs[0, 1].plot(unc["eps_a"][m], unc["sigma_a"][m] / 1e3, color=c, label=lab)
+            axs[1, 0].plot(unc["eps_a"][m], unc["Z"][m], color=c, ls=":")
+            axs[1, 1].plot(unc["eps_a"][m], unc["f_at"][m] * 1e3, color=c, ls=":")
+            axs[1, 2].plot(unc["eps_a"][m], unc["eta"][m], color=c, label=lab)
+    if not any_curve:
+        plt.close(fig)
+        return None
+    axs[0, 0].set(xlabel="εa", ylabel="σa (kPa)", title="confined: loading (—), unloading (--)")
+    axs[0, 1].set(xlabel="εa (unconfined)", ylabel="σa (kPa)", title="unconfined compression")
+    axs[0, 2].set(xlabel="σa (kPa)", ylabel="porosity η", title="η against σa (confined)")
+    axs[1, 0].set(xlabel="εa", ylabel="Z", title="Z: confined (—), unconfined (···)")
+    axs[1, 1].set(xlabel="εa", ylabel="f_at (mN)",
+                  title="mean tensile contact force: confined (—), unconfined (···)")
+    axs[1, 2].set(xlabel="εa (unconfined)", ylabel="porosity η", title="η, unconfined")
+    axs[0, 1].set_ylim(bottom=0)
+    for ax in (axs[0, 0], axs[0, 1], axs[0, 2]):
+        ax.legend(fontsize=7)
+    fig.suptitle(f"{label(name, r)}, seed {seed}")
+    return savefig(fig, f"curves-{name}.png", outdir)
+
+
+def rumpf_points(runs):
+    xs, ys, who = [], [], []
+    for name, r in runs.items():
+        for e in r["flow_function"]:
+            for x, y in zip(e["rumpf_x"]["per_seed"], e["rumpf"]["per_seed"]):
+                if x is not None and y is not None:
+                    xs.append(x)
+                    ys.append(y)
+                    who.append(name)
+    return np.array(xs), np.array(ys), who
+
+
+def linear_fit(x, y):
+    if len(x) < 3:
+        return None
+    a, b = np.polyfit(x, y, 1)
+    res = y - (a * x + b)
+    r2 = 1 - np.sum(res ** 2) / np.sum((y - y.mean()) ** 2)
+    return a, b, r2
+
+
+def plot_rumpf(runs, outdir):
+    x, y, who = rumpf_points(runs)
+    fit = linear_fit(x, y)
+    if fit is None:
+        return None, None
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for name in sorted(set(who)):
+        m = np.array([w == name for w in who])
+        ax.plot(x[m], y[m], "o", label=label(name, runs[name]))
+    xx = np.linspace(x.min(), x.max(), 10)
+    ax.plot(xx, fit[0] * xx + fit[1], "k-",
+            label=f"fit: {fit[0]:.3g} x + {fit[1]:.3g}, R² = {fit[2]:.3f}")
+    ax.set_xlabel("(1 − ηc) Z")
+    ax.set_ylabel("σu d² / f_atp")
+    ax.set_title("Rumpf plot (paper eq. 20, Fig. 21); d = 1 mm")
+    ax.legend(fontsize=7)
+    return savefig(fig, "rumpf.png", outdir), fit
+
+
+def plot_fig22(runs, outdir):
+    pairs = [("fig22-case1-eq13", "fig22-case1-total-normal"),
+             ("fig22-case2-eq13", "fig22-case2-total-normal")]
+    have = [p for p in pairs if p[0] in runs or p[1] in runs]
+    if not have:
+        return None
+    fig, axs = plt.subplots(1, len(have), figsize=(6 * len(have), 4.2), squeeze=False)
+    for ax, pair in zip(axs.flat, have):
+        for name, ls in zip(pair, ("-", "--")):
+            if name not in runs:
+                continue
+            r = runs[name]
+            s1 = r["flow_function"][0]["sigma1"]
+            seed = r["seeds"][0]["seed"]
+            unc = read_csv(os.path.join(level_dir(r, seed, s1), "unconfined.csv"))
+            if unc is None:
+                continue
+            m = unc["stage"] == 4
+            ax.plot(unc["eps_a"][m], unc["sigma_a"][m] / 1e3, ls=ls,
+                    label=f"{name}: σu = {mean(r['flow_function'][0]['sigma_u']) / 1e3:.2f} kPa")
+        ax.set(xlabel="εa (unconfined)", ylabel="σa (kPa)",
+               title=pair[0].split("-")[1] + ": friction limit eq13 (—) vs total-normal (--)")
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=7)
+    return savefig(fig, "fig22.png", outdir)
+
+
+def dt_study(runs):
+    """Rows per study point: name, dt, dt in sqrt(m/k2) units, CPU-s per seed, per level stats."""
+    rows = []
+    for name in DT_POINTS:
+        if name not in runs:
+            continue
+        r = runs[name]
+        n = len(r["seeds"])
+        row = {"name": name, "dt": r["dt"],
+               "dt_units": r["dt"] / r["dt_report"]["pair_scale_sqrt_m_over_k2"],
+               "speed": r["parameters"]["stages"]["consolidation_speed"],
+               "cpu_per_seed": cpu_seconds(r) / n,
+               "sphere_steps_per_seed": r["timing"]["sphere_steps"] / n, "levels": {}}
+        for e in r["flow_function"]:
+            row["levels"][e["sigma1"]] = {k: e[k] for k in ("sigma_u", "porosity_c")}
+        rows.append(row)
+    return rows
+
+
+def plot_dt_front(rows, outdir):
+    ref = [r for r in rows if r["name"] == "dt-2e-6s"] or \
+        [min(rows, key=lambda r: r["dt"])] if rows else []
+    if not rows or not ref:
+        return None, None
+    ref = ref[0]
+    levels = sorted(ref["levels"])
+    fig, axs = plt.subplots(2, len(levels), figsize=(6 * len(levels), 8), squeeze=False)
+    for j, s1 in enumerate(levels):
+        for i, (q, qname) in enumerate((("sigma_u", "σu"), ("porosity_c", "ηc"))):
+            ax = axs[i, j]
+            rv = ref["levels"][s1][q]
+            band = rv["sd"] / rv["mean"] if rv["sd"] else 0
+            xs = [r["cpu_per_seed"] for r in rows]
+            ax.axhspan(0, band * 100, color="0.85",
+                       label=f"seed scatter: sd/mean of the reference ({band * 100:.2g} %)")
+            for r in rows:
+                v = r["levels"].get(s1, {}).get(q)
+                if not v or v["mean"] is None:
+                    continue
+                err = abs(v["mean"] - rv["mean"]) / rv["mean"] * 100
+                sd = (v["sd"] or 0) / rv["mean"] * 100
+                mk = "s" if r["name"] == "half-speed" else "o"
+                ax.errorbar(r["cpu_per_seed"], err, yerr=sd, marker=mk, capsize=3, ls="none",
+                            label=f"{r['name']} (Δt = {r['dt_units']:.3g} √(m/k2))")
+            ax.set_xscale("log")
+            ax.set_xlim(min(xs) / 1.5, max(xs) * 1.5)
+            ax.set_ylim(bottom=0)
+            ax.set(xlabel="task-seconds per seed (fill + path + both levels, under load)",
+                   ylabel=f"|{qname} − {qname}(ref)| / {qname}(ref) (%)",
+                   title=f"{qname} at σ1 = {kpa(s1)} kPa; ref = {ref['name']}")
+            ax.legend(fontsize=6)
+    return savefig(fig, "dt-front.png", outdir), ref
+
+
+# ---------------------------------------------------------------- report
+def run_table(runs):
+    lines = ["| run | size | seeds | σ1 levels (kPa) | Δt (s) | wall (s) | task-seconds "
+             "| sphere-steps per task-second | load at start → end | command |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for name, r in runs.items():
+        m = r["_meta"]
+        p = r["parameters"]
+        lines.append(
+            f"| {name} | {'reduced (' if r['_reduced'] else 'paper ('}{p['particles']}) "
+            f"| {len(r['seeds'])} | {', '.join(kpa(s) for s in p['sigma1'])} | {r['dt']:.3g} "
+            f"| {r['wall_seconds']:.0f} | {cpu_seconds(r):.0f} "
+            f"| {r['timing']['sphere_steps_per_second_per_process']:.3g} "
+            f"| {m.get('load_start', '?')} → {m.get('load_end', '?')} "
+            f"| `{m.get('command', '?')}` |")
+    return lines
+
+
+def cmp_row(what, ours, paper, src, cause):
+    if ours is None or not math.isfinite(ours):
+        return f"| {what} | not run | {paper} | – | {src} |"
+    if isinstance(paper, (int, float)):
+        diff = (ours - paper) / paper
+        flag = " **> 15 %**" if abs(diff) > TOL else ""
+        return (f"| {what} | {ours:.3g} | {paper:g} | {diff * 100:+.0f} %{flag} | {src}"
+                f"{'; ' + cause if cause else ''} |")
+    return f"| {what} | {ours:.3g} | {paper} | – | {src}{'; ' + cause if cause else ''} |"
+
+
+def pick(runs, *names):
+    for n in names:
+        if n in runs:
+            return n, runs[n]
+    return None, None
+
+
+def comparisons(runs, causes):
+    lines = ["| quantity | this kit | paper | difference | run (and cause where > 15 %) |",
+             "|---|---|---|---|---|"]
+    n, r = pick(runs, "repeatability", "repeatability-reduced")
+    if r:
+        e = r["flow_function"][0]
+        lines.append(cmp_row("repeatability: mean σu at 100 kPa (kPa)", mean(e["sigma_u"]) / 1e3,
+                             6.6, label(n, r), causes.get("repeat_mean", "")))
+        cov = e["sigma_u"].get("cov")
+        lines.append(cmp_row("repeatability: COV of σu over 3 packings (%)",
+                             cov * 100 if cov is not None else None, 3.4, label(n, r),
+                             causes.get("repeat_cov", "")))
+    else:
+        lines.append("| repeatability σu, COV | not run | 6.6 kPa, 3.4 % | – | – |")
+    n, r = pick(runs, "no-adhesion", "fill-f0-0")
+    if r:
+        lines.append(cmp_row("fill porosity without adhesion, ηf at 0.3 kPa (%)",
+                             mean(r["fill_porosity_0.3kPa"]) * 100, 41, label(n, r),
+                             causes.get("fill", "")))
+        lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
+                             mean(r["fill_porosity"]) * 100, 41, label(n, r),
+                             causes.get("fill", "")))
+    scan = fill_scan(runs)
+    if scan:
+        f0s, etas = zip(*[(a, b) for a, b, _ in scan])
+        rising = all(b2 >= b1 - 0.005 for b1, b2 in zip(etas, etas[1:]))
+        lines.append(f"| fill porosity rising with \\|f0\\| (Fig. 16) | "
+                     f"{', '.join(f'{e * 100:.1f} %' for e in etas)} at \\|f0\\| = "
+                     f"{', '.join(f'{f * 1e3:g}' for f in f0s)} mN: "
+                     f"{'rises' if rising else 'does NOT rise monotonically'} | rises "
+                     f"(41 % → plateau) | – | fill-f0-* [reduced size]"
+                     f"{'; ' + causes['scan'] if causes.get('scan') else ''} |")
+    n, r = pick(runs, "elastic")
+    if r and len(r["flow_function"]) > 1:
+        lines.append(cmp_row("elastic k2 = k1: σu(96)/σu(16)", r["sigma_u_ratio_last_first"],
+                             "≈ 1 (almost flat, Fig. 10)", label(n, r), causes.get("elastic", "")))
+    n, r = pick(runs, "eskal-flow-function")
+    if r and len(r["flow_function"]) > 1:
+        lines.append(cmp_row("calibrated set: σu(96)/σu(16)", r["sigma_u_ratio_last_first"],
+                             "rises (Fig. 8; values only in the figure)", label(n, r),
+                             causes.get("ratio", "")))
+    for case in ("case1", "case2"):
+        a, b = runs.get(f"fig22-{case}-eq13"), runs.get(f"fig22-{case}-total-normal")
+        if a and b:
+            ra = mean(b["flow_function"][0]["sigma_u"]) / mean(a["flow_function"][0]["sigma_u"])
+            lines.append(cmp_row(f"Fig. 22 {case}: σu(total-normal)/σu(eq13)", ra,
+                                 "≪ 1 (\"huge reduction\")", f"fig22-{case}-*", ""))
+    return lines
+
+
+def fill_scan(runs):
+    pts = []
+    for name, r in runs.items():
+        if name.startswith("fill-f0-"):
+            f0 = abs(r["parameters"]["material"]["f0"])
+            pts.append((f0, mean(r["fill_porosity_0.3kPa"]), mean(r["fill_porosity"])))
+    return sorted(pts)
+
+
+def plot_fill_scan(runs, outdir):
+    pts = fill_scan(runs)
+    if not pts:
+        return None
+    f0, e3, e5 = (np.array(v) for v in zip(*pts))
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(f0 * 1e3, e3 * 100, "o-", label="ηf at 0.3 kPa [reduced size, k2 = 10 kN/m]")
+    ax.plot(f0 * 1e3, e5 * 100, "s--", label="ηf at 0.5 kPa [reduced size]")
+    for name in ("no-adhesion", "repeatability", "eskal-flow-function", "elastic"):
+        if name in runs:
+            r = runs[name]
+            ax.plot(abs(r["parameters"]["material"]["f0"]) * 1e3,
+                    mean(r["fill_porosity_0.3kPa"]) * 100, "k^")
+            ax.annotate(name + " (paper size)", (abs(r["parameters"]["material"]["f0"]) * 1e3,
+                        mean(r["fill_porosity_0.3kPa"]) * 100), fontsize=6)
+    ax.axhline(41, color="r", ls=":", label="paper, no adhesion: 41 %")
+    ax.set(xlabel="|f0| (mN), kadh = 0", ylabel="fill porosity (%)",
+           title="fill porosity against |f0| (paper Fig. 16)")
+    ax.legend(fontsize=7)
+    return savefig(fig, "fill-porosity.png", outdir)
+
+
+def machine():
+    cpu = "?"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return cpu, os.cpu_count()
+
+
+def level_table(name, r):
+    lines = [f"**{label(name, r)}** (seeds {', '.join(str(s['seed']) for s in r['seeds'])}; "
+             f"fill porosity ηf(0.5 kPa) {fmt(mean(r['fill_porosity']))}, "
+             f"ηf(0.3 kPa) {fmt(mean(r['fill_porosity_0.3kPa']))}, fill time "
+             f"{fmt(mean(r['fill_time']))} s, Z after the fill {fmt(mean(r['fill_Z']))})", "",
+             "| σ1 (kPa) | σu (Pa) | sd | εa at peak | ηc | Z at peak | f_atp (mN) | λb "
+             "| I max | peak reached |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for e in r["flow_function"]:
+        sd = e["sigma_u"]["sd"]
+        lines.append(
+            f"| {kpa(e['sigma1'])} | {fmt(mean(e['sigma_u']), 4)} | {fmt(sd, 2)} "
+            f"| {fmt(mean(e['strain_at_peak']))} | {fmt(mean(e['porosity_c']))} "
+            f"| {fmt(mean(e['Z_peak']))} | {fmt(mean(e['f_atp']) * 1e3)} "
+            f"| {fmt(mean(e['bulk_plasticity']))} | {fmt(mean(e['inertial_number_max']), 2)} "
+            f"| {', '.join(str(x) for x in e['peak_reached'])} |")
+    return lines
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--runs", default=os.path.join(HERE, "runs"))
+    ap.add_argument("--out", default=os.path.join(TOP, "reports", "flow-function.md"))
+    a = ap.parse_args()
+    outdir = HERE
+    runs = load_runs(a.runs)
+    causes = {}
+    cpath = os.path.join(HERE, "causes.json")
+    if os.path.exists(cpath):
+        with open(cpath) as f:
+            causes = json.load(f)
+    cpu, cores = machine()
+    L = ["# Uniaxial flow function: results against the paper", "",
+         "Generated by `reports/flow-function/make_report.py` (called by `./kit run`) from the "
+         f"run outputs in `{os.path.relpath(a.runs, TOP)}/` (each `result.json`, the CSV curves "
+         "and `meta.json`); every number below is read from those files. Regenerate a run with "
+         "`reports/flow-function/run_case.sh CASE` (it records the command, the machine and the "
+         "load around `demkit run`).", "",
+         f"Machine of this report generation: {cpu}, {cores} cores. Runs:", ""]
+    L += run_table(runs)
+    L += ["", "wall = `result.json` `wall_seconds` (the whole `demkit run`); task-seconds = the sum "
+          "of its processes' wall times (`timing.task_seconds`; each task is one process with one "
+          "thread, so on a quiet machine this is CPU time). Both as measured on the machine and load in the table (the "
+          "load average is that of the whole machine, shared with other sessions; runs were "
+          "under `nice -n 19`). `[reduced size]` marks stand-ins: 300 particles in a 3 mm mould "
+          "(cases/uniaxial/reduced.json's geometry), not the paper's 2 200 in 7.5 mm.", ""]
+    missing = [n for n in PAPER_SIZE if n not in runs]
+    if missing:
+        L += ["Paper-size cases not run for this report: " + ", ".join(missing) + ".", ""]
+    L += ["## The paper side by side", ""]
+    L += comparisons(runs, causes)
+    if causes.get("notes"):
+        L += [""] + causes["notes"]
+    L += ["", "## Flow functions", ""]
+    p = plot_flow_functions(runs, outdir)
+    if p:
+        L += [f"![flow functions](flow-function/{p})", ""]
+    for name, r in runs.items():
+        if name in DT_POINTS:
+            continue
+        L += level_table(name, r) + [""]
+    L += ["## Curves (seed 1 of each run, every level)", ""]
+    for name in ["eskal-flow-function", "elastic", "no-adhesion", "repeatability",
+                 "repeatability-reduced"]:
+        if name in runs:
+            p = plot_curves(name, runs[name], outdir)
+            if p:
+                L += [f"![curves {name}](flow-function/{p})", ""]
+    L += ["## Rumpf plot", ""]
+    p, fit = plot_rumpf({k: v for k, v in runs.items() if not v["_reduced"]} or runs, outdir)
+    if p:
+        L += [f"![rumpf](flow-function/{p})", "",
+              f"Linear fit σu d²/f_atp = {fit[0]:.3g} (1 − ηc) Z + {fit[1]:.3g}, R² = "
+              f"{fit[2]:.3f} over every level and seed of the "
+              f"{'paper-size' if any(not v['_reduced'] for v in runs.values()) else 'reduced'}"
+              " runs (paper Fig. 21: one line for all adhesion parameters).", ""]
+    L += ["## Fig. 22: the friction limit", ""]
+    p = plot_fig22(runs, outdir)
+    L += [f"![fig22](flow-function/{p})", ""] if p else ["Fig. 22 cases not run.", ""]
+    L += ["## Fill porosity against adhesion", ""]
+    p = plot_fill_scan(runs, outdir)
+    if p:
+        L += [f"![fill porosity](flow-function/{p})", ""]
+    L += ["## σu against Δt and consolidation speed", ""]
+    rows = dt_study(runs)
+    if rows:
+        p, ref = plot_dt_front(rows, outdir)
+        L += [f"![dt front](flow-function/{p})", "",
+              "| point | Δt (s) | Δt / √(m/k2) | consolidation speed (mm/s) | task-s per seed "
+              "| σ1 (kPa) | σu mean ± sd (Pa) | ηc mean ± sd |", "|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            for s1, v in sorted(r["levels"].items()):
+                su, ec = v["sigma_u"], v["porosity_c"]
+                L.append(f"| {r['name']} | {r['dt']:.3g} | {r['dt_units']:.3g} "
+                         f"| {r['speed'] * 1e3:g} | {r['cpu_per_seed']:.0f} | {kpa(s1)} "
+                         f"| {fmt(mean(su), 4)} ± {fmt(su['sd'], 2)} "
+                         f"| {fmt(mean(ec), 4)} ± {fmt(ec['sd'], 2)} |")
+        L += ["", f"Error = |mean over seeds − mean of the reference point ({ref['name']})| / "
+              "reference; the grey band is the reference point's seed scatter (sd/mean); error "
+              "bars are each point's own sd. Task-seconds per seed = the tasks' wall seconds "
+              "(each task one process, one thread) summed and divided by the seeds, on the "
+              "loaded machine."]
+        if causes.get("dt"):
+            L += [""] + causes["dt"]
+    else:
+        L += ["Δt study not run."]
+    L.append("")
+    with open(a.out + ".tmp", "w") as f:
+        f.write("\n".join(L))
+    os.replace(a.out + ".tmp", a.out)
+    print(f"flow-function report: {a.out} ({len(runs)} runs)")
+
+
+if __name__ == "__main__":
+    main()
