@@ -46,6 +46,15 @@ def studies():
                         "(a weak sample never arms the peak rules; only the fill is the target)",
                         dict(CAL, f0=f0, k2=10000), [16000], [1], dt_factor=0.2,
                         stages={"max_strain": 0.1}))
+    out.append(case("elastic-reduced", "elastic contacts k2 = k1 = 1 kN/m, f0 = -0.003 N, "
+                    "sigma1 = 16 and 96 kPa, dt = 0.2 sqrt(m/k2)", dict(CAL, k2=1000),
+                    [16000, 96000], [1, 2], dt_factor=0.2))
+    for c, mat in (("case1", dict(CAL, f0=-0.002, k2=10000, kadh=100.0)),
+                   ("case2", dict(CAL, f0=-0.007, k2=10000, kadh=0))):
+        for lim in ("eq13", "total-normal"):
+            out.append(case(f"fig22-{c}-{lim}-reduced", f"paper Fig. 22 {c} with the friction "
+                            f"limit {lim}, sigma1 = 96 kPa [choice], dt = 0.2 sqrt(m/k2)",
+                            dict(mat, friction_limit=lim), [96000], [1], dt_factor=0.2))
     return out
 
 
