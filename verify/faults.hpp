@@ -12,9 +12,30 @@
 namespace demkit::verify {
 
 enum class Fault : unsigned {
-#define DEMKIT_FAULT(id, name, cause) id,
-#include "verify/faults.def"
-#undef DEMKIT_FAULT
+  // history (state update) faults
+  adhesive_no_update,      // reload from the adhesive branch on the old k2 line
+  adhesive_update_linear,  // LIGGGHTS D1/D2: delta_max = (k2+kadh)/(k2-k1) delta
+  virgin_update_linear,    // delta_p = lambda_p delta instead of delta_p^n = lambda_p delta^n
+  no_history_reset,        // delta_p survives a separation
+  // dashpot faults
+  damping_sign,
+  damping_missing,
+  damping_k2,
+  damping_body_mass,
+  // parameter faults
+  f0_sign,
+  f0_missing,
+  kadh_missing,
+  chi_ignored,
+  exponent_ignored,
+  k2_as_ratio,
+  kadh_as_ratio,
+  unload_on_k1,
+  // limit_force faults
+  limit_force_missing,
+  limit_force_ignores_kadh,  // LIGGGHTS D3
+  limit_force_default_on,    // LIGGGHTS D4
+  force_clamped_nonnegative,
   count
 };
 
