@@ -49,6 +49,53 @@ def load_runs(runs):
     return out
 
 
+def load_partial(runs):
+    """Runs stopped before their result.json (the session ended): what their files hold. The fill
+    porosity from the first confined.csv (first row with σa >= 0.5 and 0.3 kPa), and the levels
+    whose task result (work/seed*/level*.json) was written."""
+    out = {}
+    for d in sorted(glob.glob(os.path.join(runs, "*"))):
+        if os.path.exists(os.path.join(d, "result.json")) or not os.path.isdir(d):
+            continue
+        name = os.path.basename(d)
+        confs = sorted(glob.glob(os.path.join(d, "seed*", "sigma*kPa", "confined.csv")),
+                       key=lambda p: float(p.split("sigma")[-1].split("kPa")[0]))
+        if not confs:
+            continue
+        c = read_csv(confs[0])
+        e = {}
+        for thr in (500, 300):
+            i = np.nonzero(c["sigma_a"] >= thr)[0]
+            e[thr] = float(c["eta"][i[0]]) if len(i) else float("nan")
+        levels = []
+        for lp in sorted(glob.glob(os.path.join(d, "work", "seed*", "level*.json"))):
+            with open(lp) as f:
+                levels.append(json.load(f))
+        meta = {}
+        if os.path.exists(os.path.join(d, "meta.json")):
+            with open(os.path.join(d, "meta.json")) as f:
+                meta = json.load(f)
+        out[name] = {"eta_f": e[500], "eta_f_alt": e[300], "levels": levels, "meta": meta,
+                     "reached_kpa": [os.path.basename(os.path.dirname(p)) for p in confs]}
+    return out
+
+
+def partial_lines(partial):
+    if not partial:
+        return []
+    L = ["Runs stopped before the end (no result.json; numbers from the files they had written):",
+         ""]
+    for name, p in partial.items():
+        L.append(f"- **{name}** (paper size unless its name says reduced; stopped: "
+                 f"{p['meta'].get('note', 'session end')}): loading reached "
+                 f"{', '.join(p['reached_kpa'])}; fill porosity ηf(0.5 kPa) = {fmt(p['eta_f'])}, "
+                 f"ηf(0.3 kPa) = {fmt(p['eta_f_alt'])} (from confined.csv)"
+                 + "".join(f"; σ1 = {kpa(lv['sigma1'])} kPa: σu = {lv['sigma_u']:.0f} Pa, ηc = "
+                           f"{lv['porosity_c']:.3f}, Z at peak {lv['Z_peak']:.2f}, "
+                           f"{lv['wall_seconds']:.0f} s of wall time" for lv in p["levels"]))
+    return L + [""]
+
+
 def read_csv(path):
     if not os.path.exists(path):
         return None
@@ -154,7 +201,8 @@ def plot_curves(name, r, outdir):
             axs[0, 1].plot(unc["eps_a"][m], unc["sigma_a"][m] / 1e3, color=c, label=lab)
             axs[1, 0].plot(unc["eps_a"][m], unc["Z"][m], color=c, ls=":")
             axs[1, 1].plot(unc["eps_a"][m], unc["f_at"][m] * 1e3, color=c, ls=":")
-            axs[1, 2].plot(unc["eps_a"][m], unc["eta"][m], color=c, label=lab)
+            f0 = abs(r["parameters"]["material"]["f0"]) or float("nan")
+            axs[1, 2].plot(unc["Z"][m], unc["sigma_a"][m] * 1e-6 / f0, color=c, label=lab)
     if not any_curve:
         plt.close(fig)
         return None
@@ -164,7 +212,8 @@ def plot_curves(name, r, outdir):
     axs[1, 0].set(xlabel="εa", ylabel="Z", title="Z: confined (—), unconfined (···)")
     axs[1, 1].set(xlabel="εa", ylabel="f_at (mN)",
                   title="mean tensile contact force: confined (—), unconfined (···)")
-    axs[1, 2].set(xlabel="εa (unconfined)", ylabel="porosity η", title="η, unconfined")
+    axs[1, 2].set(xlabel="Z (unconfined)", ylabel="σa d² / |f0|  (d = 1 mm)",
+                  title="unconfined σa against Z (paper Fig. 15)")
     axs[0, 1].set_ylim(bottom=0)
     for ax in (axs[0, 0], axs[0, 1], axs[0, 2]):
         ax.legend(fontsize=7)
@@ -204,7 +253,7 @@ def plot_rumpf(runs, outdir):
         ax.plot(x[m], y[m], "o", label=label(name, runs[name]))
     xx = np.linspace(x.min(), x.max(), 10)
     ax.plot(xx, fit[0] * xx + fit[1], "k-",
-            label=f"fit: {fit[0]:.3g} x + {fit[1]:.3g}, R² = {fit[2]:.3f}")
+            label=f"fit: {fit[0]:.3g} x {fit[1]:+.3g}, R² = {fit[2]:.3f}")
     ax.set_xlabel("(1 − ηc) Z")
     ax.set_ylabel("σu d² / f_atp")
     ax.set_title("Rumpf plot (paper eq. 20, Fig. 21); d = 1 mm")
@@ -213,8 +262,8 @@ def plot_rumpf(runs, outdir):
 
 
 def plot_fig22(runs, outdir):
-    pairs = [("fig22-case1-eq13", "fig22-case1-total-normal"),
-             ("fig22-case2-eq13", "fig22-case2-total-normal")]
+    pairs = [(f"fig22-{c}-eq13{x}", f"fig22-{c}-total-normal{x}")
+             for c in ("case1", "case2") for x in ("", "-reduced")]
     have = [p for p in pairs if p[0] in runs or p[1] in runs]
     if not have:
         return None
@@ -233,7 +282,8 @@ def plot_fig22(runs, outdir):
             ax.plot(unc["eps_a"][m], unc["sigma_a"][m] / 1e3, ls=ls,
                     label=f"{name}: σu = {mean(r['flow_function'][0]['sigma_u']) / 1e3:.2f} kPa")
         ax.set(xlabel="εa (unconfined)", ylabel="σa (kPa)",
-               title=pair[0].split("-")[1] + ": friction limit eq13 (—) vs total-normal (--)")
+               title=pair[0].split("-")[1] + (" [reduced size]" if "reduced" in pair[0] else "")
+               + ": eq13 (—) vs total-normal (--)")
         ax.set_ylim(bottom=0)
         ax.legend(fontsize=7)
     return savefig(fig, "fig22.png", outdir)
@@ -271,7 +321,7 @@ def plot_dt_front(rows, outdir):
             ax = axs[i, j]
             rv = ref["levels"][s1][q]
             band = rv["sd"] / rv["mean"] if rv["sd"] else 0
-            xs = [r["cpu_per_seed"] for r in rows]
+            xs = [r["sphere_steps_per_seed"] for r in rows]
             ax.axhspan(0, band * 100, color="0.85",
                        label=f"seed scatter: sd/mean of the reference ({band * 100:.2g} %)")
             for r in rows:
@@ -281,12 +331,12 @@ def plot_dt_front(rows, outdir):
                 err = abs(v["mean"] - rv["mean"]) / rv["mean"] * 100
                 sd = (v["sd"] or 0) / rv["mean"] * 100
                 mk = "s" if r["name"] == "half-speed" else "o"
-                ax.errorbar(r["cpu_per_seed"], err, yerr=sd, marker=mk, capsize=3, ls="none",
+                ax.errorbar(r["sphere_steps_per_seed"], err, yerr=sd, marker=mk, capsize=3, ls="none",
                             label=f"{r['name']} (Δt = {r['dt_units']:.3g} √(m/k2))")
             ax.set_xscale("log")
             ax.set_xlim(min(xs) / 1.5, max(xs) * 1.5)
             ax.set_ylim(bottom=0)
-            ax.set(xlabel="task-seconds per seed (fill + path + both levels, under load)",
+            ax.set(xlabel="cost: sphere-steps per seed (fill + path + both levels)",
                    ylabel=f"|{qname} − {qname}(ref)| / {qname}(ref) (%)",
                    title=f"{qname} at σ1 = {kpa(s1)} kPa; ref = {ref['name']}")
             ax.legend(fontsize=6)
@@ -343,14 +393,14 @@ def comparisons(runs, causes):
                              causes.get("repeat_cov", "")))
     else:
         lines.append("| repeatability σu, COV | not run | 6.6 kPa, 3.4 % | – | – |")
-    n, r = pick(runs, "no-adhesion", "fill-f0-0")
-    if r:
-        lines.append(cmp_row("fill porosity without adhesion, ηf at 0.3 kPa (%)",
-                             mean(r["fill_porosity_0.3kPa"]) * 100, 41, label(n, r),
-                             causes.get("fill", "")))
-        lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
-                             mean(r["fill_porosity"]) * 100, 41, label(n, r),
-                             causes.get("fill", "")))
+    for n in ("no-adhesion", "no-adhesion-fill-paper", "fill-f0-0"):
+        r = runs.get(n)
+        if r:
+            lines.append(cmp_row("fill porosity without adhesion, ηf at 0.3 kPa (%)",
+                                 mean(r["fill_porosity_0.3kPa"]) * 100, 41, label(n, r),
+                                 causes.get("fill-" + n, "")))
+            lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
+                                 mean(r["fill_porosity"]) * 100, 41, label(n, r), ""))
     scan = fill_scan(runs)
     if scan:
         f0s, etas = zip(*[(a, b) for a, b, _ in scan])
@@ -361,21 +411,25 @@ def comparisons(runs, causes):
                      f"{'rises' if rising else 'does NOT rise monotonically'} | rises "
                      f"(41 % → plateau) | – | fill-f0-* [reduced size]"
                      f"{'; ' + causes['scan'] if causes.get('scan') else ''} |")
-    n, r = pick(runs, "elastic")
+    n, r = pick(runs, "elastic", "elastic-reduced")
     if r and len(r["flow_function"]) > 1:
         lines.append(cmp_row("elastic k2 = k1: σu(96)/σu(16)", r["sigma_u_ratio_last_first"],
                              "≈ 1 (almost flat, Fig. 10)", label(n, r), causes.get("elastic", "")))
-    n, r = pick(runs, "eskal-flow-function")
+    n, r = pick(runs, "eskal-flow-function", "dt-0.1", "dt-0.2")
     if r and len(r["flow_function"]) > 1:
         lines.append(cmp_row("calibrated set: σu(96)/σu(16)", r["sigma_u_ratio_last_first"],
                              "rises (Fig. 8; values only in the figure)", label(n, r),
                              causes.get("ratio", "")))
     for case in ("case1", "case2"):
-        a, b = runs.get(f"fig22-{case}-eq13"), runs.get(f"fig22-{case}-total-normal")
-        if a and b:
-            ra = mean(b["flow_function"][0]["sigma_u"]) / mean(a["flow_function"][0]["sigma_u"])
-            lines.append(cmp_row(f"Fig. 22 {case}: σu(total-normal)/σu(eq13)", ra,
-                                 "≪ 1 (\"huge reduction\")", f"fig22-{case}-*", ""))
+        for sfx in ("", "-reduced"):
+            a, b = runs.get(f"fig22-{case}-eq13{sfx}"), runs.get(f"fig22-{case}-total-normal{sfx}")
+            if a and b:
+                ra = mean(b["flow_function"][0]["sigma_u"]) / mean(a["flow_function"][0]["sigma_u"])
+                lines.append(cmp_row(f"Fig. 22 {case}: σu(total-normal)/σu(eq13)", ra,
+                                     "≪ 1 (\"huge reduction\")",
+                                     f"fig22-{case}-*{sfx}" + (" [reduced size]" if sfx else ""),
+                                     causes.get("fig22", "")))
+                break
     return lines
 
 
@@ -468,7 +522,9 @@ def main():
           "load average is that of the whole machine, shared with other sessions; runs were "
           "under `nice -n 19`). `[reduced size]` marks stand-ins: 300 particles in a 3 mm mould "
           "(cases/uniaxial/reduced.json's geometry), not the paper's 2 200 in 7.5 mm.", ""]
-    missing = [n for n in PAPER_SIZE if n not in runs]
+    partial = load_partial(a.runs)
+    L += partial_lines(partial)
+    missing = [n for n in PAPER_SIZE if n not in runs and n not in partial]
     if missing:
         L += ["Paper-size cases not run for this report: " + ", ".join(missing) + ".", ""]
     L += ["## The paper side by side", ""]
@@ -480,12 +536,10 @@ def main():
     if p:
         L += [f"![flow functions](flow-function/{p})", ""]
     for name, r in runs.items():
-        if name in DT_POINTS:
-            continue
         L += level_table(name, r) + [""]
     L += ["## Curves (seed 1 of each run, every level)", ""]
-    for name in ["eskal-flow-function", "elastic", "no-adhesion", "repeatability",
-                 "repeatability-reduced"]:
+    for name in ["eskal-flow-function", "elastic", "no-adhesion", "repeatability", "dt-0.1",
+                 "dt-0.2", "elastic-reduced", "repeatability-reduced", "fill-f0-0"]:
         if name in runs:
             p = plot_curves(name, runs[name], outdir)
             if p:
@@ -494,7 +548,7 @@ def main():
     p, fit = plot_rumpf({k: v for k, v in runs.items() if not v["_reduced"]} or runs, outdir)
     if p:
         L += [f"![rumpf](flow-function/{p})", "",
-              f"Linear fit σu d²/f_atp = {fit[0]:.3g} (1 − ηc) Z + {fit[1]:.3g}, R² = "
+              f"Linear fit σu d²/f_atp = {fit[0]:.3g} (1 − ηc) Z {fit[1]:+.3g}, R² = "
               f"{fit[2]:.3f} over every level and seed of the "
               f"{'paper-size' if any(not v['_reduced'] for v in runs.values()) else 'reduced'}"
               " runs (paper Fig. 21: one line for all adhesion parameters).", ""]
@@ -521,7 +575,9 @@ def main():
                          f"| {fmt(mean(ec), 4)} ± {fmt(ec['sd'], 2)} |")
         L += ["", f"Error = |mean over seeds − mean of the reference point ({ref['name']})| / "
               "reference; the grey band is the reference point's seed scatter (sd/mean); error "
-              "bars are each point's own sd. Task-seconds per seed = the tasks' wall seconds "
+              "bars are each point's own sd. Cost on the plot = sphere-steps per seed (independent of "
+              "the load; on a quiet core the kernel does ~5e6 per second); the table's "
+              "task-seconds per seed = the tasks' wall seconds "
               "(each task one process, one thread) summed and divided by the seeds, on the "
               "loaded machine."]
         if causes.get("dt"):

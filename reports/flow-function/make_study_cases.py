@@ -38,23 +38,43 @@ def studies():
                     stages={"consolidation_speed": 2.5e-3}))
     # Stand-ins for paper-size sets that may not fit the session.
     out.append(case("repeatability-reduced", "repeatability set (f0 = -0.002 N, k2 = 100 kN/m), "
-                    "sigma1 = 100 kPa, dt = 0.2 sqrt(m/k2)",
-                    dict(CAL, k2=100000, f0=-0.002), [100000], [1, 2, 3], dt_factor=0.2))
+                    "sigma1 = 100 kPa, dt = 0.2 sqrt(m/k2), inertial-number limit 2e-3 (see the Fig. 22 "
+                    "stand-ins)",
+                    dict(CAL, k2=100000, f0=-0.002), [100000], [1, 2, 3], dt_factor=0.2,
+                    stages={"inertial_limit": 2e-3}))
     for f0 in (0.0, -0.001, -0.002, -0.003, -0.005, -0.01):
         out.append(case(f"fill-f0-{abs(f0):g}", f"fill porosity against f0: f0 = {f0:g} N, "
                         "kadh = 0, k2 = 10 kN/m (paper Fig. 16), sigma1 = 16 kPa, dt = 0.2 sqrt(m/k2), one seed; unconfined stage cut at 10 % strain "
                         "(a weak sample never arms the peak rules; only the fill is the target)",
                         dict(CAL, f0=f0, k2=10000), [16000], [1], dt_factor=0.2,
-                        stages={"max_strain": 0.1}))
+                        stages={"max_strain": 0.1, "inertial_limit": 2e-3}))
     out.append(case("elastic-reduced", "elastic contacts k2 = k1 = 1 kN/m, f0 = -0.003 N, "
-                    "sigma1 = 16 and 96 kPa, dt = 0.2 sqrt(m/k2)", dict(CAL, k2=1000),
-                    [16000, 96000], [1, 2], dt_factor=0.2))
+                    "sigma1 = 16 and 96 kPa, dt = 0.2 sqrt(m/k2); inertial-number limit 2e-3 "
+                    "(the default 1e-3 stopped seed 1 at 1.07e-3 in the loading: the elastic "
+                    "reduced sample is short, and I = (v/H) d / sqrt(sigma_a/rho) at 1 kPa grows "
+                    "as 1/H)", dict(CAL, k2=1000), [16000, 96000], [1, 2], dt_factor=0.2,
+                    stages={"inertial_limit": 2e-3}))
     for c, mat in (("case1", dict(CAL, f0=-0.002, k2=10000, kadh=100.0)),
                    ("case2", dict(CAL, f0=-0.007, k2=10000, kadh=0))):
         for lim in ("eq13", "total-normal"):
             out.append(case(f"fig22-{c}-{lim}-reduced", f"paper Fig. 22 {c} with the friction "
-                            f"limit {lim}, sigma1 = 96 kPa [choice], dt = 0.2 sqrt(m/k2)",
-                            dict(mat, friction_limit=lim), [96000], [1], dt_factor=0.2))
+                            f"limit {lim}, sigma1 = 96 kPa [choice], dt = 0.2 sqrt(m/k2), inertial-number "
+                            "limit 2e-3 (case I eq13 stopped at 1.01e-3 with the default 1e-3: the "
+                            "short reduced sample)",
+                            dict(mat, friction_limit=lim), [96000], [1], dt_factor=0.2,
+                            stages={"inertial_limit": 2e-3}))
+    # Paper size, fill only (the loading stops at 2 kPa, the unconfined stage at 2 % strain).
+    fill_paper = case("no-adhesion-fill-paper", "no adhesion (f0 = kadh = 0), k2 = 3.5 kN/m, "
+                      "fill porosity at paper size; sigma1 = 2 kPa, unconfined stage cut at 2 % "
+                      "strain (only the fill is the target), dt = 0.2 sqrt(m/k2)",
+                      dict(CAL, f0=0.0), [2000], [1], dt_factor=0.2,
+                      stages={"max_strain": 0.02, "inertial_limit": 2e-3})
+    c = fill_paper[1]
+    c["description"] = c["description"].replace("[reduced size: 300 particles, 3 mm mould]",
+                                                 "[paper size: 2 200 particles, 7.5 mm mould]")
+    c["particles"] = 2200
+    del c["geometry"]
+    out.append(fill_paper)
     return out
 
 

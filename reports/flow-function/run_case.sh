@@ -18,6 +18,7 @@ rc=0
 l1="$(load)"; end="$(date -u +%FT%TZ)"
 [ "$rc" -eq 0 ] || { echo "run_case.sh: $name failed (exit $rc)" >&2; exit "$rc"; }
 find "$out" -type d -name vtk -prune -exec rm -rf {} +
+/usr/bin/python3 "$top/reports/flow-function/thin_curves.py" "$out" >&2
 /usr/bin/python3 - "$out/meta.json" "$cmd" "$start" "$end" "$l0" "$l1" <<'PY'
 import json, os, sys
 path, cmd, start, end, l0, l1 = sys.argv[1:]
