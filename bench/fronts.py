@@ -18,7 +18,6 @@ throughput scene) marked.
 
 usage: fronts.py --build BUILD --out DIR [--factors 0.01,0.03,0.1,0.2,0.3] [--no-liggghts] [--no-bed]
 writes DIR/fronts.json."""
-import argparse
 import json
 import math
 import os
@@ -30,6 +29,7 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "cases", "peers", "liggghts"))
+from common import LIGGGHTS_HEADER, edinburgh_properties, section_parser, write_json  # noqa: E402 (bench/common.py)
 
 LAWS = {"linear": 0.1, "eskal-e0.9": 0.5}   # law -> v0 (m/s)
 DEFAULT_FACTOR = 0.1
@@ -86,28 +86,14 @@ def liggghts_many_pairs(exe, law, v0, dt, steps, work, pairs=1000):
         f.write("\nVelocities\n\n")
         for k in range(pairs):
             f.write("%d %r 0 0 0 0 0\n%d %r 0 0 0 0 0\n" % (2 * k + 1, 0.5 * v0, 2 * k + 2, -0.5 * v0))
+    props = edinburgh_properties(1, p["e"], 0.5, p["k1"], p["k2"] / p["k1"], 0.0, p["f0"], 0.0)
     inp = os.path.join(work, "pairs.in")
     with open(inp, "w") as f:
-        f.write(f"""atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-processors 1 1 1
+        f.write(f"""{LIGGGHTS_HEADER}processors 1 1 1
 read_data {data}
 neighbor 2e-4 bin
 neigh_modify delay 0 every 1 check yes
-fix pE  all property/global coefficientRestitution peratomtypepair 1 {p['e']}
-fix pMu all property/global coefficientFriction peratomtypepair 1 0.5
-fix pK1 all property/global LoadingStiffness peratomtypepair 1 {p['k1']}
-fix pK2 all property/global UnloadingStiffness peratomtypepair 1 {p['k2'] / p['k1']}
-fix pKc all property/global coefficientAdhesionStiffness peratomtypepair 1 0.0
-fix pF0 all property/global pullOffForce peratomtypepair 1 {p['f0']}
-fix pN  all property/global overlapExponent scalar 1.0
-fix pX  all property/global adhesionExponent scalar 1.0
-fix pG  all property/global surfaceEnergy peratomtypepair 1 0.0
-pair_style gran model edinburgh/stiffness tangential history fixKc on limitForce off tangential_damping on
+{props}pair_style gran model edinburgh/stiffness tangential history fixKc on limitForce off tangential_damping on
 pair_coeff * *
 timestep {dt!r}
 fix integ all nve/sphere
@@ -137,9 +123,7 @@ def bed_features(build):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--out", required=True)
+    ap = section_parser()
     ap.add_argument("--factors", default="0.01,0.02,0.05,0.1,0.2,0.3")
     ap.add_argument("--no-liggghts", action="store_true")
     ap.add_argument("--no-bed", action="store_true")
@@ -185,9 +169,7 @@ def main():
         res["bed_features"] = bed_features(a.build)
         for r in res["bed_features"]:
             print("  bed %-40s %6.1f ns/sphere-step%s" % (r["variant"], r["ns_per_sphere_step"], "  (default)" if r["default"] else ""))
-    os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, "fronts.json"), "w") as f:
-        json.dump(res, f, indent=1)
+    write_json(a.out, "fronts.json", res)
     return 0
 
 

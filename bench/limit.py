@@ -20,14 +20,14 @@ The machine: build/bench/bench_stream (triad bandwidth, FP peak of the portable 
 usage: limit.py --build BUILD --out DIR [--sps SPHERE_STEPS_PER_S]   (default: measured by
        `demkit bench bed` on the shared bed, 2000 steps, 1 thread)
 writes DIR/limit.json."""
-import argparse
 import json
 import os
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
+
+from common import run_main, section_parser, write_json  # bench/common.py
 
 FLOPS = {}
 for op in ("add", "sub", "mul", "div", "sqrt"):
@@ -135,9 +135,7 @@ def parse_callgrind(path):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--out", required=True)
+    ap = section_parser()
     ap.add_argument("--workload", default="bed-hooke-200")
     ap.add_argument("--sps", type=float, default=None)
     a = ap.parse_args()
@@ -247,9 +245,7 @@ def main():
               % (sps, ach["GFlops"], 100 * ach["fraction_of_peak_flops"], ach["l1_traffic_GBps"],
                  100 * ach["fraction_of_triad_l1_traffic"], ach["beyond_l1_GBps"], 100 * ach["fraction_of_triad_beyond_l1"],
                  ach["dram_GBps"], 100 * ach["fraction_of_triad_dram"]))
-    os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, "limit.json"), "w") as f:
-        json.dump(res, f, indent=1)
+    write_json(a.out, "limit.json", res)
     return 0
 
 
@@ -285,8 +281,4 @@ def bed_csv(build):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except RuntimeError as e:
-        print("limit: %s" % e, file=sys.stderr)
-        sys.exit(1)
+    run_main(main, "limit", 1)

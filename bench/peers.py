@@ -37,6 +37,8 @@ import sys
 import tempfile
 import time
 
+from common import LIGGGHTS_HEADER, edinburgh_properties, write_json  # bench/common.py
+
 K, E, MU, DT = 1000.0, 0.4, 0.5, 1e-6
 KT = 2.0 / 7.0 * K
 RADIUS = 7.5e-3
@@ -121,27 +123,13 @@ fix pMu all property/global coefficientFriction peratomtypepair 2 {pair2(MU, MU)
         model = "model hooke/stiffness tangential history"
         settings = "tangential_damping on"
     else:
-        props = f"""fix pE  all property/global coefficientRestitution peratomtypepair 2 {pair2(E, E)}
-fix pMu all property/global coefficientFriction peratomtypepair 2 {pair2(MU, MU)}
-fix pK1 all property/global LoadingStiffness peratomtypepair 2 {pair2(K, K)}
-fix pK2 all property/global UnloadingStiffness peratomtypepair 2 {pair2(3.5, 1.0)}
-fix pKc all property/global coefficientAdhesionStiffness peratomtypepair 2 {pair2(0.0, 0.0)}
-fix pF0 all property/global pullOffForce peratomtypepair 2 {pair2(-0.003, 0.0)}
-fix pN  all property/global overlapExponent scalar 1.0
-fix pX  all property/global adhesionExponent scalar 1.0
-fix pG  all property/global surfaceEnergy peratomtypepair 2 {pair2(0.0, 0.0)}
-"""
+        props = edinburgh_properties(2, pair2(E, E), pair2(MU, MU), pair2(K, K), pair2(3.5, 1.0), pair2(0.0, 0.0),
+                                     pair2(-0.003, 0.0), pair2(0.0, 0.0))
         model = "model edinburgh/stiffness tangential history"
         settings = "fixKc on limitForce off tangential_damping on"
     inp = os.path.join(work, "liggghts-%s.in" % law)
     with open(inp, "w") as f:
-        f.write(f"""atom_style granular
-atom_modify map array
-boundary f f f
-newton off
-communicate single vel yes
-units si
-read_data {data}
+        f.write(f"""{LIGGGHTS_HEADER}read_data {data}
 neighbor 1e-4 bin
 neigh_modify delay 0 every 1 check yes
 {props}pair_style gran {model} {settings}
@@ -238,9 +226,7 @@ def main():
     if a.callgrind_steps:
         res = callgrind_mode(a, rows, peers)
         if a.out:
-            os.makedirs(a.out, exist_ok=True)
-            with open(os.path.join(a.out, "peers_callgrind.json"), "w") as f:
-                json.dump(res, f, indent=1)
+            write_json(a.out, "peers_callgrind.json", res)
         return 0
     mpirun = shutil.which("mpirun")
     laws = [a.only] if a.only else ["hooke", "eskal"]
@@ -326,9 +312,7 @@ def main():
                "peers": {k: v for k, v in peers.items() if v}}
     print(json.dumps({"ratios": ratios, "missing": missing}))
     if a.out:
-        os.makedirs(a.out, exist_ok=True)
-        with open(os.path.join(a.out, "peers.json"), "w") as f:
-            json.dump(summary, f, indent=1)
+        write_json(a.out, "peers.json", summary)
     return 0
 
 

@@ -25,6 +25,8 @@ import subprocess
 import sys
 import tempfile
 
+from common import run_main  # bench/common.py
+
 
 def count(valgrind, binary, workload, work):
     out = os.path.join(work, "callgrind.%s.out" % workload)
@@ -126,8 +128,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except RuntimeError as e:
-        print("perf_check: %s" % e, file=sys.stderr)
-        sys.exit(2)
+    run_main(main, "perf_check", 2)

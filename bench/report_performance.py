@@ -22,6 +22,22 @@ def fx(v, fmt="%.2f"):
     return fmt % v if v is not None else "n/a"
 
 
+def section(lines):
+    """A section of the report: its lines from its data, or "Not run." when the data file is
+    missing."""
+    def with_data(d, *args):
+        return lines(d, *args) if d else ["Not run.", ""]
+    return with_data
+
+
+def figure(fig, out, rel, name, alt):
+    """Writes the plot to OUT/NAME.png (closing it) and returns the report's lines that show it."""
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name + ".png"), dpi=110)
+    plt.close(fig)
+    return [f"![{alt}]({rel}/{name}.png)", ""]
+
+
 def verdict(v, target, higher=True):
     if v is None:
         return "not measured"
@@ -29,9 +45,8 @@ def verdict(v, target, higher=True):
     return ("met" if ok else "**not met**")
 
 
+@section
 def peers_section(d, rel, out):
-    if not d:
-        return ["Not run.", ""]
     L = []
     L.append(f"Shared settled bed ({d['spheres']} spheres, `{os.path.basename(d['scene'])}`), {d['steps']} steps, "
              f"Δt = {d['dt']} s, median of {d['repeat']} interleaved runs per row ({d['when']}).")
@@ -71,11 +86,7 @@ def peers_section(d, rel, out):
     ax.set_xticks(range(len(labels)), labels, fontsize=7)
     ax.set_ylabel("sphere-steps / s per core")
     ax.set_title("shared bed, same run: demkit (blue), LAMMPS (orange), LIGGGHTS (green)", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "peers.png"), dpi=110)
-    plt.close(fig)
-    L.append(f"![peers]({rel}/peers.png)")
-    L.append("")
+    L += figure(fig, out, rel, "peers", "peers")
     L.append("Set-up (bench/peers.py): every code reads the same CSV positions at rest and runs the same law on "
              "the pairs, the floor and the cylinder, Δt = 1e-6 s; the times are the stepping loop only (LAMMPS' and "
              "LIGGGHTS' `Loop time`, demkit's timer around its steps). LIGGGHTS' Hooke is `model hooke/stiffness "
@@ -105,9 +116,8 @@ def peers_ir_section(d, peers):
     return L
 
 
+@section
 def scaling_section(d, rel, out):
-    if not d:
-        return ["Not run.", ""]
     L = ["| spheres | threads | steps | ns / sphere-step | 2 threads / 1 | peak RSS (MB) | RSS / sphere (B) | contacts / sphere | neighbour builds |",
          "|---|---|---|---|---|---|---|---|---|"]
     sp = d.get("speedup_2_over_1", {})
@@ -142,17 +152,11 @@ def scaling_section(d, rel, out):
     a2.set_yscale("log")
     a1.set_title("time per sphere-step (flat = O(N))", fontsize=9)
     a2.set_title("memory per sphere", fontsize=9)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "scaling.png"), dpi=110)
-    plt.close(fig)
-    L.append(f"![scaling]({rel}/scaling.png)")
-    L.append("")
-    return L
+    return L + figure(fig, out, rel, "scaling", "scaling")
 
 
+@section
 def fronts_section(d, rel, out):
-    if not d:
-        return ["Not run.", ""]
     L = []
     f0 = d["default_dt_factor"]
     L.append(f"Single head-on collisions (two spheres d = 1 mm, ρ = 1e4 kg/m³), dt = f √(m/k2) with the kit's default "
@@ -196,11 +200,7 @@ def fronts_section(d, rel, out):
             ax.set_ylabel("relative %s error" % name)
             ax.set_title("%s: %s error vs cost (labels: dt factor, ★ default)" % (law, name), fontsize=8)
             ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fronts_collision.png"), dpi=110)
-    plt.close(fig)
-    L.append(f"![collision fronts]({rel}/fronts_collision.png)")
-    L.append("")
+    L += figure(fig, out, rel, "fronts_collision", "collision fronts")
     if d.get("bed_features"):
         L.append("Cost of each law feature on the bed (`build/bench/bench_solver`, Google Benchmark; the shared bed for the "
                  "sphere variants, 1 000 paired-particle clumps for the clump variant; default = the throughput scene, "
@@ -220,20 +220,15 @@ def fronts_section(d, rel, out):
         ax.invert_yaxis()
         ax.set_xlabel("ns per sphere-step (1 thread)")
         ax.set_title("cost of each law feature on the bed (red: default)", fontsize=9)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "fronts_bed.png"), dpi=110)
-        plt.close(fig)
-        L.append(f"![bed features]({rel}/fronts_bed.png)")
-        L.append("")
+        L += figure(fig, out, rel, "fronts_bed", "bed features")
         L.append("The clump variant is a different scene (bench_solver's 1 000 paired particles after 3 000 steps, "
                  "contacts as listed), so its cost per sphere-step is not a feature cost on the same packing.")
         L.append("")
     return L
 
 
+@section
 def perf_section(d, status):
-    if not d:
-        return ["Not run.", ""]
     L = [f"`ctest -L perf` (bench/perf_check.py): callgrind instructions inside each workload's measured region "
          f"against `bench/baselines/callgrind.json` (fails above +3 %). This run: **{status or '?'}**. "
          f"Tools: {d.get('compiler', '?')}; {d.get('valgrind', '?')}.", "",

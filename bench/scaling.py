@@ -14,12 +14,13 @@ RSS / N as printed).
 
 usage: scaling.py --build BUILD --out DIR [--sizes 1e3,1e4,1e5] [--threads 1,2]
 writes DIR/scaling.json."""
-import argparse
 import json
 import os
 import subprocess
 import sys
 import time
+
+from common import section_parser, write_json  # bench/common.py
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -52,9 +53,7 @@ def run(cmd):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--build", required=True)
-    ap.add_argument("--out", required=True)
+    ap = section_parser()
     ap.add_argument("--sizes", default="1e3,1e4,1e5")
     ap.add_argument("--threads", default="1,2")
     ap.add_argument("--sphere-steps", type=float, default=2e7)
@@ -90,9 +89,7 @@ def main():
         if r["threads"] == 2 and r["spheres"] in one:
             speedup[str(r["spheres"])] = one[r["spheres"]]["ns_per_sphere_step"] / r["ns_per_sphere_step"]
     res["speedup_2_over_1"] = speedup
-    os.makedirs(a.out, exist_ok=True)
-    with open(os.path.join(a.out, "scaling.json"), "w") as f:
-        json.dump(res, f, indent=1)
+    write_json(a.out, "scaling.json", res)
     return 0
 
 

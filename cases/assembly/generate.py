@@ -70,6 +70,22 @@ def q(probe, truth, tolerance, note=None):
     return m
 
 
+def zero(quantity, tolerance, note=None):
+    """The measure of a quantity whose truth is zero (a drift, a ratio that must vanish), probed
+    under its own name."""
+    return q({quantity: {}}, {"zero": {}}, tolerance, note)
+
+
+def abs_tol(value, why):
+    """|measured - truth| <= value; why: where the value comes from."""
+    return {"abs_tol": value, "why": why}
+
+
+def rel_tol(value, why):
+    """|measured - truth| <= value |truth|; why: where the value comes from."""
+    return {"rel_tol": value, "why": why}
+
+
 GAP = 1e-9  # initial surface gap (m): the contact starts within the first steps
 
 # ---------------------------------------------------------------------------------------------
@@ -212,7 +228,7 @@ for i, (nm, E, nu, rho) in enumerate(mats3):
         meas[b + ".restitution"] = q({"restitution": {"between": [b, w]}}, {"oracle_collision": {"between": [b, w], "output": "restitution"}}, dt_study())
         meas[b + ".restitution_vs_input"] = q(
             {"restitution": {"between": [b, w]}}, {"published": {"value": e, "source": CO + " test 3: the rebound restitution of the damped Hertz model equals the input coefficient of restitution"}},
-            {"abs_tol": 2e-3, "why": "the published trend (rebound restitution = input e); with the Hertz–Mindlin dashpot 2 sqrt(5/6) |beta| sqrt(Sn m*) the damped Hertz contact's restitution is exactly e (the oracle gives e to 1e-12), so this is the .restitution check against the paper's statement, with a tolerance above the reference's dt error (< 4e-4)"})
+            abs_tol(2e-3, "the published trend (rebound restitution = input e); with the Hertz–Mindlin dashpot 2 sqrt(5/6) |beta| sqrt(Sn m*) the damped Hertz contact's restitution is exactly e (the oracle gives e to 1e-12), so this is the .restitution check against the paper's statement, with a tolerance above the reference's dt error (< 4e-4)"))
     Es = 1 / ((1 - nu * nu) / E)
     tcs.append(hertz_tc(Es, R3, sphere_mass(R3, rho), V3))
 scene = {"dt": min(tcs) / 2000, "duration": 1.6 * max(tcs), "bodies": bodies, "walls": walls}
@@ -396,9 +412,9 @@ for k, deg in enumerate(ANGLES):
     bodies.append({"name": b, "sphere": {"radius": R7}, "density": rho, "position": [R7 + GAP / 2, y, 0], "velocity": [-V7, 0, 0], "omega": [0, -w, 0]})
     meas[a + ".restitution"] = q({"restitution": {"between": [a, b]}}, {"oracle_collision": {"between": [a, b], "output": "restitution"}}, dt_study())
     meas[a + ".tangential_velocity"] = q({"final": {"body": a, "of": "velocity", "along": [0, 0, 1]}}, {"initial": {"body": a, "of": "velocity", "along": [0, 0, 1]}},
-                                         {"abs_tol": 1e-12, "why": "the contact points of the two spheres move together (omega_a x R n = omega_b x (-R n)): no slip, no tangential force; round-off only"})
+                                         abs_tol(1e-12, "the contact points of the two spheres move together (omega_a x R n = omega_b x (-R n)): no slip, no tangential force; round-off only"))
     meas[a + ".omega"] = q({"final": {"body": a, "of": "omega", "along": [0, 1, 0]}}, {"initial": {"body": a, "of": "omega", "along": [0, 1, 0]}},
-                           {"rel_tol": 1e-12, "why": "no tangential force, so no torque; round-off only"})
+                           rel_tol(1e-12, "no tangential force, so no torque; round-off only"))
 Es = 1 / (2 * (1 - nu * nu) / E)
 m = sphere_mass(R7, rho)
 tc = hertz_tc(Es, R7 / 2, m / 2, 2 * V7)
@@ -460,12 +476,10 @@ clump = {"spheres": [{"centre": [0, 0, 0], "radius": 5e-4}, {"centre": [6e-4, 0,
                      {"centre": [0, 4.5e-4, 2e-4], "radius": 3e-4}]}
 scene = {"dt": 1e-6, "duration": 0.063, "bodies": [{"name": "c", "clump": clump, "density": 1e4, "position": [0, 0, 0], "velocity": [1e-3, 0, 0], "omega": [300, 2000, 150]}]}
 meas = {
-    "energy_drift": q({"energy_drift": {}}, {"zero": {}}, dt_study(expected_order=2),
-                      "NO_SQUISH is symplectic: the energy error is O(dt^2) and bounded (no secular drift)"),
-    "angular_momentum_drift": q({"angular_momentum_drift": {}}, {"zero": {}},
-                                {"abs_tol": 1e-12, "why": "every NO_SQUISH sub-step is an exact rotation about a body axis, which leaves the world angular momentum invariant; round-off only (63 000 steps)"}),
-    "quaternion_norm_drift": q({"quaternion_norm_drift": {}}, {"zero": {}},
-                               {"abs_tol": 1e-12, "why": "q changes by unit quaternion factors only; round-off"}),
+    "energy_drift": zero("energy_drift", dt_study(expected_order=2),
+                         "NO_SQUISH is symplectic: the energy error is O(dt^2) and bounded (no secular drift)"),
+    "angular_momentum_drift": zero("angular_momentum_drift", abs_tol(1e-12, "every NO_SQUISH sub-step is an exact rotation about a body axis, which leaves the world angular momentum invariant; round-off only (63 000 steps)")),
+    "quaternion_norm_drift": zero("quaternion_norm_drift", abs_tol(1e-12, "q changes by unit quaternion factors only; round-off")),
 }
 write("torque-free-asymmetric-clump",
       "A free asymmetric clump of three unequal overlapping spheres (exact union mass properties) spinning about a "
@@ -484,8 +498,8 @@ scene = {"dt_factor": 0.05, "duration": 0.02, "gravity": [0, 0, -9.81],
 meas = {}
 for b in ("hertz", "linear"):
     meas[b + ".overlap"] = q({"overlap": {"body": b, "wall": "platen-" + b}}, {"static_overlap": {"body": b, "wall": "platen-" + b}},
-                             {"rel_tol": 1e-9, "why": "static equilibrium is a fixed point of velocity Verlet (F(delta) = m g holds exactly); "
-                                                     "the damped settling oscillation has decayed below 1e-10 by the end (exp(-zeta omega t), zeta omega ~ 3e3 1/s, t = 20 ms)"})
+                             rel_tol(1e-9, "static equilibrium is a fixed point of velocity Verlet (F(delta) = m g holds exactly); "
+                                           "the damped settling oscillation has decayed below 1e-10 by the end (exp(-zeta omega t), zeta omega ~ 3e3 1/s, t = 20 ms)"))
 write("sphere-on-platen",
       "A sphere (d = 1 mm, rho = 1e4) set on a platen settles under gravity: static overlap against the closed forms, "
       "Hertz (3 m g/(4 E* sqrt(R)))^(2/3) with the paper's wall values (G = 10 MPa, nu = 0.3, G_wall = 10 GPa, "
@@ -509,7 +523,7 @@ meas = {"acceleration": q({"acceleration": {"body": "ball", "along": down, "from
                           {"rolling_incline": {"body": "ball", "wall": "incline", "along": down}}, dt_study(expected_order=2, floor_rel=1e-7),
                           "The start transient of the Mindlin spring has decayed by t = 2 ms (exp(-zeta omega t) ~ 4e-3)"),
         "overlap": q({"overlap": {"body": "ball", "wall": "incline"}}, {"static_overlap": {"body": "ball", "wall": "incline"}},
-                     {"rel_tol": 1e-6, "why": "the normal force balances m g cos(20 deg) while the sphere rolls; the start is at the static overlap"})}
+                     rel_tol(1e-6, "the normal force balances m g cos(20 deg) while the sphere rolls; the start is at the static overlap"))}
 write("sphere-rolling-incline",
       "A sphere (d = 1 mm, rho = 1e4) rolls from rest down a 20 degree Hertz–Mindlin incline (mu_wall = 0.5, no slip) with "
       "the wall's rolling friction mu_r = 0.05 (SPEC §3's constant resisting torque mu_r |F_n| R): acceleration against "
@@ -591,11 +605,10 @@ scene = {
 }
 meas = {
     "floor_load": q({"mean_wall_load": {"wall": "floor", "from": 0.25, "to": 0.30}}, {"weight": {}},
-                    {"rel_tol": 1e-6, "why": "momentum balance: the mean floor load over a window is the weight plus the change of the bed's vertical momentum over the window (the frictionless side wall carries no vertical load); settled, that change is below 1e-7 of the weight"}),
+                    rel_tol(1e-6, "momentum balance: the mean floor load over a window is the weight plus the change of the bed's vertical momentum over the window (the frictionless side wall carries no vertical load); settled, that change is below 1e-7 of the weight")),
     "floor_load_final": q({"wall_load": {"wall": "floor"}}, {"weight": {}},
-                          {"rel_tol": 1e-6, "why": "static equilibrium; the instantaneous load also carries the step-to-step chatter of the rolling-friction torque at zero spin (SPEC §3 no-reversal cap), about 2e-7 of the weight"}),
-    "kinetic_to_potential": q({"kinetic_to_potential": {}}, {"zero": {}},
-                              {"abs_tol": 1e-5, "why": "SPEC §6 settling criterion KE/PE < 1e-5"}),
+                          rel_tol(1e-6, "static equilibrium; the instantaneous load also carries the step-to-step chatter of the rolling-friction torque at zero spin (SPEC §3 no-reversal cap), about 2e-7 of the weight")),
+    "kinetic_to_potential": zero("kinetic_to_potential", abs_tol(1e-5, "SPEC §6 settling criterion KE/PE < 1e-5")),
 }
 write("settled-bed-floor-load",
       "300 paired particles (non-adhesive: k1 = 1 kN/m, k2 = 3.5 kN/m, e = 0.4, mu = 0.5, mu_r = 0.001) rain into a "

@@ -24,7 +24,9 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.append(os.path.join(HERE, "..", "..", "..", "bench"))
 import adapter  # noqa: E402
+from common import run_main  # noqa: E402 (bench/common.py)
 
 SPEC_LEVELS = [16e3, 36e3, 56e3, 76e3, 96e3]
 
@@ -168,8 +170,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except RuntimeError as e:
-        sys.stderr.write("run_all: %s\n" % e)
-        sys.exit(1)
+    run_main(main, "run_all", 1)

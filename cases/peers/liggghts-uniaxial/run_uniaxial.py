@@ -22,7 +22,9 @@ from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.path.append(os.path.join(HERE, "..", "..", "..", "bench"))
 import adapter  # noqa: E402
+from common import run_main  # noqa: E402 (bench/common.py)
 import postprocess as pp  # noqa: E402
 import protocol  # noqa: E402
 
@@ -198,8 +200,4 @@ def write_result(out, case, binary, a, p, seeds, t0):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except RuntimeError as e:
-        sys.stderr.write("liggghts-uniaxial: %s\n" % e)
-        sys.exit(1)
+    run_main(main, "liggghts-uniaxial", 1)

@@ -24,6 +24,8 @@ import time
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.append(os.path.join(HERE, "..", "..", "..", "bench"))
+from common import run_main  # noqa: E402 (bench/common.py)
 
 # ---------------------------------------------------------------------------------------------
 # The standard paths and the variant matrix
@@ -349,8 +351,4 @@ def main(argv=None):
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except RuntimeError as exc:
-        print("run_liggghts: %s" % exc, file=sys.stderr)
-        sys.exit(1)
+    run_main(main, "run_liggghts", 1)
