@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "input/input_error.hpp"
+#include "reference/protocol/uniaxial.hpp"
 #include "reference/solver/numerical_error.hpp"
 
 int main(int argc, char** argv) {
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
     std::cerr << "demkit: " << e.what() << "\n";
     return 2;
   } catch (const demkit::ref::NumericalError& e) {  // the run diverged: a failed run, not a defect
+    std::cerr << "demkit: " << e.what() << "\n";
+    return 1;
+  } catch (const demkit::ref::protocol::RunFailure& e) {  // a self-check or stop rule failed
     std::cerr << "demkit: " << e.what() << "\n";
     return 1;
   } catch (const std::filesystem::filesystem_error& e) {

@@ -57,3 +57,17 @@ run_demkit(2 "descending sigma1" run ${WORK}/tiny/bad.json --quiet)
 if(NOT last_out STREQUAL "")
   message(FATAL_ERROR "bad input printed to stdout")
 endif()
+
+# A failed physical self-check is a failed run (exit 1, the message names the check), not an
+# internal error (3): in this process and through the child processes of a branched run.
+string(REPLACE "\"inertial_limit\": 1e9" "\"inertial_limit\": 1e-9" STRICT "${BODY}")
+string(REPLACE "\"seeds\": [3, 4]" "\"seeds\": [3]" STRICT "${STRICT}")
+file(WRITE ${WORK}/tiny/strict.json "{ \"case\": \"tiny/strict\", \"branching\": true, ${STRICT} }")
+foreach(jobs 1 2)
+  execute_process(COMMAND ${DEMKIT} run ${WORK}/tiny/strict.json --jobs ${jobs} --quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 1 OR NOT err MATCHES "self-check: inertial number")
+    message(FATAL_ERROR "failed self-check, --jobs ${jobs}: exit ${rc}, expected 1 (stderr: ${err})")
+  endif()
+  message(STATUS "ok  failed self-check exits 1 (--jobs ${jobs})")
+endforeach()

@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "reference/protocol/uniaxial.hpp"
+
 extern char** environ;
 
 namespace demkit::cases::uniaxial {
@@ -88,6 +90,7 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
   std::set<std::uint64_t> paths_done;  // exited, successfully or not
   std::map<pid_t, Task> running;
   std::vector<std::string> failed;
+  bool only_run_failures = true;
   for (;;) {
     bool progress = false;
     // Level tasks whose checkpoint has appeared (a failed path's missing ones never will).
@@ -119,7 +122,11 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
       if (it == running.end()) continue;
       const Task t = it->second;
       running.erase(it);
-      if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) failed.push_back(t.name());
+      if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        failed.push_back(t.name());
+        // exit 1: the task's run failed (self-check, stop rule, divergence), not the code
+        if (!(WIFEXITED(status) && WEXITSTATUS(status) == 1)) only_run_failures = false;
+      }
       if (t.path) paths_done.insert(t.seed);
       progress = true;
     }
@@ -143,7 +150,9 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
     std::string m = "uniaxial: " + std::to_string(failed.size()) + " task(s) failed:";
     for (const auto& f : failed)
       m += " [" + f + "]";
-    throw std::runtime_error(m + " (their messages are above)");
+    m += " (their messages are above)";
+    if (only_run_failures) throw ref::protocol::RunFailure(m);
+    throw std::runtime_error(m);
   }
 }
 

@@ -138,12 +138,11 @@ void UniaxialTest::check_balance(const std::string& moment, double num, double s
   c.pass = std::abs(c.residual) <= p_.stages.balance_rel_tol;
   checks_.push_back(c);
   if (!c.pass)
-    throw std::runtime_error("uniaxial self-check: vertical force balance fails at " + moment +
-                             " (t = " + fmt(t_end) + " s, seed " + std::to_string(seed_) +
-                             "): F_top + W - F_bottom - F_side = " + fmt(c.residual * 100) +
-                             " % of " + fmt(c.scale) + " N (tolerance " +
-                             fmt(p_.stages.balance_rel_tol * 100) + " %, mean over " +
-                             std::to_string(n) + " steps)");
+    throw RunFailure("uniaxial self-check: vertical force balance fails at " + moment +
+                     " (t = " + fmt(t_end) + " s, seed " + std::to_string(seed_) +
+                     "): F_top + W - F_bottom - F_side = " + fmt(c.residual * 100) + " % of " +
+                     fmt(c.scale) + " N (tolerance " + fmt(p_.stages.balance_rel_tol * 100) +
+                     " %, mean over " + std::to_string(n) + " steps)");
 }
 
 void UniaxialTest::advance(Stage s, std::uint64_t& stage_steps, double t0) {
@@ -190,10 +189,10 @@ FillResult UniaxialTest::fill() {
         f.z_change < st.settle_z_change)
       break;
     if (t >= st.fill_max_time)
-      throw std::runtime_error(
-          "uniaxial fill (seed " + std::to_string(seed_) + "): not settled within " +
-          fmt(st.fill_max_time) + " s (KE/PE = " + fmt(f.ke_pe) + ", Z change over " +
-          fmt(st.settle_window) + " s = " + fmt(f.z_change * 100) + " %, Z = " + fmt(r.Z) + ")");
+      throw RunFailure("uniaxial fill (seed " + std::to_string(seed_) + "): not settled within " +
+                       fmt(st.fill_max_time) + " s (KE/PE = " + fmt(f.ke_pe) + ", Z change over " +
+                       fmt(st.settle_window) + " s = " + fmt(f.z_change * 100) +
+                       " %, Z = " + fmt(r.Z) + ")");
   }
   f.time = S.time() - t0;
   f.steps = n;
@@ -206,7 +205,7 @@ FillResult UniaxialTest::fill() {
     top = std::max(top, sp.position[i].z() + sp.radius[i]);
   f.highest = top;
   if (!(top + p_.geometry.platen_gap < layout_.mould_top))
-    throw std::runtime_error("uniaxial fill: the settled bed reaches the mould top");
+    throw RunFailure("uniaxial fill: the settled bed reaches the mould top");
   S.system().walls.geometry[layout_.top].point = V3(0, 0, top + p_.geometry.platen_gap);
   load_.platen_placed = 1;
   if (hooks_.stage_end) hooks_.stage_end(Stage::fill, S);
@@ -258,14 +257,14 @@ void UniaxialTest::load_to(double sigma1) {
       break;
     }
     if (load_.contact && H < 0.3 * load_.H_contact)
-      throw std::runtime_error(
-          "uniaxial loading (seed " + std::to_string(seed_) + "): sigma_a = " + fmt(s) +
-          " Pa after 70 % strain; sigma1 = " + fmt(sigma1) + " Pa not reached");
+      throw RunFailure("uniaxial loading (seed " + std::to_string(seed_) +
+                       "): sigma_a = " + fmt(s) + " Pa after 70 % strain; sigma1 = " + fmt(sigma1) +
+                       " Pa not reached");
   }
   if (load_.inertial_max > st.inertial_limit)
-    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(load_.inertial_max) +
-                             " > " + fmt(st.inertial_limit) + " during loading (seed " +
-                             std::to_string(seed_) + ")");
+    throw RunFailure("uniaxial self-check: inertial number " + fmt(load_.inertial_max) + " > " +
+                     fmt(st.inertial_limit) + " during loading (seed " + std::to_string(seed_) +
+                     ")");
   check_balance("sigma1");
   if (hooks_.stage_end) hooks_.stage_end(Stage::loading, S);
 }
@@ -298,7 +297,7 @@ BranchResult UniaxialTest::branch() {
     if (S.steps() % every_ == 0)
       emit(sample(Stage::unloading, (load_.H_contact - platen_z()) / load_.H_contact, I));
     if (platen_z() > 2 * load_.H_sigma1)
-      throw std::runtime_error("uniaxial unloading: the platen never left the sample");
+      throw RunFailure("uniaxial unloading: the platen never left the sample");
   }
   b.H_c = platen_z();
   b.porosity_c = porosity(b.H_c);
@@ -360,7 +359,7 @@ BranchResult UniaxialTest::branch() {
         stop = true;
       }
     } else if (b.H_c - H > 0.5 * b.H_c) {
-      throw std::runtime_error(
+      throw RunFailure(
           "uniaxial unconfined: the platen travelled half the sample height without contact");
     }
     if (stop || S.steps() % every_ == 0) emit(sample(Stage::unconfined, eps, I));
@@ -384,9 +383,9 @@ BranchResult UniaxialTest::branch() {
   b.steps = S.steps() - step0;
   check_balance("peak", peak_num, peak_scale, peak_n, b.t_peak);
   if (I_max > st.inertial_limit)
-    throw std::runtime_error("uniaxial self-check: inertial number " + fmt(I_max) + " > " +
-                             fmt(st.inertial_limit) + " (seed " + std::to_string(seed_) +
-                             ", sigma1 = " + fmt(b.sigma1) + " Pa)");
+    throw RunFailure("uniaxial self-check: inertial number " + fmt(I_max) + " > " +
+                     fmt(st.inertial_limit) + " (seed " + std::to_string(seed_) +
+                     ", sigma1 = " + fmt(b.sigma1) + " Pa)");
   if (hooks_.stage_end) hooks_.stage_end(Stage::unconfined, S);
   return b;
 }

@@ -33,6 +33,7 @@
 #include <functional>
 #include <iosfwd>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,13 @@
 #include "reference/solver/solver.hpp"
 
 namespace demkit::ref::protocol {
+
+// A run that failed a physical self-check (force balance, inertial number) or a stop rule (fill
+// not settled, sigma1 not reached, platen never leaving or never touching): the run failed, not
+// the code. The CLI exits 1 for it (like a diverged run), not 3 (internal error).
+struct RunFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 enum class Stage : int { fill = 0, loading = 1, unloading = 2, relax = 3, unconfined = 4 };
 const char* to_string(Stage s);
