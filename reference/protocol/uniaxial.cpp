@@ -359,21 +359,24 @@ BranchResult UniaxialTest::branch() {
         stop = true;
       }
     } else if (b.H_c - H > 0.5 * b.H_c) {
-      throw RunFailure(
-          "uniaxial unconfined: the platen travelled half the sample height without contact");
+      // half the sample height travelled without a touch: the unconfined sample has slumped
+      // (a cohesionless powder): its unconfined strength is 0, no peak
+      b.stop_reason = "collapsed";
+      stop = true;
     }
     if (stop || S.steps() % every_ == 0) emit(sample(Stage::unconfined, eps, I));
     if (stop) break;
   }
-  b.peak_reached = b.stop_reason != "max_strain";
+  const bool collapsed = b.stop_reason == "collapsed";
+  b.peak_reached = b.stop_reason != "max_strain" && !collapsed;
   b.sigma_u = peak;
-  b.strain_at_peak = eps_peak;
+  b.strain_at_peak = collapsed ? kNaN : eps_peak;
   // Z and f_at at the peak: the unconfined row nearest it.
   std::size_t ip = rows_before;
   for (std::size_t j = rows_before; j < rows_.size(); ++j)
     if (std::abs(rows_[j].t - b.t_peak) < std::abs(rows_[ip].t - b.t_peak)) ip = j;
-  b.Z_peak = rows_[ip].Z;
-  b.f_atp = rows_[ip].f_at;
+  b.Z_peak = collapsed || ip >= rows_.size() ? kNaN : rows_[ip].Z;
+  b.f_atp = collapsed || ip >= rows_.size() ? kNaN : rows_[ip].f_at;
   b.inertial_number_max = I_max;
   const double eps_total = (load_.H_eta_f - load_.H_sigma1) / load_.H_eta_f;
   const double eps_plastic = (load_.H_eta_f - b.H_c) / load_.H_eta_f;

@@ -75,7 +75,16 @@ def load_partial(runs):
         if os.path.exists(os.path.join(d, "meta.json")):
             with open(os.path.join(d, "meta.json")) as f:
                 meta = json.load(f)
+        mat, reduced = None, None
+        if meta.get("case_file") and os.path.exists(os.path.join(TOP, meta["case_file"])):
+            with open(os.path.join(TOP, meta["case_file"])) as f:
+                cj = json.load(f)
+            mat = dict({"f0": -0.003, "k2": 3500, "kadh": 0}, **cj.get("material", {}))
+            reduced = cj.get("particles", 2200) < 2200
+        if meta.get("material"):
+            mat, reduced = meta["material"], meta.get("particles", 2200) < 2200
         out[name] = {"eta_f": e[500], "eta_f_alt": e[300], "levels": levels, "meta": meta,
+                     "material": mat, "reduced": reduced,
                      "reached_kpa": [os.path.basename(os.path.dirname(p)) for p in confs]}
     return out
 
@@ -86,8 +95,8 @@ def partial_lines(partial):
     L = ["Runs stopped before the end (no result.json; numbers from the files they had written):",
          ""]
     for name, p in partial.items():
-        L.append(f"- **{name}** (paper size unless its name says reduced; stopped: "
-                 f"{p['meta'].get('note', 'session end')}): loading reached "
+        L.append(f"- **{name}** ({'reduced' if p['reduced'] else 'paper'} size; "
+                 f"{p['meta'].get('note', 'stopped at the session end')}): loading reached "
                  f"{', '.join(p['reached_kpa'])}; fill porosity ηf(0.5 kPa) = {fmt(p['eta_f'])}, "
                  f"ηf(0.3 kPa) = {fmt(p['eta_f_alt'])} (from confined.csv)"
                  + "".join(f"; σ1 = {kpa(lv['sigma1'])} kPa: σu = {lv['sigma_u']:.0f} Pa, ηc = "
@@ -379,7 +388,7 @@ def pick(runs, *names):
     return None, None
 
 
-def comparisons(runs, causes):
+def comparisons(runs, partial, causes):
     lines = ["| quantity | this kit | paper | difference | run (and cause where > 15 %) |",
              "|---|---|---|---|---|"]
     n, r = pick(runs, "repeatability", "repeatability-reduced")
@@ -395,21 +404,31 @@ def comparisons(runs, causes):
         lines.append("| repeatability σu, COV | not run | 6.6 kPa, 3.4 % | – | – |")
     for n in ("no-adhesion", "no-adhesion-fill-paper", "fill-f0-0"):
         r = runs.get(n)
+        if not r and n in partial:
+            p = partial[n]
+            what = f"{n} [{'reduced' if p['reduced'] else 'paper'} size; stopped early]"
+            lines.append(cmp_row("fill porosity without adhesion, ηf at 0.3 kPa (%)",
+                                 p["eta_f_alt"] * 100, 41, what, causes.get("fill-" + n, "")))
+            lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
+                                 p["eta_f"] * 100, 41, what, ""))
         if r:
             lines.append(cmp_row("fill porosity without adhesion, ηf at 0.3 kPa (%)",
                                  mean(r["fill_porosity_0.3kPa"]) * 100, 41, label(n, r),
                                  causes.get("fill-" + n, "")))
             lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
                                  mean(r["fill_porosity"]) * 100, 41, label(n, r), ""))
-    scan = fill_scan(runs)
-    if scan:
-        f0s, etas = zip(*[(a, b) for a, b, _ in scan])
+    for red in (True, False):
+        scan = [p for p in fill_scan(runs, partial) if p[5] == red]
+        if len(scan) < 2:
+            continue
+        etas = [p[1] for p in scan]
         rising = all(b2 >= b1 - 0.005 for b1, b2 in zip(etas, etas[1:]))
-        lines.append(f"| fill porosity rising with \\|f0\\| (Fig. 16) | "
-                     f"{', '.join(f'{e * 100:.1f} %' for e in etas)} at \\|f0\\| = "
-                     f"{', '.join(f'{f * 1e3:g}' for f in f0s)} mN: "
-                     f"{'rises' if rising else 'does NOT rise monotonically'} | rises "
-                     f"(41 % → plateau) | – | fill-f0-* [reduced size]"
+        lines.append(f"| fill porosity ηf(0.3 kPa) rising with \\|f0\\| (Fig. 16) | "
+                     + ", ".join(f"{p[1] * 100:.1f} % at {p[0] * 1e3:g} mN (k2 {p[3] / 1e3:g})"
+                                 for p in scan)
+                     + f": {'rises' if rising else 'does NOT rise monotonically'} | rises "
+                     f"(41 % → plateau) | – | {', '.join(p[4] for p in scan)} "
+                     f"[{'reduced' if red else 'paper'} size]"
                      f"{'; ' + causes['scan'] if causes.get('scan') else ''} |")
     n, r = pick(runs, "elastic", "elastic-reduced")
     if r and len(r["flow_function"]) > 1:
@@ -433,33 +452,38 @@ def comparisons(runs, causes):
     return lines
 
 
-def fill_scan(runs):
+def fill_scan(runs, partial=None):
+    """(|f0|, ηf 0.3 kPa, ηf 0.5 kPa, k2, name, reduced) of every run with kadh = 0 and the
+    calibrated friction limit, from result.json or, for runs stopped early, confined.csv."""
     pts = []
     for name, r in runs.items():
-        if name.startswith("fill-f0-"):
-            f0 = abs(r["parameters"]["material"]["f0"])
-            pts.append((f0, mean(r["fill_porosity_0.3kPa"]), mean(r["fill_porosity"])))
+        m = r["parameters"]["material"]
+        if m.get("kadh", 0) == 0 and m.get("friction_limit", "eq13") == "eq13":
+            pts.append((abs(m["f0"]), mean(r["fill_porosity_0.3kPa"]), mean(r["fill_porosity"]),
+                        m["k2"], name, r["_reduced"]))
+    for name, p in (partial or {}).items():
+        if p.get("material") and p["material"].get("kadh", 0) == 0:
+            pts.append((abs(p["material"]["f0"]), p["eta_f_alt"], p["eta_f"], p["material"]["k2"],
+                        name, p["reduced"]))
     return sorted(pts)
 
 
-def plot_fill_scan(runs, outdir):
-    pts = fill_scan(runs)
+def plot_fill_scan(runs, partial, outdir):
+    pts = fill_scan(runs, partial)
     if not pts:
         return None
-    f0, e3, e5 = (np.array(v) for v in zip(*pts))
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(f0 * 1e3, e3 * 100, "o-", label="ηf at 0.3 kPa [reduced size, k2 = 10 kN/m]")
-    ax.plot(f0 * 1e3, e5 * 100, "s--", label="ηf at 0.5 kPa [reduced size]")
-    for name in ("no-adhesion", "repeatability", "eskal-flow-function", "elastic"):
-        if name in runs:
-            r = runs[name]
-            ax.plot(abs(r["parameters"]["material"]["f0"]) * 1e3,
-                    mean(r["fill_porosity_0.3kPa"]) * 100, "k^")
-            ax.annotate(name + " (paper size)", (abs(r["parameters"]["material"]["f0"]) * 1e3,
-                        mean(r["fill_porosity_0.3kPa"]) * 100), fontsize=6)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for red, mk in ((True, "o"), (False, "s")):
+        q = [p for p in pts if p[5] == red]
+        if q:
+            ax.plot([p[0] * 1e3 for p in q], [p[1] * 100 for p in q], mk, ms=7,
+                    label="reduced size (300)" if red else "paper size (2 200)")
+            for p in q:
+                ax.annotate(f"{p[4]} (k2 {p[3] / 1e3:g} kN/m)", (p[0] * 1e3, p[1] * 100),
+                            fontsize=6, xytext=(3, 3), textcoords="offset points")
     ax.axhline(41, color="r", ls=":", label="paper, no adhesion: 41 %")
-    ax.set(xlabel="|f0| (mN), kadh = 0", ylabel="fill porosity (%)",
-           title="fill porosity against |f0| (paper Fig. 16)")
+    ax.set(xlabel="|f0| (mN), kadh = 0", ylabel="fill porosity ηf at 0.3 kPa (%)",
+           title="fill porosity against |f0| (paper Fig. 16: k2 = 10 kN/m)")
     ax.legend(fontsize=7)
     return savefig(fig, "fill-porosity.png", outdir)
 
@@ -527,8 +551,19 @@ def main():
     missing = [n for n in PAPER_SIZE if n not in runs and n not in partial]
     if missing:
         L += ["Paper-size cases not run for this report: " + ", ".join(missing) + ".", ""]
+    L += ["To regenerate with the paper-size runs (each `run_case.sh` writes "
+          "`reports/flow-function/runs/<name>/` with its result.json, thinned curves and "
+          "meta.json; the wall time the report shows is that result.json's `wall_seconds`):", "",
+          "```",
+          "reports/flow-function/run_case.sh cases/uniaxial/eskal-flow-function.json",
+          "reports/flow-function/run_case.sh cases/uniaxial/no-adhesion.json     # and repeatability,",
+          "                                   # elastic, fig22-case{1,2}-{eq13,total-normal}, k2-scan-*",
+          "build/demkit goldens --regenerate uniaxial/eskal-flow-function \\",
+          "    --from-result reports/flow-function/runs/eskal-flow-function/result.json",
+          "/usr/bin/python3 reports/flow-function/make_report.py      # or ./kit run",
+          "```", ""]
     L += ["## The paper side by side", ""]
-    L += comparisons(runs, causes)
+    L += comparisons(runs, partial, causes)
     if causes.get("notes"):
         L += [""] + causes["notes"]
     L += ["", "## Flow functions", ""]
@@ -556,7 +591,7 @@ def main():
     p = plot_fig22(runs, outdir)
     L += [f"![fig22](flow-function/{p})", ""] if p else ["Fig. 22 cases not run.", ""]
     L += ["## Fill porosity against adhesion", ""]
-    p = plot_fill_scan(runs, outdir)
+    p = plot_fill_scan(runs, partial, outdir)
     if p:
         L += [f"![fill porosity](flow-function/{p})", ""]
     L += ["## σu against Δt and consolidation speed", ""]

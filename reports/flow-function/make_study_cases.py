@@ -28,14 +28,20 @@ def case(name, desc, material, sigma1, seeds, **extra):
 def studies():
     out = []
     # Time-step study: 16 and 96 kPa, 3 seeds, dt in sqrt(m/k2) units and Table 1's 2e-6 s.
+    # Inertial-number limit 2e-3: I_max is reached at sigma_a = 1 kPa, where it is
+    # (v/H) d / sqrt(1 kPa/rho) = 1.58e-5 m / H: above the default 1e-3 whenever the reduced
+    # sample is shorter than 15.8 mm there (dt-0.3 seed 1 stopped at 1.11e-3 with the default;
+    # dt-0.2 ran with the default and passed at 8.6e-4 ... 9.9e-4).
+    lim = {"inertial_limit": 2e-3}
     for f in (0.3, 0.2, 0.1, 0.05):
         out.append(case(f"dt-{f:g}", f"calibrated set, dt = {f:g} sqrt(m/k2)", CAL,
-                        [16000, 96000], [1, 2, 3], dt_factor=f))
+                        [16000, 96000], [1, 2, 3], dt_factor=f,
+                        **({} if f == 0.2 else {"stages": lim})))
     out.append(case("dt-2e-6s", "calibrated set, dt = 2e-6 s (paper Table 1)", CAL,
-                    [16000, 96000], [1, 2, 3], dt=2e-6))
+                    [16000, 96000], [1, 2, 3], dt=2e-6, stages=lim))
     out.append(case("half-speed", "calibrated set, dt = 0.1 sqrt(m/k2), consolidation speed "
                     "halved (2.5 mm/s)", CAL, [16000, 96000], [1, 2, 3], dt_factor=0.1,
-                    stages={"consolidation_speed": 2.5e-3}))
+                    stages=dict(lim, consolidation_speed=2.5e-3)))
     # Stand-ins for paper-size sets that may not fit the session.
     out.append(case("repeatability-reduced", "repeatability set (f0 = -0.002 N, k2 = 100 kN/m), "
                     "sigma1 = 100 kPa, dt = 0.2 sqrt(m/k2), inertial-number limit 2e-3 (see the Fig. 22 "
