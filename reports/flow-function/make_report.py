@@ -67,10 +67,13 @@ def load_partial(runs):
         for thr in (500, 300):
             i = np.nonzero(c["sigma_a"] >= thr)[0]
             e[thr] = float(c["eta"][i[0]]) if len(i) else float("nan")
-        levels = []
+        levels, paths = [], []
         for lp in sorted(glob.glob(os.path.join(d, "work", "seed*", "level*.json"))):
             with open(lp) as f:
                 levels.append(json.load(f))
+        for lp in sorted(glob.glob(os.path.join(d, "work", "seed*", "path.json"))):
+            with open(lp) as f:
+                paths.append(json.load(f))
         meta = {}
         if os.path.exists(os.path.join(d, "meta.json")):
             with open(os.path.join(d, "meta.json")) as f:
@@ -84,6 +87,8 @@ def load_partial(runs):
         if meta.get("material"):
             mat, reduced = meta["material"], meta.get("particles", 2200) < 2200
         out[name] = {"eta_f": e[500], "eta_f_alt": e[300], "levels": levels, "meta": meta,
+                     "paths": paths, "dt": meta.get("dt"), "dt_units": meta.get("dt_units"),
+                     "speed": meta.get("consolidation_speed", 5e-3),
                      "material": mat, "reduced": reduced,
                      "reached_kpa": [os.path.basename(os.path.dirname(p)) for p in confs]}
     return out
@@ -298,10 +303,36 @@ def plot_fig22(runs, outdir):
     return savefig(fig, "fig22.png", outdir)
 
 
-def dt_study(runs):
-    """Rows per study point: name, dt, dt in sqrt(m/k2) units, CPU-s per seed, per level stats."""
+def stats(v):
+    v = [x for x in v if x is not None and math.isfinite(x)]
+    m = sum(v) / len(v) if v else None
+    sd = (sum((x - m) ** 2 for x in v) / (len(v) - 1)) ** 0.5 if len(v) > 1 else None
+    return {"mean": m, "sd": sd, "per_seed": v}
+
+
+def dt_study(runs, partial=None):
+    """Rows per study point: name, dt, dt in sqrt(m/k2) units, CPU-s per seed, per level stats.
+    A point stopped early contributes the levels whose task results were kept ("partial")."""
     rows = []
     for name in DT_POINTS:
+        p = (partial or {}).get(name)
+        if name not in runs and p and p["levels"]:
+            lv = {}
+            for x in p["levels"]:
+                lv.setdefault(x["sigma1"], []).append(x)
+            paths = [x for x in p.get("paths", [])]
+            per_seed = (sum(x["sphere_steps"] for x in paths) / len(paths)) if paths else None
+            if per_seed is not None:
+                per_seed += sum(x["sphere_steps"] for x in p["levels"]) / max(
+                    1, len({x["seed"] for x in p["levels"]}))
+            rows.append({"name": name + " (partial)", "dt": p["dt"], "dt_units": p["dt_units"],
+                         "speed": p["speed"], "cpu_per_seed": float("nan"),
+                         "sphere_steps_per_seed": per_seed, "levels": {
+                             s1: {"sigma_u": stats([x["sigma_u"] for x in v]),
+                                  "porosity_c": stats([x["porosity_c"] for x in v]),
+                                  "seeds": [x["seed"] for x in v]}
+                             for s1, v in lv.items()}})
+            continue
         if name not in runs:
             continue
         r = runs[name]
@@ -330,18 +361,20 @@ def plot_dt_front(rows, outdir):
             ax = axs[i, j]
             rv = ref["levels"][s1][q]
             band = rv["sd"] / rv["mean"] if rv["sd"] else 0
-            xs = [r["sphere_steps_per_seed"] for r in rows]
+            xs = [r["sphere_steps_per_seed"] for r in rows if r["sphere_steps_per_seed"]]
             ax.axhspan(0, band * 100, color="0.85",
                        label=f"seed scatter: sd/mean of the reference ({band * 100:.2g} %)")
             for r in rows:
                 v = r["levels"].get(s1, {}).get(q)
-                if not v or v["mean"] is None:
+                if not v or v["mean"] is None or r["sphere_steps_per_seed"] is None:
                     continue
                 err = abs(v["mean"] - rv["mean"]) / rv["mean"] * 100
                 sd = (v["sd"] or 0) / rv["mean"] * 100
                 mk = "s" if r["name"] == "half-speed" else "o"
+                n = len(v.get("per_seed", [])) if "seeds" in r["levels"][s1] else None
                 ax.errorbar(r["sphere_steps_per_seed"], err, yerr=sd, marker=mk, capsize=3, ls="none",
-                            label=f"{r['name']} (Δt = {r['dt_units']:.3g} √(m/k2))")
+                            label=f"{r['name']} (Δt = {r['dt_units']:.3g} √(m/k2))"
+                            + (f", {n} seed(s)" if n else ""))
             ax.set_xscale("log")
             ax.set_xlim(min(xs) / 1.5, max(xs) * 1.5)
             ax.set_ylim(bottom=0)
@@ -595,7 +628,7 @@ def main():
     if p:
         L += [f"![fill porosity](flow-function/{p})", ""]
     L += ["## σu against Δt and consolidation speed", ""]
-    rows = dt_study(runs)
+    rows = dt_study(runs, partial)
     if rows:
         p, ref = plot_dt_front(rows, outdir)
         L += [f"![dt front](flow-function/{p})", "",
@@ -605,8 +638,9 @@ def main():
             for s1, v in sorted(r["levels"].items()):
                 su, ec = v["sigma_u"], v["porosity_c"]
                 L.append(f"| {r['name']} | {r['dt']:.3g} | {r['dt_units']:.3g} "
-                         f"| {r['speed'] * 1e3:g} | {r['cpu_per_seed']:.0f} | {kpa(s1)} "
+                         f"| {r['speed'] * 1e3:g} | {fmt(r['cpu_per_seed'], 4)} | {kpa(s1)} "
                          f"| {fmt(mean(su), 4)} ± {fmt(su['sd'], 2)} "
+                         f"(per seed {', '.join(f'{x:.0f}' for x in su['per_seed'] if x)}) "
                          f"| {fmt(mean(ec), 4)} ± {fmt(ec['sd'], 2)} |")
         L += ["", f"Error = |mean over seeds − mean of the reference point ({ref['name']})| / "
               "reference; the grey band is the reference point's seed scatter (sd/mean); error "
