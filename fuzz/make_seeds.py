@@ -8,6 +8,8 @@ OUT/<target>/ gets one file per seed:
   fuzz_scene     the scene object of every scene case
   fuzz_path_csv  paths built from the path cases' waypoints (+ a replay with a tangential ramp)
   fuzz_trace     traces of `DEMKIT contact path` along those paths (when DEMKIT is given)
+  fuzz_checkpoint  edits of the target's own checkpoint (fuzz_checkpoint.cpp): none, a flipped
+                 byte with and without the checksum fixed, truncations
 plus every file of tests/bad_input/ whose name says which parser it is for.
 """
 import json
@@ -18,7 +20,7 @@ import sys
 top = pathlib.Path(__file__).resolve().parent.parent
 out = pathlib.Path(sys.argv[1])
 demkit = sys.argv[2] if len(sys.argv) > 2 else None
-targets = ["fuzz_law", "fuzz_case", "fuzz_scene", "fuzz_path_csv", "fuzz_trace"]
+targets = ["fuzz_law", "fuzz_case", "fuzz_scene", "fuzz_path_csv", "fuzz_trace", "fuzz_checkpoint"]
 for t in targets:
     (out / t).mkdir(parents=True, exist_ok=True)
 count = {t: 0 for t in targets}
@@ -76,6 +78,15 @@ for i, (law, wp) in enumerate(paths[:8]):
             put("fuzz_trace", "\n".join(",".join(l.split(",")[j] for j in keep) for l in lines) + "\n")
 put("fuzz_path_csv", "t,delta,delta_dot,v_t\n0,0,1,0\n1e-6,1e-6,1,0\n2e-6,1e-6,0,0.1\n3e-6,1e-6,0,0.1\n")
 put("fuzz_trace", "t,delta,delta_dot,f_n\n0,0,0.1,0\n1e-6,1e-7,0.1,1e-4\n2e-6,0,-0.1,0\n")
+
+# fuzz_checkpoint: steps, mode (1 fix checksum, 2 truncate), truncation length (2 bytes), edit
+# offset (2 bytes), XOR bytes
+for steps, mode, cut, off, xor in [(0, 0, 0, 0, b""), (200, 1, 0, 60, b"\x10"), (17, 0, 0, 300, b"\xff"),
+                                   (99, 2, 500, 0, b""), (255, 3, 40, 56, b"\x01\x02"),
+                                   (5, 1, 0, 80, b"\x00" * 8 + b"\xf0")]:
+    count["fuzz_checkpoint"] += 1
+    (out / "fuzz_checkpoint" / f"seed-{count['fuzz_checkpoint']:04d}").write_bytes(
+        bytes([steps, mode, cut & 255, cut >> 8, off & 255, off >> 8]) + xor)
 
 bad = top / "tests" / "bad_input"
 kinds = {"law": "fuzz_law", "case": "fuzz_case", "scene": "fuzz_scene", "path": "fuzz_path_csv",

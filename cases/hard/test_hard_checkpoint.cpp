@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -21,7 +22,7 @@ namespace {
 
 // 30 paired particles with friction and rolling friction rain onto a floor, pressed by a platen
 // that moves down and back up (wall program state, contact and wall history all in play).
-json busy_scene(int count = 30) {
+json busy_scene(int count = 30, double density = 1e4) {
   const json law = {{"k1", 1000}, {"k2", 3500}, {"f0", -0.001}, {"kadh", 0},
                     {"e", 0.4},   {"mu", 0.5},  {"mu_r", 0.001}};
   const json hm = {{"G", 1e7},        {"nu", 0.3},      {"G_wall", 1e10},
@@ -38,7 +39,7 @@ json busy_scene(int count = 30) {
        {{{"generate",
           {{"count", count},
            {"clump", "pair"},
-           {"density", 1e4},
+           {"density", density},
            {"region", {{"box", {{"min", {-3e-3, -3e-3, 0}}, {"max", {3e-3, 3e-3, 6e-3}}}}}}}}}}},
       {"walls",
        {{{"name", "floor"},
@@ -101,6 +102,10 @@ TEST(HardCheckpoint, StopAnywhereAndContinueIsBitwise) {
   }
 }
 
+bool starts(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
+
 TEST(HardCheckpoint, TruncatedForeignOrGarbageIsRefused) {
   SceneRun r(load(busy_scene()));
   for (int i = 0; i < 200; ++i)
@@ -113,11 +118,76 @@ TEST(HardCheckpoint, TruncatedForeignOrGarbageIsRefused) {
     const std::string cut =
         full.substr(0, static_cast<std::size_t>(f * static_cast<double>(full.size())));
     const std::string e = refusal(cut, busy_scene());
-    EXPECT_TRUE(e == "checkpoint: truncated" || e == "checkpoint: not a demkit checkpoint")
+    EXPECT_TRUE(starts(e, "checkpoint: truncated") || e == "checkpoint: empty (no header)")
         << f << ": " << e;
   }
   EXPECT_EQ(refusal(full, busy_scene(31)),
-            "checkpoint: scene does not match (bodies, spheres or walls differ)");
+            "checkpoint: scene does not match (bodies, spheres or walls differ: the checkpoint "
+            "has 30, 60, 2; this scene 31, 62, 2)");
   EXPECT_EQ(refusal(std::string(full.size(), 'x'), busy_scene()),
             "checkpoint: not a demkit checkpoint");
+  // A checkpoint saved from a diverged state (the NaN check runs every 64 steps) is refused by
+  // name, not passed on to the neighbour list (whose refusal would be an internal error).
+  r.solver().system().bodies.velocity[3].y() = std::numeric_limits<double>::quiet_NaN();
+  std::stringstream nan_ck;
+  r.solver().save_checkpoint(nan_ck);
+  EXPECT_EQ(refusal(nan_ck.str(), busy_scene()),
+            "checkpoint: non-finite state of body 3 (saved from a run that had diverged)");
+}
+
+// A checkpoint of another scene with the same counts (heavier bodies, or another dt) is refused
+// by the scene fingerprint; before the fingerprint it loaded and the run went on with the wrong
+// masses.
+TEST(HardCheckpoint, ForeignSceneWithTheSameCountsIsRefused) {
+  SceneRun r(load(busy_scene()));
+  for (int i = 0; i < 50; ++i)
+    r.step();
+  std::stringstream ck;
+  r.solver().save_checkpoint(ck);
+  const std::string full = ck.str();
+  json other_dt = busy_scene();
+  other_dt["dt_factor"] = 0.05;
+  for (const json& other : {busy_scene(30, 2e4), other_dt}) {
+    const std::string e = refusal(full, other);
+    EXPECT_TRUE(starts(e, "checkpoint: written for another scene (same counts")) << e;
+  }
+  // The seed only moves the starting positions, which the checkpoint restores: accepted.
+  json other_seed = busy_scene();
+  other_seed["seed"] = 6;
+  EXPECT_EQ(refusal(full, other_seed), "");
+}
+
+// A file overwritten in place by a newer checkpoint and killed part-way keeps the old file's
+// tail: the header and its length are the new ones, the payload is mixed. The payload checksum
+// refuses it wherever the write stopped, as it refuses a single flipped bit; a refused load
+// leaves the solver as it was.
+TEST(HardCheckpoint, PartlyOverwrittenOrFlippedIsRefused) {
+  SceneRun r(load(busy_scene()));
+  for (int i = 0; i < 200; ++i)
+    r.step();
+  std::stringstream a_ck;
+  r.solver().save_checkpoint(a_ck);
+  for (int i = 0; i < 3; ++i)
+    r.step();
+  std::stringstream b_ck;
+  r.solver().save_checkpoint(b_ck);
+  const std::string a = a_ck.str(), b = b_ck.str();
+  ASSERT_EQ(a.size(), b.size()) << "the test wants equal lengths (same listed pairs)";
+  for (double f : {0.01, 0.3, 0.6, 0.95}) {
+    const std::size_t k = static_cast<std::size_t>(f * static_cast<double>(a.size()));
+    const std::string mixed = b.substr(0, k) + a.substr(k);
+    EXPECT_EQ(refusal(mixed, busy_scene()),
+              "checkpoint: corrupt (payload checksum differs: partly overwritten or damaged)")
+        << f;
+  }
+  std::string flipped = a;
+  flipped[a.size() / 2] ^= 0x10;
+  EXPECT_EQ(refusal(flipped, busy_scene()),
+            "checkpoint: corrupt (payload checksum differs: partly overwritten or damaged)");
+  // refused: the state is untouched, and the good checkpoint still loads and continues bitwise
+  SceneRun fresh(load(busy_scene()));
+  std::istringstream bad(flipped);
+  EXPECT_THROW(fresh.solver().load_checkpoint(bad), std::runtime_error);
+  EXPECT_EQ(fresh.solver().steps(), 0u);
+  EXPECT_EQ(fresh.solver().time(), 0.0);
 }
