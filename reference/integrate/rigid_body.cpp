@@ -10,6 +10,7 @@
 // the quaternion and the momentum see the same rounded angle.
 #include "reference/integrate/rigid_body.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -156,21 +157,21 @@ std::uint32_t add_body(BodyArrays& bodies, const Clump& clump, const Eigen::Vect
 }
 
 void kick(BodyArrays& b, std::span<const Eigen::Vector3d> force,
-          std::span<const Eigen::Vector3d> torque, double h, RotationMode mode) {
-  const std::size_t n = b.size();
+          std::span<const Eigen::Vector3d> torque, double h, RotationMode mode, BodyRange range) {
+  const std::size_t lo = range.begin, n = std::min(range.end, b.size());
   assert(force.size() >= n);
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = lo; i < n; ++i)
     b.velocity[i] += (h * b.inv_mass[i]) * force[i];
   if (mode == RotationMode::rigid) {
     assert(torque.size() >= n);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = lo; i < n; ++i) {
       const Eigen::Quaterniond& q = b.orientation[i];
       b.angular_momentum_body[i] += h * (q.conjugate() * torque[i]);
       b.omega[i] = world_spin(q, b.angular_momentum_body[i], b.inv_inertia[i]);
     }
   } else if (mode == RotationMode::isotropic) {
     assert(torque.size() >= n);
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = lo; i < n; ++i)
       b.omega[i] += (h * b.inv_inertia[i].x()) * torque[i];
   }
 }
@@ -189,29 +190,30 @@ void drift(BodyArrays& b, double dt, RotationMode mode, int substeps) {
 
 void kick_drift(BodyArrays& b, std::span<const Eigen::Vector3d> force,
                 std::span<const Eigen::Vector3d> torque, double h_kick, double dt,
-                RotationMode mode, int substeps) {
-  const std::size_t n = b.size();
+                RotationMode mode, int substeps, BodyRange range) {
+  const std::size_t lo = range.begin, n = std::min(range.end, b.size());
   assert(force.size() >= n);
+  // Translation, the same in every mode: v += h F/m, x += dt v.
+  auto translate = [&](std::size_t i) {
+    b.velocity[i] += (h_kick * b.inv_mass[i]) * force[i];
+    b.position[i] += dt * b.velocity[i];
+  };
   switch (mode) {
   case RotationMode::none:
-    for (std::size_t i = 0; i < n; ++i) {
-      b.velocity[i] += (h_kick * b.inv_mass[i]) * force[i];
-      b.position[i] += dt * b.velocity[i];
-    }
+    for (std::size_t i = lo; i < n; ++i)
+      translate(i);
     break;
   case RotationMode::isotropic:
     assert(torque.size() >= n);
-    for (std::size_t i = 0; i < n; ++i) {
-      b.velocity[i] += (h_kick * b.inv_mass[i]) * force[i];
-      b.position[i] += dt * b.velocity[i];
+    for (std::size_t i = lo; i < n; ++i) {
+      translate(i);
       b.omega[i] += (h_kick * b.inv_inertia[i].x()) * torque[i];
     }
     break;
   case RotationMode::rigid:
     assert(torque.size() >= n);
-    for (std::size_t i = 0; i < n; ++i) {
-      b.velocity[i] += (h_kick * b.inv_mass[i]) * force[i];
-      b.position[i] += dt * b.velocity[i];
+    for (std::size_t i = lo; i < n; ++i) {
+      translate(i);
       Eigen::Quaterniond& q = b.orientation[i];
       Eigen::Vector3d& L = b.angular_momentum_body[i];
       L += h_kick * (q.conjugate() * torque[i]);

@@ -83,9 +83,17 @@ std::uint32_t add_body(BodyArrays& bodies, const Clump& clump, const Eigen::Vect
                        const Eigen::Vector3d& v = Eigen::Vector3d::Zero(),
                        const Eigen::Vector3d& omega_world = Eigen::Vector3d::Zero());
 
+// A contiguous range of bodies [begin, end) (end clipped to the body count): the integrator works
+// on one thread's share of the bodies inside the solver's parallel region.
+struct BodyRange {
+  std::size_t begin = 0;
+  std::size_t end = static_cast<std::size_t>(-1);
+};
+
 // v += h F/m, L += h T (world torque), refresh ω. `torque` may be empty when mode == none.
 void kick(BodyArrays& b, std::span<const Eigen::Vector3d> force,
-          std::span<const Eigen::Vector3d> torque, double h, RotationMode mode);
+          std::span<const Eigen::Vector3d> torque, double h, RotationMode mode,
+          BodyRange range = {});
 
 // x += dt v; rigid mode: q, L_b advanced by the free-rotor NO_SQUISH splitting
 // R3(dt/2) R2(dt/2) R1(dt) R2(dt/2) R3(dt/2) (repeated `substeps` times with dt/substeps), ω
@@ -95,17 +103,17 @@ void drift(BodyArrays& b, double dt, RotationMode mode, int substeps = 1);
 // kick(h_kick) then drift(dt) in one pass over the bodies.
 void kick_drift(BodyArrays& b, std::span<const Eigen::Vector3d> force,
                 std::span<const Eigen::Vector3d> torque, double h_kick, double dt,
-                RotationMode mode, int substeps = 1);
+                RotationMode mode, int substeps = 1, BodyRange range = {});
 
 inline void verlet_first_half(BodyArrays& b, std::span<const Eigen::Vector3d> force,
                               std::span<const Eigen::Vector3d> torque, double dt, RotationMode mode,
-                              int substeps = 1) {
-  kick_drift(b, force, torque, 0.5 * dt, dt, mode, substeps);
+                              int substeps = 1, BodyRange range = {}) {
+  kick_drift(b, force, torque, 0.5 * dt, dt, mode, substeps, range);
 }
 inline void verlet_second_half(BodyArrays& b, std::span<const Eigen::Vector3d> force,
                                std::span<const Eigen::Vector3d> torque, double dt,
-                               RotationMode mode) {
-  kick(b, force, torque, 0.5 * dt, mode);
+                               RotationMode mode, BodyRange range = {}) {
+  kick(b, force, torque, 0.5 * dt, mode, range);
 }
 // Leapfrog form: full kick with the forces of the current configuration, then drift.
 inline void leapfrog_step(BodyArrays& b, std::span<const Eigen::Vector3d> force,

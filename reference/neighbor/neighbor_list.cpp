@@ -63,11 +63,11 @@ void NeighborList::reserve(std::size_t spheres, std::size_t pairs) {
   second_.reserve(pairs);
 }
 
-bool NeighborList::needs_rebuild(std::span<const Eigen::Vector3d> position) const {
+bool NeighborList::needs_rebuild(std::span<const Eigen::Vector3d> position, std::size_t begin,
+                                 std::size_t end) const {
   if (!built_ || position.size() != reference_.size()) return true;
-  const std::size_t n = position.size();
   const Eigen::Vector3d* ref = reference_.data();
-  for (std::size_t s = 0; s < n; ++s) {
+  for (std::size_t s = begin; s < end; ++s) {
     if ((position[s] - ref[s]).squaredNorm() > limit2_) return true;
   }
   return false;
@@ -80,7 +80,20 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
     throw std::invalid_argument("NeighborList::build: position/radius/body size mismatch");
   if (n >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("NeighborList::build: too many spheres");
+  start_build(position);
+  if (n < 2) {
+    dims_ = {1, 1, 1};
+    cell_ = 0.0;
+    return;
+  }
+  const Eigen::Vector3d lo = size_grid(position, radius);
+  bin_spheres(position, radius, body, lo);
+  sort_pairs(scan_candidates(), n);
+}
 
+void NeighborList::start_build(std::span<const Eigen::Vector3d> position) {
+  // The current list becomes the previous one (for the history merge); the displacement
+  // reference is reset to the positions of this build.
   std::swap(keys_, previous_keys_);
   keys_.clear();
   first_.clear();
@@ -89,13 +102,12 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
   limit2_ = 0.25 * skin_ * skin_;
   built_ = true;
   ++builds_;
-  if (n < 2) {
-    dims_ = {1, 1, 1};
-    cell_ = 0.0;
-    return;
-  }
+}
 
-  // Grid over the bounding box.
+Eigen::Vector3d NeighborList::size_grid(std::span<const Eigen::Vector3d> position,
+                                        std::span<const double> radius) {
+  // Grid over the bounding box of the positions; returns its lower corner.
+  const std::size_t n = position.size();
   Eigen::Vector3d lo = position[0], hi = position[0];
   double rmax = 0.0;
   for (std::size_t s = 0; s < n; ++s) {
@@ -119,10 +131,18 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
   cell_ = h;
   for (int k = 0; k < 3; ++k)
     dims_[k] = static_cast<int>(std::floor(ext[k] / h)) + 1;
+  return lo;
+}
+
+void NeighborList::bin_spheres(std::span<const Eigen::Vector3d> position,
+                               std::span<const double> radius, std::span<const std::uint32_t> body,
+                               const Eigen::Vector3d& lo) {
+  // Counting sort of the spheres into cells (stable: ascending id within a cell), then
+  // cell-ordered copies of position, radius and body.
+  const std::size_t n = position.size();
   const int nx = dims_[0], ny = dims_[1], nz = dims_[2];
   const std::size_t ncell = static_cast<std::size_t>(nx) * ny * nz;
-  const double inv = 1.0 / h;
-
+  const double inv = 1.0 / cell_;
   cell_of_.resize(n);
   for (std::size_t s = 0; s < n; ++s) {
     const Eigen::Vector3d rel = (position[s] - lo) * inv;
@@ -153,6 +173,17 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
     sr_[p] = radius[s];
     sb_[p] = body[s];
   }
+}
+
+std::size_t NeighborList::scan_candidates() {
+  // For each sphere the forward half of the 27-cell stencil is five contiguous runs of the
+  // cell-sorted arrays: the rest of its own cell plus cell x+1; row y+1 (cells x-1..x+1); rows
+  // y-1..y+1 of layer z+1 (x-1..x+1 each). raw_ is kept at least `count + candidates of the
+  // sphere` long, so hits are stored without a capacity check. Returns the number of pairs.
+  // (Measured: gathering the runs into one buffer per cell, or a separate vectorisable distance
+  // pass, gains nothing here; the cost is ~3 ns per candidate, ~29 candidates per sphere.)
+  const std::size_t n = sx_.size();
+  const int nx = dims_[0], ny = dims_[1], nz = dims_[2];
   const double* X = sx_.data();
   const double* Y = sy_.data();
   const double* Z = sz_.data();
@@ -160,13 +191,6 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
   const std::uint32_t* B = sb_.data();
   const std::uint32_t* ID = sorted_id_.data();
   const std::uint32_t* CS = cell_start_.data();
-
-  // Candidate scan. For each sphere the forward half of the 27-cell stencil is five
-  // contiguous runs of the cell-sorted arrays: the rest of its own cell plus cell x+1; row y+1
-  // (cells x-1..x+1); rows y-1..y+1 of layer z+1 (x-1..x+1 each). raw_ is kept at least
-  // `count + candidates of the sphere` long, so hits are stored without a capacity check.
-  // (Measured: gathering the runs into one buffer per cell, or a separate vectorisable distance
-  // pass, gains nothing here; the cost is ~3 ns per candidate, ~29 candidates per sphere.)
   std::size_t count = 0;
   if (raw_.size() < 4 * n) raw_.resize(4 * n);
   const double skin = skin_;
@@ -216,9 +240,11 @@ void NeighborList::build(std::span<const Eigen::Vector3d> position, std::span<co
       }
     }
   }
+  return count;
+}
 
-  // Sort by key: counting sort on the first id, then each (short) row by the second id.
-  const std::size_t np = count;
+void NeighborList::sort_pairs(std::size_t np, std::size_t n) {
+  // Sort raw_[0, np) by key: counting sort on the first id, then each (short) row by the second.
   row_start_.assign(n + 1, 0);
   for (std::size_t k = 0; k < np; ++k)
     ++row_start_[key_first(raw_[k])];

@@ -11,7 +11,8 @@
 // contact history can be carried over by a sorted-key merge (history.hpp); the keys of the
 // list before the last build stay available as previous_keys().
 //
-// Build: O(N + pairs). Spheres are counting-sorted into cells of edge >= 2 r_max + skin
+// Build: O(N + pairs), in named steps (start_build, size_grid, bin_spheres, scan_candidates,
+// sort_pairs). Spheres are counting-sorted into cells of edge >= 2 r_max + skin
 // covering the bounding box of the current positions (no periodicity; the number of cells is
 // capped at ~2N by enlarging the cells when spheres are spread out); for each sphere the forward
 // half of the 3×3×3 stencil is scanned as five contiguous runs of the cell-sorted arrays; the
@@ -58,7 +59,12 @@ public:
 
   // True if some sphere moved more than skin/2 since the last build (or the sphere count
   // changed, or there was no build yet).
-  bool needs_rebuild(std::span<const Eigen::Vector3d> position) const;
+  bool needs_rebuild(std::span<const Eigen::Vector3d> position) const {
+    return needs_rebuild(position, 0, position.size());
+  }
+  // The same test on the spheres [begin, end) only (one thread's share; the solver ORs them).
+  bool needs_rebuild(std::span<const Eigen::Vector3d> position, std::size_t begin,
+                     std::size_t end) const;
 
   // build() if needs_rebuild(); returns whether it rebuilt (then merge the contact history from
   // previous_keys() to keys()).
@@ -82,6 +88,15 @@ public:
   std::array<int, 3> grid() const { return dims_; }
 
 private:
+  // The steps of build(), in order.
+  void start_build(std::span<const Eigen::Vector3d> position);
+  Eigen::Vector3d size_grid(std::span<const Eigen::Vector3d> position,
+                            std::span<const double> radius);
+  void bin_spheres(std::span<const Eigen::Vector3d> position, std::span<const double> radius,
+                   std::span<const std::uint32_t> body, const Eigen::Vector3d& lo);
+  std::size_t scan_candidates();
+  void sort_pairs(std::size_t np, std::size_t n);
+
   double skin_ = 0.0;
   double limit2_ = 0.0;  // (skin/2)² of the last build
   std::size_t builds_ = 0;

@@ -1,4 +1,4 @@
-target_sources(demkit_reference PRIVATE solver.cpp checkpoint.cpp finite_check.cpp builder.cpp dt_rules.cpp)
+target_sources(demkit_reference PRIVATE solver.cpp pair_kernel.cpp wall_pass.cpp checkpoint.cpp finite_check.cpp builder.cpp dt_rules.cpp)
 
 add_executable(test_solver tests/test_solver.cpp tests/test_bed_checksum.cpp tests/test_wall_rolling.cpp
                            tests/test_solver_faults.cpp tests/test_finite_check.cpp)

@@ -34,6 +34,40 @@ template <class T> void get_vec(std::istream& i, std::vector<T>& v) {
   i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
   if (!i) throw std::runtime_error("checkpoint: truncated");
 }
+
+// The state arrays of the bodies and of the walls, in stream order: `f` is put_vec (save) or
+// get_vec (load) bound to the stream.
+template <class Bodies, class Vecs, class F>
+void body_state(Bodies& b, Vecs& force, Vecs& torque, F&& f) {
+  f(b.position);
+  f(b.velocity);
+  f(b.orientation);
+  f(b.angular_momentum_body);
+  f(b.omega);
+  f(force);
+  f(torque);
+}
+// The contact history (pairs, then sphere–wall slots), in stream order.
+template <class Pn, class Pt, class D, class U, class Wt, class F>
+void contact_state(Pn& pn, Pt& pt, D& pfn, D& pfhys, U& touching, Wt& wt, U& wtouch, F&& f) {
+  f(pn);
+  f(pt);
+  f(pfn);
+  f(pfhys);
+  f(touching);
+  f(wt);
+  f(wtouch);
+}
+template <class Walls, class F> void wall_state(Walls& W, F&& f) {
+  f(W.velocity);
+  f(W.active);
+  f(W.load);
+  f(W.segment);
+  f(W.segment_elapsed);
+  f(W.segment_start);
+  f(W.segment_armed);
+  f(W.segment_start_time);
+}
 }  // namespace
 
 void Solver::save_checkpoint(std::ostream& o) const {
@@ -44,36 +78,18 @@ void Solver::save_checkpoint(std::ostream& o) const {
   put(o, static_cast<std::uint64_t>(sys_.walls.size()));
   put(o, time_);
   put(o, steps_);
-  put_vec(o, b.position);
-  put_vec(o, b.velocity);
-  put_vec(o, b.orientation);
-  put_vec(o, b.angular_momentum_body);
-  put_vec(o, b.omega);
-  put_vec(o, force_);
-  put_vec(o, torque_);
+  const auto put_any = [&o](const auto& v) { put_vec(o, v); };
+  body_state(b, force_, torque_, put_any);
   // neighbour list: the positions of its last build (rebuilt from them on load), and the history
   const auto ref = nlist_.reference_positions();
   put_vec(o, std::vector<V3>(ref.begin(), ref.end()));
-  put_vec(o, pn_);
-  put_vec(o, pt_);
-  put_vec(o, pfn_);
-  put_vec(o, pfhys_);
-  put_vec(o, touching_);
-  put_vec(o, wt_);
-  put_vec(o, wtouch_);
+  contact_state(pn_, pt_, pfn_, pfhys_, touching_, wt_, wtouch_, put_any);
   const auto& W = sys_.walls;
   std::vector<V3> points;
   for (const auto& g : W.geometry)
     points.push_back(g.point);
   put_vec(o, points);
-  put_vec(o, W.velocity);
-  put_vec(o, W.active);
-  put_vec(o, W.load);
-  put_vec(o, W.segment);
-  put_vec(o, W.segment_elapsed);
-  put_vec(o, W.segment_start);
-  put_vec(o, W.segment_armed);
-  put_vec(o, W.segment_start_time);
+  wall_state(W, put_any);
   put(o, W.time);
   put(o, W.last_dt);
   if (!o) throw std::runtime_error("checkpoint: write failed");
@@ -91,37 +107,19 @@ void Solver::load_checkpoint(std::istream& in) {
     throw std::runtime_error("checkpoint: scene does not match (bodies, spheres or walls differ)");
   get(in, time_);
   get(in, steps_);
-  get_vec(in, b.position);
-  get_vec(in, b.velocity);
-  get_vec(in, b.orientation);
-  get_vec(in, b.angular_momentum_body);
-  get_vec(in, b.omega);
-  get_vec(in, force_);
-  get_vec(in, torque_);
+  const auto get_any = [&in](auto& v) { get_vec(in, v); };
+  body_state(b, force_, torque_, get_any);
   std::vector<V3> ref;
   get_vec(in, ref);
   std::vector<NormalState> pn;
   std::vector<TangentialState> pt;
-  get_vec(in, pn);
-  get_vec(in, pt);
-  get_vec(in, pfn_);
-  get_vec(in, pfhys_);
-  get_vec(in, touching_);
-  get_vec(in, wt_);
-  get_vec(in, wtouch_);
+  contact_state(pn, pt, pfn_, pfhys_, touching_, wt_, wtouch_, get_any);
   auto& W = sys_.walls;
   std::vector<V3> points;
   get_vec(in, points);
   for (std::size_t w = 0; w < W.size(); ++w)
     W.geometry[w].point = points.at(w);
-  get_vec(in, W.velocity);
-  get_vec(in, W.active);
-  get_vec(in, W.load);
-  get_vec(in, W.segment);
-  get_vec(in, W.segment_elapsed);
-  get_vec(in, W.segment_start);
-  get_vec(in, W.segment_armed);
-  get_vec(in, W.segment_start_time);
+  wall_state(W, get_any);
   get(in, W.time);
   get(in, W.last_dt);
   // The neighbour list is rebuilt from the positions of its last build, so it lists exactly the
@@ -134,13 +132,10 @@ void Solver::load_checkpoint(std::istream& in) {
       ((feat_.tangential || opt_.generic_kernel) && pt_.size() != nlist_.size()))
     throw std::runtime_error("checkpoint: contact history does not match the rebuilt list");
   const std::size_t np = nlist_.size();
-  pf_.resize(np);
-  pti_.resize(np);
-  ptj_.resize(np);
   if (pfn_.size() != np || pfhys_.size() != np || touching_.size() != np)
     throw std::runtime_error("checkpoint: contact forces do not match the rebuilt list");
-  cache_pair_masses();
-  refresh_positions();
+  after_neighbor_build();
+  refresh_positions(0, S.size());
   build_wall_candidates();
 }
 

@@ -12,10 +12,17 @@
 // Dashpots see the predicted velocity v(t+dt/2) + dt/2 F(t)/m (and the same for an isotropic
 // spin), which keeps the velocity-dependent forces second order.
 //
+// Threads: a step is one OpenMP parallel region (solver.cpp, Solver::step_team). Every phase
+// works on a fixed static share of its items per thread (bodies, spheres, pairs, wall candidates),
+// separated by barriers; the rebuild of the neighbour and wall lists (only when the skin is
+// exhausted) runs on one thread of the team. Nothing in the step allocates once the buffers have
+// grown.
+//
 // Determinism: every body sums its contacts in pair order (pairs sorted by key), then its wall
-// contacts in sphere order. One thread fuses computing and summing; several threads compute into
-// per-pair slots and then each sums the bodies of its own range scanning the pairs in order. The
-// result does not depend on the number of threads or their schedule (bitwise), tested.
+// contacts wall by wall in sphere order. One thread fuses computing and summing; several threads
+// compute into per-pair slots and then each gathers the contacts of its own bodies through a
+// per-body list of its pairs (in pair order, built at each rebuild). The result does not depend
+// on the number of threads or their schedule (bitwise), tested.
 //
 // Model only what the scene needs: the pair kernel is a template over <clumps, tangential,
 // rolling, hertz_mindlin>, chosen once at construction from what the system holds (scenes whose
@@ -39,8 +46,8 @@ namespace demkit::ref {
 struct SolverOptions {
   int threads = 1;   // OpenMP threads for the force loops
   double skin = -1;  // neighbour skin (m); < 0: 0.1 x the smallest sphere diameter
-  // Loops shorter than this run on one thread: a fork/join costs microseconds, more on a loaded
-  // machine. Results are bitwise the same either way.
+  // A step with fewer listed pairs and fewer bodies than this runs on one thread: a parallel
+  // region costs microseconds, more on a loaded machine. Results are bitwise the same either way.
   long min_parallel = 2048;
   // Use the most general pair kernel (clumps + tangential + rolling) whatever the scene holds:
   // only for measuring what the specialisation saves (bench/bench_solver).
@@ -104,12 +111,18 @@ private:
   template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fused>
   void pair_forces();
   template <bool C, bool T, bool R, bool H> void pick();
+  template <bool H> void pick_for(int code);  // code: clumps 4 + tangential 2 + rolling 1
   void select_kernels();
-  void accumulate_pairs();
-  void wall_forces(bool parallel);
-  void compute_forces();
-  void refresh_positions();
-  bool rebuild_if_needed(bool force_rebuild);
+  // Phases of a step, each on the calling thread's share (solver.cpp).
+  void step_team(bool fused);
+  void predict(BodyRange r);  // dashpot velocities, force = gravity, torque = 0
+  void refresh_positions(std::size_t lo, std::size_t hi);
+  void wall_forces();                             // into the per-slot buffers
+  void gather_contacts(bool fused, BodyRange r);  // pair slots (unless fused), wall slots
+  void add_wall_loads();                          // one thread: wall by wall, sphere order
+  void compute_forces();                          // all phases on one thread (construction)
+  void rebuild_lists(bool neighbours);
+  void after_neighbor_build();  // pair buffers, sqrt(m*), per-body pair lists
   void build_wall_candidates();
   bool walls_moved_past_half_skin() const;
   void cache_pair_masses();
@@ -135,11 +148,18 @@ private:
   std::vector<std::uint8_t> touching_, touching_scratch_;  // per pair: in contact
   std::vector<Eigen::Vector3d> vpred_, wpred_;             // predicted body velocities and spins
   std::vector<double> roll_stop_;  // per body: rolling no-reversal cap (rolling only)
+  // Per body, its listed pairs in pair order as k << 1 | side (0: first, 1: second); CSR, built
+  // at each neighbour build when threads > 1 (the parallel gather).
+  std::vector<std::uint32_t> body_pair_start_, body_pair_;
+  // Per body, its spheres in ascending order (CSR; clumps only).
+  std::vector<std::uint32_t> body_sphere_start_, body_sphere_;
+  int moved_ = 0;  // a sphere of some thread's share moved past half a skin (step_team)
 
   // sphere-wall contacts: slot s * nwalls + w
   std::vector<TangentialState> wt_;
   std::vector<std::uint8_t> wtouch_;
   std::vector<std::vector<std::uint32_t>> wall_cand_;  // per wall: spheres that may touch it
+  std::vector<std::uint8_t> wall_cand_flag_;           // per slot: listed (scratch of the build)
   std::vector<Eigen::Vector3d> wall_cand_pos_;         // wall positions when those were listed
   std::size_t wall_list_builds_ = 0;
   std::vector<Eigen::Vector3d> wf_, wtq_;  // force on the sphere, torque about its body centre

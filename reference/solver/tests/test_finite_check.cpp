@@ -8,16 +8,14 @@
 #include "reference/solver/builder.hpp"
 #include "reference/solver/numerical_error.hpp"
 #include "reference/solver/solver.hpp"
+#include "reference/solver/tests/test_laws.hpp"
 
 using namespace demkit::ref;
 using V3 = Eigen::Vector3d;
 
 TEST(FiniteCheck, NanStopsTheRunNamingStepBodyAndContact) {
-  EepaParams p;
-  p.k1 = p.k2 = 1000;
-  p.e = 0.4;
   DemSystem s;
-  set_uniform_law(s, p);
+  set_uniform_law(s, test_laws::law());                    // linear, e = 0.4, no friction
   add_sphere_body(s, V3(0, 0, 5e-3), 0.5e-3, 1e4);         // far away, stays finite
   add_sphere_body(s, V3::Zero(), 0.5e-3, 1e4);             // body 1
   add_sphere_body(s, V3(1e-3 - 1e-5, 0, 0), 0.5e-3, 1e4);  // touching body 1
@@ -41,11 +39,8 @@ TEST(FiniteCheck, NanStopsTheRunNamingStepBodyAndContact) {
 }
 
 TEST(FiniteCheck, FiniteRunIsNotStopped) {
-  EepaParams p;
-  p.k1 = p.k2 = 1000;
-  p.e = 0.4;
   DemSystem s;
-  set_uniform_law(s, p);
+  set_uniform_law(s, test_laws::law());  // linear, e = 0.4, no friction
   add_sphere_body(s, V3::Zero(), 0.5e-3, 1e4);
   add_sphere_body(s, V3(1e-3 - 1e-5, 0, 0), 0.5e-3, 1e4);
   s.dt = 1e-7;

@@ -8,23 +8,14 @@
 
 #include "reference/solver/builder.hpp"
 #include "reference/solver/solver.hpp"
+#include "reference/solver/tests/test_laws.hpp"
 
 using namespace demkit::ref;
 using V3 = Eigen::Vector3d;
 
 namespace {
 
-EepaParams law(double k2 = 1000, double f0 = 0, double e = 0.4, double mu = 0, double mu_r = 0) {
-  EepaParams p;
-  p.k1 = 1000;
-  p.k2 = k2;
-  p.f0 = f0;
-  p.e = e;
-  p.kt = 2000.0 / 7;
-  p.mu = mu;
-  p.mu_r = mu_r;
-  return p;
-}
+using test_laws::law;
 
 // Spheres (or paired clumps) on a jittered lattice inside a cylinder of radius 7.5 mm above a
 // floor, falling under gravity; adhesive EEPA with friction and rolling.

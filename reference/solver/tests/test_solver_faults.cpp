@@ -10,6 +10,7 @@
 #include "reference/body/clump.hpp"
 #include "reference/solver/builder.hpp"
 #include "reference/solver/solver.hpp"
+#include "reference/solver/tests/test_laws.hpp"
 
 using namespace demkit::ref;
 using V3 = Eigen::Vector3d;
@@ -21,14 +22,7 @@ const double kMass = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
 const double kInertia = 0.4 * kMass * kR * kR;
 
 EepaParams law(double k2, double e, double mu, double mu_r = 0) {
-  EepaParams p;
-  p.k1 = 1000;
-  p.k2 = k2;
-  p.e = e;
-  p.kt = 2000.0 / 7;
-  p.mu = mu;
-  p.mu_r = mu_r;
-  return p;
+  return test_laws::law(k2, 0, e, mu, mu_r);
 }
 
 // SPEC §1 dashpot coefficient sqrt(4 m k / (1 + (pi / ln e)^2)), written out.

@@ -1,0 +1,164 @@
+// The pair kernel of the Solver: one specialisation per scene feature set (clumps, tangential,
+// rolling, Hertz–Mindlin), chosen once at construction; sqrt(m*) cached per listed pair.
+#include <cmath>
+
+#include "reference/contact/law.hpp"
+#include "reference/contact/rolling.hpp"
+#include "reference/solver/share.hpp"
+#include "reference/solver/solver.hpp"
+
+namespace demkit::ref {
+
+namespace {
+using V3 = Eigen::Vector3d;
+}  // namespace
+
+template <bool C, bool T, bool R, bool H> void Solver::pick() {
+  pair_fused_ = &Solver::pair_forces<C, T, R, H, true>;
+  pair_stored_ = &Solver::pair_forces<C, T, R, H, false>;
+}
+
+template <bool H> void Solver::pick_for(int code) {
+  switch (code) {
+  case 0:
+    pick<false, false, false, H>();
+    break;
+  case 1:
+    pick<false, false, true, H>();
+    break;
+  case 2:
+    pick<false, true, false, H>();
+    break;
+  case 3:
+    pick<false, true, true, H>();
+    break;
+  case 4:
+    pick<true, false, false, H>();
+    break;
+  case 5:
+    pick<true, false, true, H>();
+    break;
+  case 6:
+    pick<true, true, false, H>();
+    break;
+  default:
+    pick<true, true, true, H>();
+    break;
+  }
+}
+
+void Solver::select_kernels() {
+  // generic_kernel: the most general EEPA kernel; a scene with Hertz–Mindlin pairs always gets
+  // a Hertz–Mindlin instantiation (the EEPA ones do not know the law).
+  const int code = opt_.generic_kernel ? 7
+                                       : (feat_.clumps ? 4 : 0) + (feat_.tangential ? 2 : 0) +
+                                             (feat_.rolling ? 1 : 0);
+  if (feat_.hertz_mindlin)
+    pick_for<true>(code);
+  else
+    pick_for<false>(code);
+}
+
+void Solver::cache_pair_masses() {
+  // sqrt(m*) of every listed pair (the dashpots scale with it); body masses never change.
+  const auto first = nlist_.first(), second = nlist_.second();
+  const auto& B = sys_.spheres.body;
+  const auto& inv = sys_.bodies.inv_mass;
+  pair_sqrt_mstar_.resize(nlist_.size());
+  for (std::size_t k = 0; k < nlist_.size(); ++k) {
+    const double inv_sum = inv[B[first[k]]] + inv[B[second[k]]];
+    pair_sqrt_mstar_[k] = inv_sum > 0 ? std::sqrt(1.0 / inv_sum) : 0.0;
+  }
+}
+
+template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fused>
+[[gnu::flatten]] void Solver::pair_forces() {
+  const auto first = nlist_.first(), second = nlist_.second();
+  const auto& S = sys_.spheres;
+  const auto& bodies = sys_.bodies;
+  const double dt = sys_.dt;
+  // Fused: one thread computes and accumulates in pair order. Otherwise each thread stores the
+  // results of its share of the pairs in their slots and gather_contacts() adds them to every
+  // body in the same pair order, so both give the same bits.
+  const BodyRange mine = share(nlist_.size());
+  for (std::size_t k = mine.begin; k < mine.end; ++k) {
+    const std::uint32_t i = first[k], j = second[k];
+    const V3 d = S.position[i] - S.position[j];
+    const double dist2 = d.squaredNorm();
+    const double ri = S.radius[i], rj = S.radius[j], rs = ri + rj;
+    if (dist2 >= rs * rs) {
+      if (touching_[k]) {  // separation: the contact and its history end
+        touching_[k] = 0;
+        pn_[k] = NormalState{};
+        if constexpr (Tangential) pt_[k] = TangentialState{};
+        pfn_[k] = 0;
+        pfhys_[k] = 0;
+      }
+      continue;
+    }
+    touching_[k] = 1;
+    const double dist = std::sqrt(dist2);
+    const V3 n = d * (1.0 / dist);  // from j to i
+    const double delta = rs - dist;
+    const std::uint32_t bi = Clumps ? S.body[i] : i, bj = Clumps ? S.body[j] : j;
+    // Levers from the body centres to the contact point (the middle of the overlap). For
+    // spheres they are -ai n and +aj n, which folds both spin terms into one cross product.
+    V3 li, lj, vrel;
+    double ai = 0, aj = 0;
+    if constexpr (Clumps) {
+      const V3 c = S.position[j] + (rj - 0.5 * delta) * n;
+      li = c - bodies.position[bi];
+      lj = c - bodies.position[bj];
+      vrel = (vpred_[bi] + wpred_[bi].cross(li)) - (vpred_[bj] + wpred_[bj].cross(lj));
+    } else {
+      ai = ri - 0.5 * delta;
+      aj = rj - 0.5 * delta;
+      vrel = (vpred_[bi] - vpred_[bj]) - (ai * wpred_[bi] + aj * wpred_[bj]).cross(n);
+    }
+    const PairLaw& law = sys_.law(S.type[i], S.type[j]);
+    ContactKinematics kin;
+    kin.normal = n;
+    kin.v_rel = vrel;
+    kin.delta = delta;
+    kin.sqrt_m_star = pair_sqrt_mstar_[k];
+    if constexpr (HertzMindlin) {  // SPEC §4 between two particles: R* and m* of this pair
+      kin.m_star = kin.sqrt_m_star * kin.sqrt_m_star;
+      kin.R_star = ri * rj / rs;
+    }
+    kin.dt = dt;
+    TangentialState no_spring;
+    const ContactForce cf = contact_force<Tangential, true, HertzMindlin>(
+        law, kin, pn_[k], Tangential ? pt_[k] : no_spring);
+    const V3& F = cf.force;
+    V3 ti, tj;
+    if constexpr (Clumps) {
+      ti = li.cross(F);
+      tj = -lj.cross(F);
+    } else {
+      const V3 c = n.cross(F);
+      ti = -ai * c;
+      tj = -aj * c;
+    }
+    if constexpr (Rolling) {
+      if (law.mu_r > 0) {
+        const double Ri = Clumps ? li.norm() : ai, Rj = Clumps ? lj.norm() : aj;
+        ti += rolling_couple(law, cf, Ri, bodies.omega[bi], roll_stop_[bi]);
+        tj += rolling_couple(law, cf, Rj, bodies.omega[bj], roll_stop_[bj]);
+      }
+    }
+    pfn_[k] = cf.f_n;
+    pfhys_[k] = cf.f_hys;
+    if constexpr (Fused) {
+      force_[bi] += F;
+      force_[bj] -= F;
+      torque_[bi] += ti;
+      torque_[bj] += tj;
+    } else {
+      pf_[k] = F;
+      pti_[k] = ti;
+      ptj_[k] = tj;
+    }
+  }
+}
+
+}  // namespace demkit::ref

@@ -1,0 +1,159 @@
+// The wall pass of the Solver: sphere–wall contact forces into per-slot buffers (each thread its
+// share of every wall's candidates), then the deterministic gather into the bodies and the wall
+// loads.
+#include <algorithm>
+
+#include "reference/solver/share.hpp"
+#include "reference/solver/solver.hpp"
+#include "reference/walls/wall_force.hpp"
+
+namespace demkit::ref {
+
+namespace {
+using V3 = Eigen::Vector3d;
+
+// Cheap rejection before the exact wall geometry: most spheres are far from most walls.
+inline bool surely_apart(const WallGeometry& g, const V3& x, double r) {
+  const V3 rel = x - g.point;
+  switch (g.kind) {
+  case WallKind::plane:
+    return rel.dot(g.normal) >= r;
+  case WallKind::disk: {
+    const double d = rel.dot(g.normal);
+    return d >= r || d <= 0;
+  }
+  case WallKind::cylinder_inside: {
+    const double s = rel.dot(g.normal);
+    if (s < g.zmin || s > g.zmax || g.radius <= r) return false;
+    const double gap = g.radius - r;
+    return (rel - s * g.normal).squaredNorm() <= gap * gap;
+  }
+  }
+  return false;
+}
+}  // namespace
+
+void Solver::wall_forces() {
+  // Each thread takes its share of every wall's candidates; a slot belongs to one sphere and wall.
+  auto& W = sys_.walls;
+  const std::size_t nw = W.size();
+  const auto& S = sys_.spheres;
+  const auto& bodies = sys_.bodies;
+  const double dt = sys_.dt;
+  const bool clumps = feat_.clumps;
+  for (std::size_t w = 0; w < nw; ++w) {
+    if (!W.active[w]) continue;
+    const auto& cand = wall_cand_[w];
+    const WallLaw& law = W.law[w];
+    const BodyRange mine = share(cand.size());
+    for (std::size_t cc = mine.begin; cc < mine.end; ++cc) {
+      const std::size_t s = cand[cc];
+      const std::uint32_t b = S.body[s];
+      const std::size_t slot = s * nw + w;
+      if (surely_apart(W.geometry[w], S.position[s], S.radius[s])) {
+        if (wtouch_[slot]) {
+          wtouch_[slot] = 0;
+          wt_[slot] = TangentialState{};
+        }
+        continue;
+      }
+      const WallContact c = W.contact(w, S.position[s], S.radius[s]);
+      if (!c.touching) {
+        if (wtouch_[slot]) {
+          wtouch_[slot] = 0;
+          wt_[slot] = TangentialState{};
+        }
+        continue;
+      }
+      wtouch_[slot] = 1;
+      const V3 lever = S.position[s] - bodies.position[b];
+      const V3 v_centre = vpred_[b] + wpred_[b].cross(lever);
+      // Rolling: the arm is the distance from the contact point to the body's centre of mass
+      // (r - delta for a lone sphere), the cap the torque that stops the body's spin in one step.
+      double arm = 0;
+      if (law.mu_r > 0)
+        arm = clumps ? (lever - (S.radius[s] - c.delta) * c.normal).norm() : S.radius[s] - c.delta;
+      const WallForce f =
+          wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b], wt_[slot],
+                             dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b], &bodies.omega[b]);
+      const V3& F = f.force;
+      const V3& Tq = f.torque;
+      const double fn = f.f_n;
+      wf_[slot] = F;
+      wtq_[slot] = Tq + lever.cross(F);
+      wfn_[slot] = fn;
+    }
+  }
+}
+
+void Solver::gather_contacts(bool fused, BodyRange r) {
+  // Every body of r adds its pair contacts in pair order (already done by the fused kernel),
+  // then its wall contacts wall by wall in sphere order: independent of the thread count.
+  if (!fused) {
+    const auto* start = body_pair_start_.data();
+    const auto* entry = body_pair_.data();
+    for (std::size_t b = r.begin; b < r.end; ++b) {
+      V3 f = force_[b], t = torque_[b];
+      for (std::uint32_t e = start[b]; e < start[b + 1]; ++e) {
+        const std::uint32_t k = entry[e] >> 1;
+        if (!touching_[k]) continue;
+        if (entry[e] & 1u) {
+          f -= pf_[k];
+          t += ptj_[k];
+        } else {
+          f += pf_[k];
+          t += pti_[k];
+        }
+      }
+      force_[b] = f;
+      torque_[b] = t;
+    }
+  }
+  const auto& W = sys_.walls;
+  const std::size_t nw = W.size();
+  if (nw == 0) return;
+  if (!feat_.clumps) {
+    // Sphere s is body s: the bodies of r are the candidates of each wall between s = r.begin and
+    // r.end (the lists are ascending), taken wall by wall.
+    for (std::size_t w = 0; w < nw; ++w) {
+      if (!W.active[w]) continue;
+      const auto& cand = wall_cand_[w];
+      const auto lo = std::lower_bound(cand.begin(), cand.end(), r.begin);
+      const auto hi = std::lower_bound(lo, cand.end(), r.end);
+      for (auto it = lo; it != hi; ++it) {
+        const std::size_t slot = *it * nw + w;
+        if (!wtouch_[slot]) continue;
+        force_[*it] += wf_[slot];
+        torque_[*it] += wtq_[slot];
+      }
+    }
+    return;
+  }
+  for (std::size_t b = r.begin; b < r.end; ++b) {
+    for (std::size_t w = 0; w < nw; ++w) {
+      if (!W.active[w]) continue;
+      for (std::uint32_t e = body_sphere_start_[b]; e < body_sphere_start_[b + 1]; ++e) {
+        const std::size_t slot = body_sphere_[e] * nw + w;
+        if (!wtouch_[slot]) continue;
+        force_[b] += wf_[slot];
+        torque_[b] += wtq_[slot];
+      }
+    }
+  }
+}
+
+void Solver::add_wall_loads() {
+  // Wall loads take the wall contacts wall by wall, in sphere order, on one thread.
+  auto& W = sys_.walls;
+  const std::size_t nw = W.size();
+  for (std::size_t w = 0; w < nw; ++w) {
+    if (!W.active[w]) continue;
+    for (const std::uint32_t s : wall_cand_[w]) {
+      const std::size_t slot = s * nw + w;
+      if (!wtouch_[slot]) continue;
+      W.load[w].add(-wf_[slot], wfn_[slot]);
+    }
+  }
+}
+
+}  // namespace demkit::ref
