@@ -67,15 +67,29 @@ def load_partial(runs):
         for thr in (500, 300):
             i = np.nonzero(c["sigma_a"] >= thr)[0]
             e[thr] = float(c["eta"][i[0]]) if len(i) else float("nan")
-        levels = []
+        levels, paths = [], []
         for lp in sorted(glob.glob(os.path.join(d, "work", "seed*", "level*.json"))):
             with open(lp) as f:
                 levels.append(json.load(f))
+        for lp in sorted(glob.glob(os.path.join(d, "work", "seed*", "path.json"))):
+            with open(lp) as f:
+                paths.append(json.load(f))
         meta = {}
         if os.path.exists(os.path.join(d, "meta.json")):
             with open(os.path.join(d, "meta.json")) as f:
                 meta = json.load(f)
+        mat, reduced = None, None
+        if meta.get("case_file") and os.path.exists(os.path.join(TOP, meta["case_file"])):
+            with open(os.path.join(TOP, meta["case_file"])) as f:
+                cj = json.load(f)
+            mat = dict({"f0": -0.003, "k2": 3500, "kadh": 0}, **cj.get("material", {}))
+            reduced = cj.get("particles", 2200) < 2200
+        if meta.get("material"):
+            mat, reduced = meta["material"], meta.get("particles", 2200) < 2200
         out[name] = {"eta_f": e[500], "eta_f_alt": e[300], "levels": levels, "meta": meta,
+                     "paths": paths, "dt": meta.get("dt"), "dt_units": meta.get("dt_units"),
+                     "speed": meta.get("consolidation_speed", 5e-3),
+                     "material": mat, "reduced": reduced,
                      "reached_kpa": [os.path.basename(os.path.dirname(p)) for p in confs]}
     return out
 
@@ -86,8 +100,8 @@ def partial_lines(partial):
     L = ["Runs stopped before the end (no result.json; numbers from the files they had written):",
          ""]
     for name, p in partial.items():
-        L.append(f"- **{name}** (paper size unless its name says reduced; stopped: "
-                 f"{p['meta'].get('note', 'session end')}): loading reached "
+        L.append(f"- **{name}** ({'reduced' if p['reduced'] else 'paper'} size; "
+                 f"{p['meta'].get('note', 'stopped at the session end')}): loading reached "
                  f"{', '.join(p['reached_kpa'])}; fill porosity ηf(0.5 kPa) = {fmt(p['eta_f'])}, "
                  f"ηf(0.3 kPa) = {fmt(p['eta_f_alt'])} (from confined.csv)"
                  + "".join(f"; σ1 = {kpa(lv['sigma1'])} kPa: σu = {lv['sigma_u']:.0f} Pa, ηc = "
@@ -289,10 +303,36 @@ def plot_fig22(runs, outdir):
     return savefig(fig, "fig22.png", outdir)
 
 
-def dt_study(runs):
-    """Rows per study point: name, dt, dt in sqrt(m/k2) units, CPU-s per seed, per level stats."""
+def stats(v):
+    v = [x for x in v if x is not None and math.isfinite(x)]
+    m = sum(v) / len(v) if v else None
+    sd = (sum((x - m) ** 2 for x in v) / (len(v) - 1)) ** 0.5 if len(v) > 1 else None
+    return {"mean": m, "sd": sd, "per_seed": v}
+
+
+def dt_study(runs, partial=None):
+    """Rows per study point: name, dt, dt in sqrt(m/k2) units, CPU-s per seed, per level stats.
+    A point stopped early contributes the levels whose task results were kept ("partial")."""
     rows = []
     for name in DT_POINTS:
+        p = (partial or {}).get(name)
+        if name not in runs and p and p["levels"]:
+            lv = {}
+            for x in p["levels"]:
+                lv.setdefault(x["sigma1"], []).append(x)
+            paths = [x for x in p.get("paths", [])]
+            per_seed = (sum(x["sphere_steps"] for x in paths) / len(paths)) if paths else None
+            if per_seed is not None:
+                per_seed += sum(x["sphere_steps"] for x in p["levels"]) / max(
+                    1, len({x["seed"] for x in p["levels"]}))
+            rows.append({"name": name + " (partial)", "dt": p["dt"], "dt_units": p["dt_units"],
+                         "speed": p["speed"], "cpu_per_seed": float("nan"),
+                         "sphere_steps_per_seed": per_seed, "levels": {
+                             s1: {"sigma_u": stats([x["sigma_u"] for x in v]),
+                                  "porosity_c": stats([x["porosity_c"] for x in v]),
+                                  "seeds": [x["seed"] for x in v]}
+                             for s1, v in lv.items()}})
+            continue
         if name not in runs:
             continue
         r = runs[name]
@@ -321,18 +361,20 @@ def plot_dt_front(rows, outdir):
             ax = axs[i, j]
             rv = ref["levels"][s1][q]
             band = rv["sd"] / rv["mean"] if rv["sd"] else 0
-            xs = [r["sphere_steps_per_seed"] for r in rows]
+            xs = [r["sphere_steps_per_seed"] for r in rows if r["sphere_steps_per_seed"]]
             ax.axhspan(0, band * 100, color="0.85",
                        label=f"seed scatter: sd/mean of the reference ({band * 100:.2g} %)")
             for r in rows:
                 v = r["levels"].get(s1, {}).get(q)
-                if not v or v["mean"] is None:
+                if not v or v["mean"] is None or r["sphere_steps_per_seed"] is None:
                     continue
                 err = abs(v["mean"] - rv["mean"]) / rv["mean"] * 100
                 sd = (v["sd"] or 0) / rv["mean"] * 100
                 mk = "s" if r["name"] == "half-speed" else "o"
+                n = len(v.get("per_seed", [])) if "seeds" in r["levels"][s1] else None
                 ax.errorbar(r["sphere_steps_per_seed"], err, yerr=sd, marker=mk, capsize=3, ls="none",
-                            label=f"{r['name']} (Δt = {r['dt_units']:.3g} √(m/k2))")
+                            label=f"{r['name']} (Δt = {r['dt_units']:.3g} √(m/k2))"
+                            + (f", {n} seed(s)" if n else ""))
             ax.set_xscale("log")
             ax.set_xlim(min(xs) / 1.5, max(xs) * 1.5)
             ax.set_ylim(bottom=0)
@@ -379,7 +421,7 @@ def pick(runs, *names):
     return None, None
 
 
-def comparisons(runs, causes):
+def comparisons(runs, partial, causes):
     lines = ["| quantity | this kit | paper | difference | run (and cause where > 15 %) |",
              "|---|---|---|---|---|"]
     n, r = pick(runs, "repeatability", "repeatability-reduced")
@@ -395,21 +437,31 @@ def comparisons(runs, causes):
         lines.append("| repeatability σu, COV | not run | 6.6 kPa, 3.4 % | – | – |")
     for n in ("no-adhesion", "no-adhesion-fill-paper", "fill-f0-0"):
         r = runs.get(n)
+        if not r and n in partial:
+            p = partial[n]
+            what = f"{n} [{'reduced' if p['reduced'] else 'paper'} size; stopped early]"
+            lines.append(cmp_row("fill porosity without adhesion, ηf at 0.3 kPa (%)",
+                                 p["eta_f_alt"] * 100, 41, what, causes.get("fill-" + n, "")))
+            lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
+                                 p["eta_f"] * 100, 41, what, ""))
         if r:
             lines.append(cmp_row("fill porosity without adhesion, ηf at 0.3 kPa (%)",
                                  mean(r["fill_porosity_0.3kPa"]) * 100, 41, label(n, r),
                                  causes.get("fill-" + n, "")))
             lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
                                  mean(r["fill_porosity"]) * 100, 41, label(n, r), ""))
-    scan = fill_scan(runs)
-    if scan:
-        f0s, etas = zip(*[(a, b) for a, b, _ in scan])
+    for red in (True, False):
+        scan = [p for p in fill_scan(runs, partial) if p[5] == red]
+        if len(scan) < 2:
+            continue
+        etas = [p[1] for p in scan]
         rising = all(b2 >= b1 - 0.005 for b1, b2 in zip(etas, etas[1:]))
-        lines.append(f"| fill porosity rising with \\|f0\\| (Fig. 16) | "
-                     f"{', '.join(f'{e * 100:.1f} %' for e in etas)} at \\|f0\\| = "
-                     f"{', '.join(f'{f * 1e3:g}' for f in f0s)} mN: "
-                     f"{'rises' if rising else 'does NOT rise monotonically'} | rises "
-                     f"(41 % → plateau) | – | fill-f0-* [reduced size]"
+        lines.append(f"| fill porosity ηf(0.3 kPa) rising with \\|f0\\| (Fig. 16) | "
+                     + ", ".join(f"{p[1] * 100:.1f} % at {p[0] * 1e3:g} mN (k2 {p[3] / 1e3:g})"
+                                 for p in scan)
+                     + f": {'rises' if rising else 'does NOT rise monotonically'} | rises "
+                     f"(41 % → plateau) | – | {', '.join(p[4] for p in scan)} "
+                     f"[{'reduced' if red else 'paper'} size]"
                      f"{'; ' + causes['scan'] if causes.get('scan') else ''} |")
     n, r = pick(runs, "elastic", "elastic-reduced")
     if r and len(r["flow_function"]) > 1:
@@ -433,33 +485,38 @@ def comparisons(runs, causes):
     return lines
 
 
-def fill_scan(runs):
+def fill_scan(runs, partial=None):
+    """(|f0|, ηf 0.3 kPa, ηf 0.5 kPa, k2, name, reduced) of every run with kadh = 0 and the
+    calibrated friction limit, from result.json or, for runs stopped early, confined.csv."""
     pts = []
     for name, r in runs.items():
-        if name.startswith("fill-f0-"):
-            f0 = abs(r["parameters"]["material"]["f0"])
-            pts.append((f0, mean(r["fill_porosity_0.3kPa"]), mean(r["fill_porosity"])))
+        m = r["parameters"]["material"]
+        if m.get("kadh", 0) == 0 and m.get("friction_limit", "eq13") == "eq13":
+            pts.append((abs(m["f0"]), mean(r["fill_porosity_0.3kPa"]), mean(r["fill_porosity"]),
+                        m["k2"], name, r["_reduced"]))
+    for name, p in (partial or {}).items():
+        if p.get("material") and p["material"].get("kadh", 0) == 0:
+            pts.append((abs(p["material"]["f0"]), p["eta_f_alt"], p["eta_f"], p["material"]["k2"],
+                        name, p["reduced"]))
     return sorted(pts)
 
 
-def plot_fill_scan(runs, outdir):
-    pts = fill_scan(runs)
+def plot_fill_scan(runs, partial, outdir):
+    pts = fill_scan(runs, partial)
     if not pts:
         return None
-    f0, e3, e5 = (np.array(v) for v in zip(*pts))
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot(f0 * 1e3, e3 * 100, "o-", label="ηf at 0.3 kPa [reduced size, k2 = 10 kN/m]")
-    ax.plot(f0 * 1e3, e5 * 100, "s--", label="ηf at 0.5 kPa [reduced size]")
-    for name in ("no-adhesion", "repeatability", "eskal-flow-function", "elastic"):
-        if name in runs:
-            r = runs[name]
-            ax.plot(abs(r["parameters"]["material"]["f0"]) * 1e3,
-                    mean(r["fill_porosity_0.3kPa"]) * 100, "k^")
-            ax.annotate(name + " (paper size)", (abs(r["parameters"]["material"]["f0"]) * 1e3,
-                        mean(r["fill_porosity_0.3kPa"]) * 100), fontsize=6)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    for red, mk in ((True, "o"), (False, "s")):
+        q = [p for p in pts if p[5] == red]
+        if q:
+            ax.plot([p[0] * 1e3 for p in q], [p[1] * 100 for p in q], mk, ms=7,
+                    label="reduced size (300)" if red else "paper size (2 200)")
+            for p in q:
+                ax.annotate(f"{p[4]} (k2 {p[3] / 1e3:g} kN/m)", (p[0] * 1e3, p[1] * 100),
+                            fontsize=6, xytext=(3, 3), textcoords="offset points")
     ax.axhline(41, color="r", ls=":", label="paper, no adhesion: 41 %")
-    ax.set(xlabel="|f0| (mN), kadh = 0", ylabel="fill porosity (%)",
-           title="fill porosity against |f0| (paper Fig. 16)")
+    ax.set(xlabel="|f0| (mN), kadh = 0", ylabel="fill porosity ηf at 0.3 kPa (%)",
+           title="fill porosity against |f0| (paper Fig. 16: k2 = 10 kN/m)")
     ax.legend(fontsize=7)
     return savefig(fig, "fill-porosity.png", outdir)
 
@@ -527,8 +584,19 @@ def main():
     missing = [n for n in PAPER_SIZE if n not in runs and n not in partial]
     if missing:
         L += ["Paper-size cases not run for this report: " + ", ".join(missing) + ".", ""]
+    L += ["To regenerate with the paper-size runs (each `run_case.sh` writes "
+          "`reports/flow-function/runs/<name>/` with its result.json, thinned curves and "
+          "meta.json; the wall time the report shows is that result.json's `wall_seconds`):", "",
+          "```",
+          "reports/flow-function/run_case.sh cases/uniaxial/eskal-flow-function.json",
+          "reports/flow-function/run_case.sh cases/uniaxial/no-adhesion.json     # and repeatability,",
+          "                                   # elastic, fig22-case{1,2}-{eq13,total-normal}, k2-scan-*",
+          "build/demkit goldens --regenerate uniaxial/eskal-flow-function \\",
+          "    --from-result reports/flow-function/runs/eskal-flow-function/result.json",
+          "/usr/bin/python3 reports/flow-function/make_report.py      # or ./kit run",
+          "```", ""]
     L += ["## The paper side by side", ""]
-    L += comparisons(runs, causes)
+    L += comparisons(runs, partial, causes)
     if causes.get("notes"):
         L += [""] + causes["notes"]
     L += ["", "## Flow functions", ""]
@@ -556,11 +624,11 @@ def main():
     p = plot_fig22(runs, outdir)
     L += [f"![fig22](flow-function/{p})", ""] if p else ["Fig. 22 cases not run.", ""]
     L += ["## Fill porosity against adhesion", ""]
-    p = plot_fill_scan(runs, outdir)
+    p = plot_fill_scan(runs, partial, outdir)
     if p:
         L += [f"![fill porosity](flow-function/{p})", ""]
     L += ["## σu against Δt and consolidation speed", ""]
-    rows = dt_study(runs)
+    rows = dt_study(runs, partial)
     if rows:
         p, ref = plot_dt_front(rows, outdir)
         L += [f"![dt front](flow-function/{p})", "",
@@ -570,8 +638,9 @@ def main():
             for s1, v in sorted(r["levels"].items()):
                 su, ec = v["sigma_u"], v["porosity_c"]
                 L.append(f"| {r['name']} | {r['dt']:.3g} | {r['dt_units']:.3g} "
-                         f"| {r['speed'] * 1e3:g} | {r['cpu_per_seed']:.0f} | {kpa(s1)} "
+                         f"| {r['speed'] * 1e3:g} | {fmt(r['cpu_per_seed'], 4)} | {kpa(s1)} "
                          f"| {fmt(mean(su), 4)} ± {fmt(su['sd'], 2)} "
+                         f"(per seed {', '.join(f'{x:.0f}' for x in su['per_seed'] if x)}) "
                          f"| {fmt(mean(ec), 4)} ± {fmt(ec['sd'], 2)} |")
         L += ["", f"Error = |mean over seeds − mean of the reference point ({ref['name']})| / "
               "reference; the grey band is the reference point's seed scatter (sd/mean); error "
