@@ -450,13 +450,14 @@ def comparisons(runs, partial, causes):
                                  causes.get("fill-" + n, "")))
             lines.append(cmp_row("fill porosity without adhesion, ηf at 0.5 kPa (%)",
                                  mean(r["fill_porosity"]) * 100, 41, label(n, r), ""))
-    for red in (True, False):
-        scan = [p for p in fill_scan(runs, partial) if p[5] == red]
-        if len(scan) < 2:
+    groups = sorted({(p[5], p[3]) for p in fill_scan(runs, partial)})
+    for red, k2 in groups:
+        scan = [p for p in fill_scan(runs, partial) if p[5] == red and p[3] == k2]
+        if len({p[0] for p in scan}) < 2:
             continue
         etas = [p[1] for p in scan]
         rising = all(b2 >= b1 - 0.005 for b1, b2 in zip(etas, etas[1:]))
-        lines.append(f"| fill porosity ηf(0.3 kPa) rising with \\|f0\\| (Fig. 16) | "
+        lines.append(f"| fill porosity ηf(0.3 kPa) rising with \\|f0\\| (Fig. 16), k2 = {k2 / 1e3:g} kN/m | "
                      + ", ".join(f"{p[1] * 100:.1f} % at {p[0] * 1e3:g} mN (k2 {p[3] / 1e3:g})"
                                  for p in scan)
                      + f": {'rises' if rising else 'does NOT rise monotonically'} | rises "
