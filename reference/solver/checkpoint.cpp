@@ -276,13 +276,10 @@ void Solver::load_checkpoint(std::istream& in) {
       ((feat_.tangential || opt_.generic_kernel) && pt_.size() != nlist_.size()))
     throw std::runtime_error("checkpoint: contact history does not match the rebuilt list");
   const std::size_t np = nlist_.size();
-  pf_.resize(np);
-  pti_.resize(np);
-  ptj_.resize(np);
   if (pfn_.size() != np || pfhys_.size() != np || touching_.size() != np)
     throw std::runtime_error("checkpoint: contact forces do not match the rebuilt list");
-  cache_pair_masses();
-  refresh_positions();
+  after_neighbor_build();
+  refresh_positions(0, S.size());
   build_wall_candidates();
 }
 
