@@ -77,6 +77,8 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
   const auto& S = sys_.spheres;
   const auto& bodies = sys_.bodies;
   const double dt = sys_.dt;
+  // One particle type (most scenes): the law is read once, not looked up per pair.
+  const PairLaw* const only_law = sys_.types == 1 ? &sys_.pair_law[0] : nullptr;
   // Fused: one thread computes and accumulates in pair order. Otherwise each thread stores the
   // results of its share of the pairs in their slots and gather_contacts() adds them to every
   // body in the same pair order, so both give the same bits.
@@ -115,7 +117,7 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
       aj = rj - 0.5 * delta;
       vrel = (vpred_[bi] - vpred_[bj]) - (ai * wpred_[bi] + aj * wpred_[bj]).cross(n);
     }
-    const PairLaw& law = sys_.law(S.type[i], S.type[j]);
+    const PairLaw& law = only_law ? *only_law : sys_.law(S.type[i], S.type[j]);
     ContactKinematics kin;
     kin.normal = n;
     kin.v_rel = vrel;
