@@ -132,21 +132,34 @@ def main(argv=None):
     raw = os.path.join(out, "raw")
     v = adapter.liggghts_vars(p, a.variant)
     t0 = time.monotonic()
-    seeds = []
+    seeds, failed = [], []
     log = (lambda *x: None) if a.quiet else (lambda *x: sys.stderr.write(" ".join(map(str, x)) + "\n"))
     for seed in p["seeds"]:
         fdir = os.path.join(raw, "seed%d" % seed, "fill")
         log("liggghts-uniaxial: seed %d fill (%d bodies, dt %.4g s, %d rank(s))"
             % (seed, p["n_bodies"], p["dt"], a.ranks))
-        fill = run_fill(binary, p, v, seed, fdir, a.ranks, a.nice)
-        adapter.write_disk_stl(os.path.join(fdir, "disk.stl"), p["platen_radius"])
-        log("  settled at t = %.4f s in %.1f s wall" % (fill["time"], fill["wall_seconds"]))
+        # A LIGGGHTS error in one seed (e.g. "Lost atoms" from fix multisphere) is an outcome of
+        # the peer code, not of the adapter: the seed is recorded as failed with LIGGGHTS' last
+        # lines and the study goes on with the others (the verdict states n per level).
+        try:
+            fill = run_fill(binary, p, v, seed, fdir, a.ranks, a.nice)
+            adapter.write_disk_stl(os.path.join(fdir, "disk.stl"), p["platen_radius"])
+            log("  settled at t = %.4f s in %.1f s wall" % (fill["time"], fill["wall_seconds"]))
 
-        def one(s1, seed=seed, fdir=fdir):
-            wdir = os.path.join(raw, "seed%d" % seed, "%gkPa" % (s1 / 1000))
-            return run_level(binary, p, v, seed, s1, fdir, wdir, a.ranks, a.nice, a.keep_raw)
-        with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
-            results = list(ex.map(one, p["sigma1"]))
+            def one(s1, seed=seed, fdir=fdir):
+                wdir = os.path.join(raw, "seed%d" % seed, "%gkPa" % (s1 / 1000))
+                return run_level(binary, p, v, seed, s1, fdir, wdir, a.ranks, a.nice, a.keep_raw)
+            with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
+                results = list(ex.map(one, p["sigma1"]))
+        except RuntimeError as e:
+            msg = str(e).strip().splitlines()
+            failed.append(dict(seed=seed, error=msg[-1] if msg else "LIGGGHTS failed",
+                               where=msg[0] if msg else ""))
+            log("  seed %d FAILED in LIGGGHTS: %s" % (seed, failed[-1]["error"]))
+            if not a.keep_raw:
+                shutil.rmtree(os.path.join(raw, "seed%d" % seed), ignore_errors=True)
+            write_result(out, case, binary, a, p, seeds, t0, failed)
+            continue
         ff = []
         for s1, (res, curves) in zip(p["sigma1"], results):
             tag = "seed%d-%gkPa" % (seed, s1 / 1000)
@@ -161,15 +174,18 @@ def main(argv=None):
         if not a.keep_raw:
             shutil.rmtree(os.path.join(raw, "seed%d" % seed), ignore_errors=True)
 
-        write_result(out, case, binary, a, p, seeds, t0)
-    result = write_result(out, case, binary, a, p, seeds, t0)
+        write_result(out, case, binary, a, p, seeds, t0, failed)
+    result = write_result(out, case, binary, a, p, seeds, t0, failed)
     log("liggghts-uniaxial: wrote %s (%.1f s)" % (os.path.join(out, "result.json"),
                                                  result["wall_seconds"]))
+    if not seeds:
+        raise RuntimeError("LIGGGHTS failed on every seed: %s" % failed)
     return 0
 
 
-def write_result(out, case, binary, a, p, seeds, t0):
-    """result.json from the seeds done so far (written after every seed)."""
+def write_result(out, case, binary, a, p, seeds, t0, failed):
+    """result.json from the seeds done so far (written after every seed); `failed` lists the
+    seeds LIGGGHTS stopped on, with its message."""
     result = dict(case=case.get("case"), code="LIGGGHTS-PUBLIC 3.8.0 (Debian %s)" % binary,
                   variant=a.variant, ranks=a.ranks, dt=p["dt"],
                   parameters={k: p[k] for k in sorted(p) if k != "from_case"},
@@ -187,6 +203,7 @@ def write_result(out, case, binary, a, p, seeds, t0):
         ffs.append(e)
     result["flow_function"] = ffs
     result["seeds_done"] = len(seeds)
+    result["seeds_failed"] = failed
     result["cpu_seconds"] = sum((s["fill"].get("cpu_seconds") or 0) +
                                 sum(e.get("cpu_seconds") or 0 for e in s["flow_function"])
                                 for s in seeds)
