@@ -93,6 +93,8 @@ def main(argv=None):
     ap.add_argument("--seeds")
     ap.add_argument("--no-race", action="store_true")
     ap.add_argument("--race-levels")
+    ap.add_argument("--reuse", action="store_true", help="keep steps 1-2 where OUT already holds "
+                    "their result.json (e.g. to re-run only the race)")
     ap.add_argument("--nice", type=int, default=10)
     ap.add_argument("--jobs", type=int, default=1)
     a = ap.parse_args(argv)
@@ -115,14 +117,19 @@ def main(argv=None):
     nice = ["nice", "-n", str(a.nice)] if a.nice else []
     jobs = ["--jobs", str(a.jobs)]
     # 1. the kit, matched and SPEC defaults
+    def done(name):
+        return a.reuse and os.path.exists(os.path.join(out, name, "result.json"))
     for name, path in (("kit-matched", "kit-matched.json"), ("kit-spec", "kit-spec.json")):
+        if done(name):
+            continue
         sh(nice + [a.demkit, "run", os.path.join(out, path), "--out", os.path.join(out, name),
                    "--quiet"] + jobs, os.path.join(out, name + ".log"))
     # 2. LIGGGHTS (same case; the kit's dt)
-    sh(nice + ["/usr/bin/python3", os.path.join(HERE, "run_uniaxial.py"),
-               os.path.join(out, "kit-matched.json"), "--out", os.path.join(out, "liggghts"),
-               "--kit-result", os.path.join(out, "kit-matched", "result.json"),
-               "--jobs", str(a.jobs)], os.path.join(out, "liggghts.log"))
+    if not done("liggghts"):
+        sh(nice + ["/usr/bin/python3", os.path.join(HERE, "run_uniaxial.py"),
+                   os.path.join(out, "kit-matched.json"), "--out", os.path.join(out, "liggghts"),
+                   "--kit-result", os.path.join(out, "kit-matched", "result.json"),
+                   "--jobs", str(a.jobs)], os.path.join(out, "liggghts.log"))
     # 3. the race
     race_path = os.path.join(out, "race.json")
     if not a.no_race:
@@ -131,6 +138,12 @@ def main(argv=None):
         rc["seeds"] = [rc.get("seeds", [1])[0]]
         rc["sigma1"] = levels
         rc["vtk"] = False
+        # The race times the protocol; levels above the case's own can exceed its quasi-static
+        # limit in a small mould (reduced case at 96 kPa: I = 1.16e-3 > 1e-3, the kit refuses),
+        # so the race allows 2e-3 there and says so in race.json.
+        stages = rc.setdefault("stages", {})
+        if max(levels) > max(case.get("sigma1", [0])):
+            stages["inertial_limit"] = max(stages.get("inertial_limit", 1e-3), 2e-3)
         entries = []
         for threads in (1, 2):
             rc["threads"] = threads
@@ -155,6 +168,7 @@ def main(argv=None):
                                 conditions="load average %s before, %s after" % (la0, loadavg())))
         write_json(race_path, dict(what="fill + %d levels, one seed, %s bodies, levels in sequence"
                                    % (len(levels), rc.get("particles", 2200)),
+                                   inertial_limit=stages.get("inertial_limit", 1e-3),
                                    machine_cores=os.cpu_count(), entries=entries,
                                    date=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())))
     # 4. verdict and report
