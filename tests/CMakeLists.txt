@@ -2,10 +2,11 @@
 #
 # Every cases/<group>/<name>.json (not *.golden.json) becomes the ctest test `case:<group>/<name>`
 # running `demkit check`, with the labels listed in the case file. Adding a case is adding two
-# files (the case and its golden).
+# files (the case and its golden). JSON under a `report/` folder is a case's generated output
+# (verdicts, race timings), not a case.
 file(GLOB_RECURSE demkit_case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.json)
 foreach(f IN LISTS demkit_case_files)
-  if(f MATCHES "\\.golden\\.json$")
+  if(f MATCHES "\\.golden\\.json$" OR f MATCHES "/cases/.+/report/")
     continue()
   endif()
   file(READ ${f} doc)
