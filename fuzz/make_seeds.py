@@ -83,7 +83,11 @@ put("fuzz_trace", "t,delta,delta_dot,f_n\n0,0,0.1,0\n1e-6,1e-7,0.1,1e-4\n2e-6,0,
 # offset (2 bytes), XOR bytes
 for steps, mode, cut, off, xor in [(0, 0, 0, 0, b""), (200, 1, 0, 60, b"\x10"), (17, 0, 0, 300, b"\xff"),
                                    (99, 2, 500, 0, b""), (255, 3, 40, 56, b"\x01\x02"),
-                                   (5, 1, 0, 80, b"\x00" * 8 + b"\xf0")]:
+                                   (5, 1, 0, 80, b"\x00" * 8 + b"\xf0"),
+                                   # the count of the normal contact history (header 56 + 704)
+                                   # raised by 2^30, checksum fixed: a forged count that made the
+                                   # reader allocate ~1.4 GB (hard.HardCheckpoint.ForgedArrayCounts...)
+                                   (0, 1, 0, 763, b"\x40")]:
     count["fuzz_checkpoint"] += 1
     (out / "fuzz_checkpoint" / f"seed-{count['fuzz_checkpoint']:04d}").write_bytes(
         bytes([steps, mode, cut & 255, cut >> 8, off & 255, off >> 8]) + xor)

@@ -1,7 +1,8 @@
 # Hard numerical cases (label `hard`, in the default tier): the scene cases *.json here are
 # registered with every other case (tests/CMakeLists.txt); test_hard.cpp holds the ones that need
 # their own checks (long runs at rest, the dt sweep across the stability limit, refusals).
-add_executable(test_hard test_hard.cpp test_hard_long.cpp test_hard_checkpoint.cpp)
+add_executable(test_hard test_hard.cpp test_hard_long.cpp test_hard_checkpoint.cpp
+                         test_hard_nan.cpp)
 target_link_libraries(test_hard PRIVATE demkit_scene demkit_oracles GTest::gtest_main)
 target_include_directories(test_hard PRIVATE ${PROJECT_SOURCE_DIR})
 gtest_discover_tests(test_hard TEST_PREFIX "hard." PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)

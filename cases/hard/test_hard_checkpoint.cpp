@@ -4,7 +4,10 @@
 // message that says which.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -190,4 +193,71 @@ TEST(HardCheckpoint, PartlyOverwrittenOrFlippedIsRefused) {
   EXPECT_THROW(fresh.solver().load_checkpoint(bad), std::runtime_error);
   EXPECT_EQ(fresh.solver().steps(), 0u);
   EXPECT_EQ(fresh.solver().time(), 0.0);
+}
+
+namespace {
+std::uint64_t fnv1a(const char* p, std::size_t n) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (std::size_t i = 0; i < n; ++i)
+    h = (h ^ static_cast<unsigned char>(p[i])) * 0x100000001b3ull;
+  return h;
+}
+long peak_rss_kb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+}  // namespace
+
+// A forged checkpoint: an array count inside the payload set to 2^30 .. 2^40 and the checksum
+// recomputed, so the payload parser is reached (a fuzzed checkpoint of this kind made the reader
+// allocate about 1.4 GB and take 14 s). Every count is now bounded by the bytes left: refused
+// as corrupt, nothing allocated, the solver untouched.
+TEST(HardCheckpoint, ForgedArrayCountsAreRefusedWithoutAllocating) {
+  SceneRun r(load(busy_scene()));
+  for (int i = 0; i < 200; ++i)
+    r.step();
+  std::stringstream ck;
+  r.solver().save_checkpoint(ck);
+  const std::string full = ck.str();
+  constexpr std::size_t kHeader = 7 * sizeof(std::uint64_t);
+  // The payload's array counts: every uint64 equal to a count the state has (30 bodies, 60
+  // spheres, 2 walls, 120 wall slots, the listed pairs). A match inside an array's data (two
+  // uint32 wall segments read as one uint64, say) is edited too: it must load or be refused, not
+  // crash.
+  const std::size_t pairs = r.solver().listed_pairs();
+  SceneRun into(load(busy_scene()));  // a refused load leaves it as it was: one for every edit
+  const auto refused = [&into](const std::string& bytes) -> std::string {
+    std::istringstream in(bytes);
+    try {
+      into.solver().load_checkpoint(in);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "";
+  };
+  std::size_t counts = 0, edits = 0;
+  const long rss_before = peak_rss_kb();
+  for (std::size_t at = kHeader; at + 8 <= full.size(); ++at) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, full.data() + at, sizeof n);
+    if (n != 30 && n != 60 && n != 2 && n != 120 && n != pairs) continue;
+    bool refused_as_count = true;
+    for (std::uint64_t huge : {1ull << 30, (1ull << 32) + 7, 1ull << 40}) {
+      std::string bad = full;
+      std::memcpy(bad.data() + at, &huge, sizeof huge);
+      const std::uint64_t h = fnv1a(bad.data() + kHeader, bad.size() - kHeader);
+      std::memcpy(bad.data() + kHeader - sizeof h, &h, sizeof h);
+      const std::string e = refused(bad);
+      ++edits;
+      EXPECT_TRUE(e.empty() || starts(e, "checkpoint: ")) << "byte " << at << ": " << e;
+      refused_as_count &= starts(e, "checkpoint: corrupt (an array of " + std::to_string(huge));
+    }
+    counts += refused_as_count;
+  }
+  // 24 arrays have one of these lengths: 7 per body, 1 per sphere, 5 per pair, 2 per wall slot,
+  // 9 per wall.
+  EXPECT_GE(counts, 24u) << edits << " edits";
+  // An allocation of 2^30 entries would raise the peak by gigabytes.
+  EXPECT_LT(peak_rss_kb() - rss_before, 200 * 1024) << "kB";
 }

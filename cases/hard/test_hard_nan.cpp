@@ -5,10 +5,9 @@
 // escape: velocity Verlet at omega dt = 4 multiplies the excursion by about 14 per step, so the
 // state overflows to inf, then inf - inf gives NaN, after a few hundred steps).
 //
-// NOT REGISTERED YET (cases/hard/CMakeLists.txt): today it fails, because the inf displacement
-// triggers a neighbour rebuild and NeighborList::build throws std::invalid_argument before the
-// solver's check runs (an internal error, exit 3, in the CLI; reports/reliability.md section 7).
-// Register it with test_hard once Solver checks finiteness before a neighbour build.
+// Before the fix the inf displacement triggered a neighbour rebuild and NeighborList::build threw
+// std::invalid_argument before the solver's check ran (an internal error, exit 3, in the CLI):
+// now the rebuild trigger checks the positions first and the step stops with the NumericalError.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,25 +57,32 @@ TEST(HardNan, DivergingRunStopsNamingStepBodyAndContact) {
   s.system.dt = 4 / omega;  // twice the stability limit 2/omega (the loader would refuse it)
   SceneRun run(std::move(s));
   std::uint64_t first_bad = 0;  // first step after which body 1 is not finite (seen from here)
+  std::uint64_t last_ok = 0;    // the last step that returned
   try {
     while (!run.done()) {
       run.step();
+      last_ok = run.solver().steps();
       ASSERT_TRUE(finite(run.system(), 0)) << "omega dt = 0.4 is stable";
-      if (first_bad == 0 && !finite(run.system(), 1)) first_bad = run.solver().steps();
+      if (first_bad == 0 && !finite(run.system(), 1)) first_bad = last_ok;
     }
     FAIL() << "the run diverged without a NumericalError";
   } catch (const NumericalError& e) {
     const std::string m = e.what();
-    // The check runs every 64 steps (SolverOptions::finite_check_every): the error comes at the
-    // first check at or after the step the state stopped being finite.
+    // The periodic check runs every 64 steps (SolverOptions::finite_check_every); an infinite
+    // position stops the run earlier, in the step whose neighbour rebuild it triggers. So the
+    // error comes in the step the state stopped being finite, or later but at the latest at the
+    // first periodic check after it.
     const std::uint64_t check = 64;
-    if (first_bad == 0) first_bad = e.step;  // it went non-finite inside the throwing step
-    EXPECT_EQ(e.step, (first_bad + check - 1) / check * check) << m;
+    const std::uint64_t earliest = first_bad == 0 ? last_ok + 1 : first_bad;
+    EXPECT_GE(e.step, earliest) << m;
+    EXPECT_LE(e.step, (earliest + check - 1) / check * check) << m;
     EXPECT_GT(e.step, 64u) << "growth from 1e-5 m to overflow takes a few hundred steps: " << m;
     EXPECT_LT(e.step, 2000u) << m;
     EXPECT_EQ(e.body, 1u) << m;
     EXPECT_NE(m.find("non-finite state at step " + std::to_string(e.step)), std::string::npos) << m;
-    EXPECT_NE(m.find("finite at step " + std::to_string(e.step - check)), std::string::npos) << m;
+    EXPECT_NE(m.find("finite at step " + std::to_string((e.step - 1) / check * check)),
+              std::string::npos)
+        << m;
     EXPECT_NE(m.find("body 1 "), std::string::npos) << m;
     EXPECT_NE(m.find("contact: sphere 1 with wall"), std::string::npos) << m;
     EXPECT_NE(m.find("time step above the stability limit"), std::string::npos) << m;

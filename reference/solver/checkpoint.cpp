@@ -53,25 +53,42 @@ template <class T> void put_vec(std::ostream& o, const std::vector<T>& v) {
   o.write(reinterpret_cast<const char*>(v.data()),
           static_cast<std::streamsize>(v.size() * sizeof(T)));
 }
-// `expect`: the length the scene implies (a mismatch after a good checksum is a format defect or
-// a checkpoint of another build; refused all the same).
-template <class T> void get_vec(std::istream& i, std::vector<T>& v, std::size_t expect) {
+// Bytes left in a seekable stream (the payload's istringstream).
+std::uint64_t remaining(std::istream& i) {
+  const auto here = i.tellg();
+  i.seekg(0, std::ios::end);
+  const auto end = i.tellg();
+  i.seekg(here);
+  return here < 0 || end < here ? 0 : static_cast<std::uint64_t>(end - here);
+}
+// An array's length, refused before anything is allocated when the bytes left cannot hold it (a
+// forged count must not allocate gigabytes: the checksum only proves the bytes were not changed
+// after writing, not who wrote them).
+template <class T> std::uint64_t get_count(std::istream& i) {
   std::uint64_t n = 0;
   get(i, n);
-  if (n != expect)
-    throw fail("corrupt (an array of " + std::to_string(n) + " entries, expected " +
-               std::to_string(expect) + ")");
+  const std::uint64_t left = remaining(i);
+  if (n > left / sizeof(T))
+    throw fail("corrupt (an array of " + std::to_string(n) + " entries of " +
+               std::to_string(sizeof(T)) + " bytes, " + std::to_string(left) + " bytes left)");
+  return n;
+}
+template <class T> void get_items(std::istream& i, std::vector<T>& v, std::uint64_t n) {
   v.resize(n);
   i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
   if (!i) throw fail("truncated");
 }
+// `expect`: the length the scene implies (a mismatch after a good checksum is a format defect or
+// a checkpoint of another build; refused all the same).
+template <class T> void get_vec(std::istream& i, std::vector<T>& v, std::size_t expect) {
+  const std::uint64_t n = get_count<T>(i);
+  if (n != expect)
+    throw fail("corrupt (an array of " + std::to_string(n) + " entries, expected " +
+               std::to_string(expect) + ")");
+  get_items(i, v, n);
+}
 template <class T> void get_vec(std::istream& i, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  get(i, n);
-  if (n > (1ull << 32)) throw fail("corrupt size");
-  v.resize(n);
-  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  if (!i) throw fail("truncated");
+  get_items(i, v, get_count<T>(i));
 }
 }  // namespace
 
@@ -254,6 +271,16 @@ void Solver::load_checkpoint(std::istream& in) {
       throw fail("non-finite state of wall " + std::to_string(w));
     W.geometry[w].point = points[w];
   }
+  // The neighbour list is rebuilt from the positions of its last build, so it lists exactly the
+  // same pairs in the same order as when it was saved; the saved history must fit it.
+  auto& S = sys_.spheres;
+  NeighborList list = nlist_;
+  list.build(ref, S.radius, S.body);
+  const std::size_t np = list.size();
+  if (pn.size() != np || ((feat_.tangential || opt_.generic_kernel) && pt.size() != np))
+    throw fail("corrupt (contact history does not match the rebuilt list)");
+  if (pfn.size() != np || pfhys.size() != np || touching.size() != np)
+    throw fail("corrupt (contact forces do not match the rebuilt list)");
   // Every check passed: only now the state changes.
   time_ = time;
   steps_ = steps;
@@ -266,18 +293,9 @@ void Solver::load_checkpoint(std::istream& in) {
   touching_ = std::move(touching);
   wt_ = std::move(wt);
   wtouch_ = std::move(wtouch);
-  // The neighbour list is rebuilt from the positions of its last build, so it lists exactly the
-  // same pairs in the same order as when it was saved; then the saved history is put back.
-  auto& S = sys_.spheres;
-  nlist_.build(ref, S.radius, S.body);
+  nlist_ = std::move(list);
   pn_ = std::move(pn);
   pt_ = std::move(pt);
-  if (pn_.size() != nlist_.size() ||
-      ((feat_.tangential || opt_.generic_kernel) && pt_.size() != nlist_.size()))
-    throw std::runtime_error("checkpoint: contact history does not match the rebuilt list");
-  const std::size_t np = nlist_.size();
-  if (pfn_.size() != np || pfhys_.size() != np || touching_.size() != np)
-    throw std::runtime_error("checkpoint: contact forces do not match the rebuilt list");
   after_neighbor_build();
   refresh_positions(0, S.size());
   build_wall_candidates();

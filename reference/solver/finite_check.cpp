@@ -15,6 +15,11 @@ void Solver::check_finite() {
       bad = b;
       break;
     }
+  // Stopped at a list rebuild (diverged_) with every body state finite but a sphere position
+  // not: name that sphere's body.
+  const auto& S0 = sys_.spheres;
+  for (std::size_t s = 0; bad == B.size() && diverged_ && s < S0.size(); ++s)
+    if (!S0.position[s].allFinite()) bad = S0.body[s];
   if (bad == B.size()) {
     last_finite_step_ = steps_;
     return;
@@ -51,6 +56,12 @@ void Solver::check_finite() {
   m << ". Likely causes: a time step above the stability limit, overlaps at the start, or a "
        "non-finite input";
   throw NumericalError(m.str(), steps_, bad);
+}
+
+bool Solver::spheres_finite() const {
+  for (const auto& p : sys_.spheres.position)
+    if (!p.allFinite()) return false;
+  return true;
 }
 
 }  // namespace demkit::ref

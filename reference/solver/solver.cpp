@@ -262,8 +262,14 @@ void Solver::step_team(bool fused) {
 #pragma omp atomic read
   moved = moved_;
   if (moved || walls_moved_past_half_skin()) {
+    // A non-finite position (a diverging run) is not handed to the list builders: the step ends
+    // here and step() stops the run with a NumericalError naming step, body and contact.
 #pragma omp single
-    rebuild_lists(moved != 0);
+    {
+      diverged_ = !spheres_finite();
+      if (!diverged_) rebuild_lists(moved != 0);
+    }
+    if (diverged_) return;
   }
   if (fused) {
     (this->*pair_fused_)();
@@ -288,7 +294,8 @@ void Solver::step() {
   }
   time_ += sys_.dt;
   ++steps_;
-  if (opt_.finite_check_every > 0 && steps_ % opt_.finite_check_every == 0) check_finite();
+  if (diverged_ || (opt_.finite_check_every > 0 && steps_ % opt_.finite_check_every == 0))
+    check_finite();
 }
 
 std::size_t Solver::sphere_contacts() const {

@@ -126,7 +126,8 @@ private:
   void build_wall_candidates();
   bool walls_moved_past_half_skin() const;
   void cache_pair_masses();
-  void check_finite();  // finite_check.cpp
+  void check_finite();          // finite_check.cpp
+  bool spheres_finite() const;  // finite_check.cpp: every sphere position finite
 
   DemSystem sys_;
   SolverOptions opt_;
@@ -137,6 +138,7 @@ private:
   double time_ = 0;
   std::uint64_t steps_ = 0;
   std::uint64_t last_finite_step_ = 0;
+  bool diverged_ = false;  // step_team found a non-finite position before a list rebuild
 
   NeighborList nlist_;
   HistoryMap hmap_;
