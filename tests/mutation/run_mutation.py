@@ -59,6 +59,12 @@ def main():
                     "read from <scratch>/.mutation-head); skips the copy and the baseline run")
     ap.add_argument("--cheap-first", action="store_true", help="mutants of .cpp files (one translation unit to "
                     "rebuild) before those of headers")
+    ap.add_argument("--quick-first", action="store_true", help="per mutant, first build and run only the unit-test "
+                    "executable of the mutated file's own directory (e.g. reference/contact -> test_contact, label "
+                    "unit, so in the subset), stopping at its first failing test; the whole subset runs only when "
+                    "that executable passes")
+    ap.add_argument("--no-baseline", action="store_true", help="skip the unmutated run of the whole subset (say so in "
+                    "the report; with --quick-first the quick executables still run unmutated first)")
     ap.add_argument("--report", default=os.path.join(ROOT, "reports", "mutation.md"))
     ap.add_argument("--check-catalogue", action="store_true", help="only check that every entry's original text "
                     "occurs exactly once in --source's working tree (a refactor that moves a line must update it)")
@@ -124,7 +130,10 @@ def main():
         return ("pass" if t.returncode == 0 else "fail"), failed_tests(t.stdout)
 
     t0 = time.time()
-    if not a.reuse:
+    if not a.reuse and a.no_baseline:
+        if sh(["cmake", "--build", build, "-j", a.jobs, "--target", "demkit"], scratch, log=log).returncode:
+            sys.exit("the unmutated tree does not build (see %s)" % log.name)
+    elif not a.reuse:
         base, _ = build_and_test()
         if base != "pass":
             sys.exit("the unmutated tree does not pass the subset (see %s)" % log.name)
@@ -135,8 +144,40 @@ def main():
         c = t.get("command") or []
         if c and os.path.abspath(c[0]).startswith(build + os.sep):
             exes.add(os.path.basename(c[0]))
-    targets[:] = sorted(exes | {"demkit"})
+    # Without the baseline build the gtest executables are not built yet, so ctest cannot list their
+    # tests: the fallback then builds every target.
+    targets[:] = [] if a.no_baseline else sorted(exes | {"demkit"})
     log.write("targets per mutant: %s\n" % " ".join(targets))
+    # the unit-test executable of each source directory (for --quick-first), from its CMakeLists.txt
+    quick = {}
+    for d in sorted(set(os.path.dirname(m["file"]) for m in cat)):
+        cm = os.path.join(scratch, d, "CMakeLists.txt")
+        if os.path.exists(cm):
+            for line in open(cm):
+                if line.startswith("add_executable(test_"):
+                    quick[d] = os.path.join(build, d, line[len("add_executable("):].split()[0].rstrip(")"))
+                    break
+    def quick_test(m):
+        exe = quick.get(os.path.dirname(m["file"]))
+        if not exe:
+            return None
+        b = sh(["cmake", "--build", build, "-j", a.jobs, "--target", os.path.basename(exe)], scratch, log=log)
+        if b.returncode:
+            return "no-compile", []
+        try:
+            t = sh([exe, "--gtest_fail_fast", "--gtest_brief=1"], os.path.dirname(exe), timeout=int(a.test_timeout), log=log)
+        except subprocess.TimeoutExpired:
+            return "fail", [os.path.basename(exe) + " (timeout)"]
+        if t.returncode == 0:
+            return None
+        names = [l.split("]", 1)[1].strip().split(" ")[0] for l in t.stdout.splitlines() if l.startswith("[  FAILED  ]")]
+        return "fail", (names or [os.path.basename(exe) + " (exit %d)" % t.returncode])[:1]
+
+    if a.quick_first:  # the quick executables pass unmutated
+        for exe in sorted(set(quick.get(os.path.dirname(m["file"])) for m in cat) - {None}):
+            if sh(["cmake", "--build", build, "-j", a.jobs, "--target", os.path.basename(exe)], scratch, log=log).returncode \
+                    or sh([exe, "--gtest_brief=1"], os.path.dirname(exe), log=log).returncode:
+                sys.exit("unmutated %s does not pass (see %s)" % (exe, log.name))
     rows = []
     for m in cat:
         path = os.path.join(scratch, m["file"])
@@ -151,7 +192,8 @@ def main():
         log.write("==== mutant %s\n" % m["id"])
         log.flush()
         try:
-            res, failed = build_and_test()
+            q = quick_test(m) if a.quick_first else None
+            res, failed = q if q else build_and_test()
         finally:
             open(path, "w").write(text)
         verdict = {"pass": "survived", "fail": "killed", "no-compile": "does not compile"}[res]
@@ -184,6 +226,11 @@ def write_report(a, head, rows, killed, counted, rate, seconds):
     with open(a.report, "w") as f:
         f.write("# Mutation self-test (tests/mutation)\n\n")
         f.write("Tree: `%s` (git archive of HEAD), subset `ctest -L '%s'`, %d mutants, %.0f min.\n\n" % (head[:12], a.labels, len(rows), seconds / 60))
+        if a.quick_first:
+            f.write("Run with `--quick-first`: each mutant first met the unit-test executable of its own directory "
+                    "(stopping at its first failure); the whole subset ran only when that passed.\n\n")
+        if a.no_baseline:
+            f.write("Run with `--no-baseline`: the unmutated subset was not re-run here (only the quick executables).\n\n")
         f.write("**Kill rate: %d / %d = %.1f %%** (mutants that do not compile or whose pattern no longer matches are listed, not counted).\n\n" % (killed, counted, 100 * rate))
         f.write("| id | file | fault | result | first failing tests |\n|---|---|---|---|---|\n")
         for m, verdict, failed, _ in rows:
