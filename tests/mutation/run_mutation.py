@@ -61,8 +61,8 @@ def main():
                     "rebuild) before those of headers")
     ap.add_argument("--quick-first", action="store_true", help="per mutant, first build and run only the unit-test "
                     "executable of the mutated file's own directory (e.g. reference/contact -> test_contact, label "
-                    "unit, so in the subset), stopping at its first failing test; the whole subset runs only when "
-                    "that executable passes")
+                    "unit), then test_solver (unit) and test_hard (hard), each stopping at its first failing test; "
+                    "the whole subset runs only when all of them pass")
     ap.add_argument("--no-baseline", action="store_true", help="skip the unmutated run of the whole subset (say so in "
                     "the report; with --quick-first the quick executables still run unmutated first)")
     ap.add_argument("--report", default=os.path.join(ROOT, "reports", "mutation.md"))
@@ -157,24 +157,32 @@ def main():
                 if line.startswith("add_executable(test_"):
                     quick[d] = os.path.join(build, d, line[len("add_executable("):].split()[0].rstrip(")"))
                     break
+    # after the mutated directory's own executable: the solver's and the hard cases' (labels unit and
+    # hard, both in the subset), which see every kernel through whole runs
+    extras = [os.path.join(build, "reference", "solver", "test_solver"), os.path.join(build, "cases", "hard", "test_hard")]
+
+    def quick_exes(m):
+        own = quick.get(os.path.dirname(m["file"]))
+        return ([own] if own else []) + [e for e in extras if e != own]
+
     def quick_test(m):
-        exe = quick.get(os.path.dirname(m["file"]))
-        if not exe:
-            return None
-        b = sh(["cmake", "--build", build, "-j", a.jobs, "--target", os.path.basename(exe)], scratch, log=log)
-        if b.returncode:
-            return "no-compile", []
-        try:
-            t = sh([exe, "--gtest_fail_fast", "--gtest_brief=1"], os.path.dirname(exe), timeout=int(a.test_timeout), log=log)
-        except subprocess.TimeoutExpired:
-            return "fail", [os.path.basename(exe) + " (timeout)"]
-        if t.returncode == 0:
-            return None
-        names = [l.split("]", 1)[1].strip().split(" ")[0] for l in t.stdout.splitlines() if l.startswith("[  FAILED  ]")]
-        return "fail", (names or [os.path.basename(exe) + " (exit %d)" % t.returncode])[:1]
+        for exe in quick_exes(m):
+            b = sh(["cmake", "--build", build, "-j", a.jobs, "--target", os.path.basename(exe)], scratch, log=log)
+            if b.returncode:
+                return "no-compile", []
+            try:
+                t = sh([exe, "--gtest_fail_fast", "--gtest_brief=1"], os.path.dirname(exe), timeout=int(a.test_timeout),
+                       log=log)
+            except subprocess.TimeoutExpired:
+                return "fail", [os.path.basename(exe) + " (timeout)"]
+            if t.returncode != 0:
+                names = [l.split("]", 1)[1].strip().split(" ")[0] for l in t.stdout.splitlines()
+                         if l.startswith("[  FAILED  ]")]
+                return "fail", (names or [os.path.basename(exe) + " (exit %d)" % t.returncode])[:1]
+        return None
 
     if a.quick_first:  # the quick executables pass unmutated
-        for exe in sorted(set(quick.get(os.path.dirname(m["file"])) for m in cat) - {None}):
+        for exe in sorted(set(e for m in cat for e in quick_exes(m))):
             if sh(["cmake", "--build", build, "-j", a.jobs, "--target", os.path.basename(exe)], scratch, log=log).returncode \
                     or sh([exe, "--gtest_brief=1"], os.path.dirname(exe), log=log).returncode:
                 sys.exit("unmutated %s does not pass (see %s)" % (exe, log.name))
@@ -227,8 +235,9 @@ def write_report(a, head, rows, killed, counted, rate, seconds):
         f.write("# Mutation self-test (tests/mutation)\n\n")
         f.write("Tree: `%s` (git archive of HEAD), subset `ctest -L '%s'`, %d mutants, %.0f min.\n\n" % (head[:12], a.labels, len(rows), seconds / 60))
         if a.quick_first:
-            f.write("Run with `--quick-first`: each mutant first met the unit-test executable of its own directory "
-                    "(stopping at its first failure); the whole subset ran only when that passed.\n\n")
+            f.write("Run with `--quick-first`: each mutant first met the unit-test executable of its own directory, "
+                    "then test_solver and test_hard (all in the subset; each stopping at its first failure); the "
+                    "whole subset ran only when those passed.\n\n")
         if a.no_baseline:
             f.write("Run with `--no-baseline`: the unmutated subset was not re-run here (only the quick executables).\n\n")
         f.write("**Kill rate: %d / %d = %.1f %%** (mutants that do not compile or whose pattern no longer matches are listed, not counted).\n\n" % (killed, counted, 100 * rate))
