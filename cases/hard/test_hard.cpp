@@ -76,15 +76,16 @@ TEST(Hard, OverlapBeyondARadiusAtStartIsRefused) {
                    "the smaller sphere radius 0.0005 m"),
             std::string::npos)
       << e;
-  j["bodies"] = {sphere("a", V3(0, 0, -1e-4))};
-  j["walls"] = {platen({{"linear", linear_law(1000, 0.4)}})};
+  // json::array: a braced list of one json is that json itself under clang (array under gcc)
+  j["bodies"] = json::array({sphere("a", V3(0, 0, -1e-4))});
+  j["walls"] = json::array({platen({{"linear", linear_law(1000, 0.4)}})});
   const std::string w = refusal(j);
   EXPECT_NE(w.find("body \"a\" overlaps walls[0] (platen) linear by 0.0006 m at the start, more "
                    "than its sphere radius 0.0005 m"),
             std::string::npos)
       << w;
   // an overlap below the radius is a (hard but legal) start: accepted
-  j["bodies"] = {sphere("a", V3(0, 0, 4e-4))};
+  j["bodies"] = json::array({sphere("a", V3(0, 0, 4e-4))});
   EXPECT_EQ(refusal(j), "");
 }
 
