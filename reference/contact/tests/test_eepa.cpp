@@ -190,6 +190,23 @@ TEST(Eepa, SeparationResetsHistory) {
   EXPECT_EQ(r2.branch, Branch::load);
 }
 
+// The total-normal friction limit is mu |f_hys + f_nd|: the dashpot counts (SPEC §1). Truth from
+// the closed forms: f_hys = k1 delta on virgin loading, beta = sqrt(4 m* k1 / (1 + pi^2/ln^2 e)).
+// (With delta_dot = 0, as in FrictionLimitVariants, f_n = f_hys and the dashpot's share is unseen.)
+TEST(Eepa, TotalNormalFrictionLimitIncludesTheDashpot) {
+  auto p = base();
+  p.e = 0.4;
+  p.friction_limit = FrictionLimit::total_normal;
+  const auto c = make_eepa_coeffs(p);
+  const double mstar = 2.618e-6, l = std::log(0.4);
+  const double beta = std::sqrt(4 * mstar * 1000 / (1 + M_PI * M_PI / (l * l)));
+  for (double v : {0.1, -0.01}) {  // approaching: f_nd adds to f_hys; separating: it takes away
+    NormalState s;
+    const auto r = eepa_normal(c, beta, s, 1e-6, v);
+    EXPECT_NEAR(friction_limit(c, r, 1e-6), 0.5 * std::abs(1000 * 1e-6 + beta * v), 1e-15) << v;
+  }
+}
+
 TEST(Eepa, DampingSignAndLimitForce) {
   auto p = base();
   p.e = 0.4;
