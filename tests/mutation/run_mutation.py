@@ -125,7 +125,10 @@ def main():
         cost = os.path.join(build, "Testing", "Temporary", "CTestCostData.txt")
         if os.path.exists(cost):
             os.remove(cost)  # registration order: fast unit tests first, so a kill is found early
-        t = sh(["ctest", "-L", a.labels, "-LE", "full|bench|mutation", "-j", a.jobs, "--stop-on-failure",
+        # -E: unit:mutation-catalogue-current checks that the tree is unmutated, so it fails for every
+        # mutant (a kill by it says nothing)
+        t = sh(["ctest", "-L", a.labels, "-LE", "full|bench|mutation", "-E", "^unit:mutation-catalogue-current$",
+                "-j", a.jobs, "--stop-on-failure",
                 "--timeout", a.test_timeout], build, log=log)
         return ("pass" if t.returncode == 0 else "fail"), failed_tests(t.stdout)
 
