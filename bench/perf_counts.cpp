@@ -64,41 +64,51 @@ std::vector<double> overlap_path() {
   return path;
 }
 
-double kernel_normal(EepaParams p, Pad pd) {
+// The inputs of the tangential workload along the path: a turning normal, a tangential velocity.
+void tangential_inputs(std::size_t n, std::vector<Eigen::Vector3d>& normal,
+                       std::vector<Eigen::Vector3d>& vt) {
+  normal.resize(n);
+  vt.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 1e-3 * static_cast<double>(i);
+    normal[i] = Eigen::Vector3d(std::cos(a), std::sin(a), 0.1).normalized();
+    vt[i] = Eigen::Vector3d(-std::sin(a) * 1e-2, std::cos(a) * 1e-2, 3e-3);
+  }
+}
+
+enum class Kernel { normal, tangential };
+
+// A kernel workload: 250 passes along the overlap path, one kernel call a point (the measured
+// region); with DEMKIT_PERF_SLOWDOWN, a padded call every pd.stride points.
+template <Kernel K> [[gnu::always_inline]] inline double kernel_passes(EepaParams p, Pad pd) {
   const auto c = ref::make_eepa_coeffs(p);
   const auto path = overlap_path();
+  std::vector<Eigen::Vector3d> normal, vt;
+  if constexpr (K == Kernel::tangential) tangential_inputs(path.size(), normal, vt);
   const bool slow = slowed();
-  ref::NormalState s;
+  ref::NormalState sn;
+  ref::TangentialState st;
   double acc = 0;
   CALLGRIND_TOGGLE_COLLECT;
   for (int rep = 0; rep < 250; ++rep)
     for (std::size_t i = 0; i < path.size(); ++i) {
-      acc += ref::eepa_normal(c, 1e-4, s, path[i], 0.01 * (i & 1 ? 1 : -1)).f_n;
+      if constexpr (K == Kernel::normal)
+        acc += ref::eepa_normal(c, 1e-4, sn, path[i], 0.01 * (i & 1 ? 1 : -1)).f_n;
+      else
+        acc +=
+            ref::tangential_force(285.7, 1e-4, 1e3 * path[i], st, normal[i], vt[i], 1e-6).f_t.x();
       if (slow && i % pd.stride == 0) acc = pad(acc, pd.rounds);
     }
   CALLGRIND_TOGGLE_COLLECT;
   return acc;
 }
 
+double kernel_normal(EepaParams p, Pad pd) {
+  return kernel_passes<Kernel::normal>(p, pd);
+}
+
 double kernel_tangential() {
-  const auto path = overlap_path();
-  std::vector<Eigen::Vector3d> normal(path.size()), vt(path.size());
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const double a = 1e-3 * static_cast<double>(i);
-    normal[i] = Eigen::Vector3d(std::cos(a), std::sin(a), 0.1).normalized();
-    vt[i] = Eigen::Vector3d(-std::sin(a) * 1e-2, std::cos(a) * 1e-2, 3e-3);
-  }
-  const bool slow = slowed();
-  ref::TangentialState s;
-  double acc = 0;
-  CALLGRIND_TOGGLE_COLLECT;
-  for (int rep = 0; rep < 250; ++rep)
-    for (std::size_t i = 0; i < path.size(); ++i) {
-      acc += ref::tangential_force(285.7, 1e-4, 1e3 * path[i], s, normal[i], vt[i], 1e-6).f_t.x();
-      if (slow && i % 32 == 0) acc = pad(acc, 8);
-    }
-  CALLGRIND_TOGGLE_COLLECT;
-  return acc;
+  return kernel_passes<Kernel::tangential>(eskal(), {8, 32});
 }
 
 double bed(const std::string& law, int steps) {

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <utility>
 
+#include "cases/lib/registry.hpp"
 #include "cases/lib/scene_view.hpp"
 
 namespace demkit::cases {
@@ -410,7 +411,7 @@ public:
 
 // ---- the registry ---------------------------------------------------------------------------
 
-using Factory = std::function<std::unique_ptr<Probe>(ObjectReader&, const Scene&)>;
+using Factory = Registry<Probe, ObjectReader&, const Scene&>::Factory;
 
 template <class P> Factory plain() {
   return [](ObjectReader&, const Scene&) { return std::make_unique<P>(); };
@@ -419,8 +420,8 @@ template <class P> Factory with_scene() {
   return [](ObjectReader& r, const Scene& s) { return std::make_unique<P>(r, s); };
 }
 
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> r = {
+const auto& registry() {
+  static const Registry<Probe, ObjectReader&, const Scene&> r = {
       {"restitution", with_scene<Restitution>()},
       {"contact_time", with_scene<ContactTime>()},
       {"max_overlap", with_scene<MaxOverlap>()},
@@ -455,20 +456,16 @@ std::unique_ptr<Probe> make_probe(const nlohmann::json& j, const Scene& s,
     throw InputError(where + ": must be an object with exactly one probe kind");
   const std::string k = j.begin().key();
   ObjectReader r(j.begin().value(), where + "." + k);
-  const auto& reg = registry();
-  const auto it = std::find_if(reg.begin(), reg.end(), [&](const auto& e) { return e.first == k; });
-  if (it == reg.end()) throw InputError(where + ": unknown probe \"" + k + "\"");
-  auto p = it->second(r, s);
+  const Factory* make = registry().find(k);
+  if (!make) throw InputError(where + ": unknown probe \"" + k + "\"");
+  auto p = (*make)(r, s);
   r.finish();
   p->validate(s, where);
   return p;
 }
 
 std::vector<std::string> probe_kinds() {
-  std::vector<std::string> out;
-  for (const auto& e : registry())
-    out.push_back(e.first);
-  return out;
+  return registry().kinds();
 }
 
 }  // namespace demkit::cases

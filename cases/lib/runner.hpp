@@ -20,11 +20,11 @@ struct Quantity {
 
 struct CaseResult {
   std::string id, kind;
-  std::vector<Quantity> quantities;
+  std::vector<Quantity> quantities{};
   double dt = 0;          // reference time step (s); 0 for step-free kinds
   double time_scale = 0;  // sqrt(m*/k2_eff) (s) for time-stepped kinds
   // For the report: force–overlap loops (delta, f_n) of the reference and the oracle.
-  std::vector<std::array<double, 2>> reference_loop, oracle_loop;
+  std::vector<std::array<double, 2>> reference_loop{}, oracle_loop{};
   // Scene cases: loader warnings (dt rules), steps, wall-clock seconds of the run, files written
   // (relative to RunOptions::out_dir), the solver's kernel features.
   std::vector<std::string> warnings;
@@ -32,7 +32,7 @@ struct CaseResult {
   double seconds = 0;
   std::vector<std::string> files;
   std::string features;
-  nlohmann::json extra;  // uniaxial cases: the whole result.json
+  nlohmann::json extra{};  // uniaxial cases: the whole result.json
 };
 
 struct RunOptions {

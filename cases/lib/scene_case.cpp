@@ -96,15 +96,14 @@ CaseResult run_scene_case(const Case& c, const SceneSpec& s, const RunOptions& o
   lo.dt_scale = opt.dt_scale;
   lo.seed = opt.seed;
   const RunOutput o = run_once(s, lo, true, opt.out_dir);
-  CaseResult r;
-  r.id = c.id;
-  r.kind = c.kind;
-  r.dt = o.dt;
-  r.warnings = o.warnings;
-  r.steps = o.steps;
-  r.seconds = o.seconds;
-  r.files = o.files;
-  r.features = o.features;
+  CaseResult r{.id = c.id,
+               .kind = c.kind,
+               .dt = o.dt,
+               .warnings = o.warnings,
+               .steps = o.steps,
+               .seconds = o.seconds,
+               .files = o.files,
+               .features = o.features};
   const auto ms = measures_of(s.measure);
   for (std::size_t i = 0; i < ms.size(); ++i)
     r.quantities.push_back({ms[i].name, number_or_null(o.values[i]),

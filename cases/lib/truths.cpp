@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "cases/lib/oblique_truth.hpp"
+#include "cases/lib/registry.hpp"
 #include "cases/lib/scene_view.hpp"
 #include "cases/lib/truth_collision.hpp"
 #include "demkit/oracles/closed_forms.hpp"
@@ -361,8 +362,7 @@ private:
   std::vector<std::uint64_t> seeds_;
 };
 
-using Factory =
-    std::function<std::unique_ptr<Truth>(ObjectReader&, const Scene&, const std::string&)>;
+using Factory = Registry<Truth, ObjectReader&, const Scene&, const std::string&>::Factory;
 
 template <class T> Factory located() {
   return [](ObjectReader& r, const Scene& s, const std::string& w) {
@@ -370,8 +370,8 @@ template <class T> Factory located() {
   };
 }
 
-const std::vector<std::pair<std::string, Factory>>& registry() {
-  static const std::vector<std::pair<std::string, Factory>> r = {
+const auto& registry() {
+  static const Registry<Truth, ObjectReader&, const Scene&, const std::string&> r = {
       {"oracle_collision", located<OracleCollision>()},
       {"hertz_impact", located<HertzImpact>()},
       {"sliding_impact", located<SlidingImpact>()},
@@ -404,16 +404,14 @@ std::unique_ptr<Truth> make_truth(const json& j, const Scene& s, const std::stri
     throw InputError(where + ": must be an object with exactly one truth kind");
   const std::string kind = j.begin().key();
   ObjectReader r(j.begin().value(), where + "." + kind);
-  const auto& reg = registry();
-  const auto it =
-      std::find_if(reg.begin(), reg.end(), [&](const auto& e) { return e.first == kind; });
-  if (it == reg.end()) {
+  const Factory* make = registry().find(kind);
+  if (!make) {
     std::string kinds;
-    for (const auto& e : reg)
-      kinds += (kinds.empty() ? "" : ", ") + e.first;
+    for (const auto& k : registry().kinds())
+      kinds += (kinds.empty() ? "" : ", ") + k;
     throw InputError(where + ": unknown truth \"" + kind + "\" (" + kinds + ")");
   }
-  auto t = it->second(r, s, where);
+  auto t = (*make)(r, s, where);
   r.finish();
   return t;
 }

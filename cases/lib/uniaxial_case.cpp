@@ -332,13 +332,15 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
                          {"wall_rule_dt", L.dt.wall_rule_dt},
                          {"dt_over_wall_scale", L.dt.dt / L.dt.wall_scale},
                          {"warnings", L.dt.warnings}};
-  result["geometry"] = {{"area", L.area},
-                        {"rain_top", L.rain_top},
-                        {"mould_top", L.mould_top},
-                        {"body_volume", L.body_volume},
-                        {"solid_volume", L.solid_volume},
-                        {"weight", L.weight},
-                        {"spheres", L.spheres}};
+  result["geometry"] = {
+      {"area", L.area},
+      {"rain_top", L.rain_top},
+      {"mould_top", L.mould_top},
+      {"body_volume", L.body_volume},
+      {"solid_volume", L.solid_volume},
+      {"weight", L.weight},
+      {"spheres", L.spheres},
+  };
   result["branching"] = s.branching;
   result["jobs"] = jo.jobs;
   json seeds = json::array();

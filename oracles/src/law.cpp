@@ -13,6 +13,7 @@
 //   d^n (k2 + kadh) = k2 dp^n, i.e. delta_min^n = dp^n k2/(k2 + kadh) (SPEC §1).
 #include "demkit/oracles/law.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -23,17 +24,10 @@
 namespace demkit::oracles {
 
 const char* branch_name(Branch b) noexcept {
-  switch (b) {
-  case Branch::free:
-    return "free";
-  case Branch::load:
-    return "load";
-  case Branch::unload:
-    return "unload";
-  case Branch::adhesive:
-    return "adhesive";
-  }
-  return "?";
+  constexpr std::array<const char*, 4> names{"free", "load", "unload", "adhesive"};
+  static_assert(names.size() == static_cast<std::size_t>(Branch::adhesive) + 1);
+  const auto i = static_cast<std::size_t>(b);
+  return i < names.size() ? names[i] : "?";
 }
 
 double chi_of(const Law& law) noexcept {

@@ -12,6 +12,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -98,15 +99,10 @@ Eigen::Matrix3d principal_frame(const Eigen::Matrix3d& J, Eigen::Vector3d& momen
 }  // namespace
 
 const char* to_string(MassMethod m) {
-  switch (m) {
-  case MassMethod::automatic:
-    return "automatic";
-  case MassMethod::pairwise_exact:
-    return "pairwise_exact";
-  case MassMethod::surface_quadrature:
-    return "surface_quadrature";
-  }
-  return "?";
+  constexpr std::array<const char*, 3> names{"automatic", "pairwise_exact", "surface_quadrature"};
+  static_assert(names.size() == static_cast<std::size_t>(MassMethod::surface_quadrature) + 1);
+  const auto i = static_cast<std::size_t>(m);
+  return i < names.size() ? names[i] : "?";
 }
 
 bool has_triple_overlap(std::span<const Eigen::Vector3d> centres, std::span<const double> radii) {

@@ -3,6 +3,7 @@
 // hot path never takes a root; delta_p itself is delta_p_of(state, n).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -13,17 +14,10 @@ namespace demkit::ref {
 enum class Branch : std::uint8_t { free, load, unload, adhesive };
 
 inline const char* branch_name(Branch b) {
-  switch (b) {
-  case Branch::load:
-    return "load";
-  case Branch::unload:
-    return "unload";
-  case Branch::adhesive:
-    return "adhesive";
-  case Branch::free:
-    break;
-  }
-  return "free";
+  constexpr std::array<const char*, 4> names{"free", "load", "unload", "adhesive"};
+  static_assert(names.size() == static_cast<std::size_t>(Branch::adhesive) + 1);
+  const auto i = static_cast<std::size_t>(b);
+  return i < names.size() ? names[i] : "free";
 }
 
 struct NormalState {

@@ -27,19 +27,10 @@ std::string fmt(double x) {  // 4 significant digits
 }  // namespace
 
 const char* to_string(Stage s) {
-  switch (s) {
-  case Stage::fill:
-    return "fill";
-  case Stage::loading:
-    return "loading";
-  case Stage::unloading:
-    return "unloading";
-  case Stage::relax:
-    return "relax";
-  case Stage::unconfined:
-    return "unconfined";
-  }
-  return "?";
+  constexpr std::array<const char*, 5> names{"fill", "loading", "unloading", "relax", "unconfined"};
+  static_assert(names.size() == static_cast<std::size_t>(Stage::unconfined) + 1);
+  const auto i = static_cast<std::size_t>(s);
+  return i < names.size() ? names[i] : "?";
 }
 
 UniaxialTest::UniaxialTest(const UniaxialParams& p, std::uint64_t seed, Hooks hooks)

@@ -20,14 +20,12 @@ EepaParams eepa_params(const input::LawBlock& b) {
 }
 
 HertzMindlinParams hertz_mindlin_params(const input::HertzMindlinBlock& b) {
-  HertzMindlinParams p;
-  p.G = b.G;
-  p.nu = b.nu;
-  p.G_wall = b.G_wall;
-  p.nu_wall = b.nu_wall;
-  p.mu_wall = b.mu_wall;
-  p.e = b.e;
-  return p;
+  return {.G = b.G,
+          .nu = b.nu,
+          .G_wall = b.G_wall,
+          .nu_wall = b.nu_wall,
+          .mu_wall = b.mu_wall,
+          .e = b.e};
 }
 
 }  // namespace demkit::ref::scene
