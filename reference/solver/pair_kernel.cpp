@@ -1,6 +1,7 @@
 // The pair kernel of the Solver: one specialisation per scene feature set (clumps, tangential,
 // rolling, Hertz–Mindlin), chosen once at construction; sqrt(m*) cached per listed pair.
 #include <cmath>
+#include <utility>
 
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
@@ -18,33 +19,14 @@ template <bool C, bool T, bool R, bool H> void Solver::pick() {
   pair_stored_ = &Solver::pair_forces<C, T, R, H, false>;
 }
 
+// Every code 0..7 is instantiated; the one equal to `code` is picked (any other code: 7, the
+// most general kernel).
 template <bool H> void Solver::pick_for(int code) {
-  switch (code) {
-  case 0:
-    pick<false, false, false, H>();
-    break;
-  case 1:
-    pick<false, false, true, H>();
-    break;
-  case 2:
-    pick<false, true, false, H>();
-    break;
-  case 3:
-    pick<false, true, true, H>();
-    break;
-  case 4:
-    pick<true, false, false, H>();
-    break;
-  case 5:
-    pick<true, false, true, H>();
-    break;
-  case 6:
-    pick<true, true, false, H>();
-    break;
-  default:
-    pick<true, true, true, H>();
-    break;
-  }
+  const int c = code >= 0 && code < 7 ? code : 7;
+  const auto pick_code = [&]<int... K>(std::integer_sequence<int, K...>) {
+    ((c == K ? pick<(K & 4) != 0, (K & 2) != 0, (K & 1) != 0, H>() : void()), ...);
+  };
+  pick_code(std::make_integer_sequence<int, 8>{});
 }
 
 void Solver::select_kernels() {
