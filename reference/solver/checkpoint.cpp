@@ -9,6 +9,7 @@
 #include <ostream>
 #include <sstream>
 #include <string_view>
+#include <type_traits>
 
 #include "reference/solver/solver.hpp"
 
@@ -90,6 +91,83 @@ template <class T> void get_vec(std::istream& i, std::vector<T>& v, std::size_t 
 template <class T> void get_vec(std::istream& i, std::vector<T>& v) {
   get_items(i, v, get_count<T>(i));
 }
+
+// The dynamic state: the solver's own members when writing (C = const), the reader's staging
+// copies when reading. `ref`: the positions of the neighbour list's last build (rebuilt from
+// them on load); `points`: the walls' points (the wall set keeps them in its geometry).
+template <class T, bool C> using Ref = std::conditional_t<C, const T&, T&>;
+template <bool C> struct State {
+  Ref<double, C> time;
+  Ref<std::uint64_t, C> steps;
+  Ref<BodyArrays, C> bodies;
+  Ref<std::vector<V3>, C> force, torque, ref;
+  Ref<std::vector<NormalState>, C> pn;
+  Ref<std::vector<TangentialState>, C> pt;
+  Ref<std::vector<double>, C> pfn, pfhys;
+  Ref<std::vector<std::uint8_t>, C> touching;
+  Ref<std::vector<TangentialState>, C> wt;
+  Ref<std::vector<std::uint8_t>, C> wtouch;
+  Ref<std::vector<V3>, C> points;
+  Ref<WallSet, C> walls;
+};
+
+// The array lengths the scene implies; kListed: the rebuilt contact list decides (checked after
+// reading).
+constexpr std::size_t kListed = static_cast<std::size_t>(-1);
+struct Lengths {
+  std::size_t bodies, force, torque, spheres, wt, wtouch, walls;
+};
+
+// The payload in order, one list for writing and reading so that the two cannot drift apart:
+// ar(x) is a scalar, ar(v, n) an array of the length n the scene implies.
+template <class Archive, bool C>
+void visit_payload(Archive& ar, const State<C>& s, const Lengths& n) {
+  ar(s.time);
+  ar(s.steps);
+  ar(s.bodies.position, n.bodies);
+  ar(s.bodies.velocity, n.bodies);
+  ar(s.bodies.orientation, n.bodies);
+  ar(s.bodies.angular_momentum_body, n.bodies);
+  ar(s.bodies.omega, n.bodies);
+  ar(s.force, n.force);
+  ar(s.torque, n.torque);
+  ar(s.ref, n.spheres);
+  ar(s.pn, kListed);
+  ar(s.pt, kListed);
+  ar(s.pfn, kListed);
+  ar(s.pfhys, kListed);
+  ar(s.touching, kListed);
+  ar(s.wt, n.wt);
+  ar(s.wtouch, n.wtouch);
+  ar(s.points, n.walls);
+  ar(s.walls.velocity, n.walls);
+  ar(s.walls.active, n.walls);
+  ar(s.walls.load, n.walls);
+  ar(s.walls.segment, n.walls);
+  ar(s.walls.segment_elapsed, n.walls);
+  ar(s.walls.segment_start, n.walls);
+  ar(s.walls.segment_armed, n.walls);
+  ar(s.walls.segment_start_time, n.walls);
+  ar(s.walls.time);
+  ar(s.walls.last_dt);
+}
+
+struct Writer {
+  std::ostream& out;
+  template <class T> void operator()(const T& x) { put(out, x); }
+  template <class T> void operator()(const std::vector<T>& v, std::size_t) { put_vec(out, v); }
+};
+
+struct Reader {
+  std::istream& in;
+  template <class T> void operator()(T& x) { get(in, x); }
+  template <class T> void operator()(std::vector<T>& v, std::size_t n) {
+    if (n == kListed)
+      get_vec(in, v);
+    else
+      get_vec(in, v, n);
+  }
+};
 }  // namespace
 
 std::uint64_t scene_fingerprint(const DemSystem& s) {
@@ -126,52 +204,40 @@ std::uint64_t scene_fingerprint(const DemSystem& s) {
 
 void Solver::save_checkpoint(std::ostream& out) const {
   const auto& b = sys_.bodies;
-  std::ostringstream o;
-  put(o, time_);
-  put(o, steps_);
-  put_vec(o, b.position);
-  put_vec(o, b.velocity);
-  put_vec(o, b.orientation);
-  put_vec(o, b.angular_momentum_body);
-  put_vec(o, b.omega);
-  put_vec(o, force_);
-  put_vec(o, torque_);
-  // neighbour list: the positions of its last build (rebuilt from them on load), and the history
-  const auto ref = nlist_.reference_positions();
-  put_vec(o, std::vector<V3>(ref.begin(), ref.end()));
-  put_vec(o, pn_);
-  put_vec(o, pt_);
-  put_vec(o, pfn_);
-  put_vec(o, pfhys_);
-  put_vec(o, touching_);
-  put_vec(o, wt_);
-  put_vec(o, wtouch_);
-  const auto& W = sys_.walls;
+  const auto list_ref = nlist_.reference_positions();
+  const std::vector<V3> ref(list_ref.begin(), list_ref.end());
   std::vector<V3> points;
-  for (const auto& g : W.geometry)
+  for (const auto& g : sys_.walls.geometry)
     points.push_back(g.point);
-  put_vec(o, points);
-  put_vec(o, W.velocity);
-  put_vec(o, W.active);
-  put_vec(o, W.load);
-  put_vec(o, W.segment);
-  put_vec(o, W.segment_elapsed);
-  put_vec(o, W.segment_start);
-  put_vec(o, W.segment_armed);
-  put_vec(o, W.segment_start_time);
-  put(o, W.time);
-  put(o, W.last_dt);
-  const std::string payload = std::move(o).str();
+  const State<true> s{.time = time_,
+                      .steps = steps_,
+                      .bodies = b,
+                      .force = force_,
+                      .torque = torque_,
+                      .ref = ref,
+                      .pn = pn_,
+                      .pt = pt_,
+                      .pfn = pfn_,
+                      .pfhys = pfhys_,
+                      .touching = touching_,
+                      .wt = wt_,
+                      .wtouch = wtouch_,
+                      .points = points,
+                      .walls = sys_.walls};
+  std::ostringstream o;
+  Writer w{o};
+  visit_payload(w, s, Lengths{});  // the writer takes every length as it is
+  const std::string bytes = std::move(o).str();
   Fnv sum;
-  sum.bytes(payload.data(), payload.size());
+  sum.bytes(bytes.data(), bytes.size());
   put(out, kMagic);
   put(out, static_cast<std::uint64_t>(b.size()));
   put(out, static_cast<std::uint64_t>(sys_.spheres.size()));
   put(out, static_cast<std::uint64_t>(sys_.walls.size()));
   put(out, scene_fingerprint(sys_));
-  put(out, static_cast<std::uint64_t>(payload.size()));
+  put(out, static_cast<std::uint64_t>(bytes.size()));
   put(out, sum.h);
-  out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   if (!out) throw fail("write failed");
 }
 
@@ -220,44 +286,37 @@ void Solver::load_checkpoint(std::istream& in) {
   const std::size_t nbody = b.size(), nwall = sys_.walls.size();
   double time = 0;
   std::uint64_t steps = 0;
-  get(p, time);
-  get(p, steps);
   BodyArrays B = b;
-  get_vec(p, B.position, nbody);
-  get_vec(p, B.velocity, nbody);
-  get_vec(p, B.orientation, nbody);
-  get_vec(p, B.angular_momentum_body, nbody);
-  get_vec(p, B.omega, nbody);
-  std::vector<V3> force, torque;
-  get_vec(p, force, force_.size());
-  get_vec(p, torque, torque_.size());
-  std::vector<V3> ref;
-  get_vec(p, ref, sys_.spheres.size());
+  std::vector<V3> force, torque, ref, points;
   std::vector<NormalState> pn;
-  std::vector<TangentialState> pt;
+  std::vector<TangentialState> pt, wt;
   std::vector<double> pfn, pfhys;
   std::vector<std::uint8_t> touching, wtouch;
-  std::vector<TangentialState> wt;
-  get_vec(p, pn);
-  get_vec(p, pt);
-  get_vec(p, pfn);
-  get_vec(p, pfhys);
-  get_vec(p, touching);
-  get_vec(p, wt, wt_.size());
-  get_vec(p, wtouch, wtouch_.size());
   WallSet W = sys_.walls;
-  std::vector<V3> points;
-  get_vec(p, points, nwall);
-  get_vec(p, W.velocity, nwall);
-  get_vec(p, W.active, nwall);
-  get_vec(p, W.load, nwall);
-  get_vec(p, W.segment, nwall);
-  get_vec(p, W.segment_elapsed, nwall);
-  get_vec(p, W.segment_start, nwall);
-  get_vec(p, W.segment_armed, nwall);
-  get_vec(p, W.segment_start_time, nwall);
-  get(p, W.time);
-  get(p, W.last_dt);
+  Reader r{p};
+  visit_payload(r,
+                State<false>{.time = time,
+                             .steps = steps,
+                             .bodies = B,
+                             .force = force,
+                             .torque = torque,
+                             .ref = ref,
+                             .pn = pn,
+                             .pt = pt,
+                             .pfn = pfn,
+                             .pfhys = pfhys,
+                             .touching = touching,
+                             .wt = wt,
+                             .wtouch = wtouch,
+                             .points = points,
+                             .walls = W},
+                Lengths{.bodies = nbody,
+                        .force = force_.size(),
+                        .torque = torque_.size(),
+                        .spheres = sys_.spheres.size(),
+                        .wt = wt_.size(),
+                        .wtouch = wtouch_.size(),
+                        .walls = nwall});
   if (p.peek() != std::char_traits<char>::eof()) throw fail("corrupt (bytes after the state)");
   for (std::size_t i = 0; i < nbody; ++i)
     if (!B.position[i].allFinite() || !B.velocity[i].allFinite() || !B.omega[i].allFinite() ||
