@@ -64,10 +64,36 @@ add_test(NAME unit:dependency-direction-catches-an-include
 add_test(NAME unit:dependency-direction-catches-a-link
          COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_LINK=demkit_reference=nlohmann_json::nlohmann_json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+# Every include form resolves to the file it names: from the root ("oracles/tests/..."), relative
+# to the file ("../../oracles/..."); and a production file never includes a test header, even
+# one of a module it may depend on.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/planted_root_form.cpp "#include \"oracles/tests/test_laws.hpp\"\n")
+add_test(NAME unit:dependency-direction-catches-a-root-form-include
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_FILE=${CMAKE_CURRENT_BINARY_DIR}/planted_root_form.cpp
+                 -DPLANT_AS=reference/solver/planted.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/planted_relative.cpp
+     "#include \"../../oracles/include/demkit/oracles/law.hpp\"\n")
+add_test(NAME unit:dependency-direction-catches-a-relative-include
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_FILE=${CMAKE_CURRENT_BINARY_DIR}/planted_relative.cpp
+                 -DPLANT_AS=reference/solver/planted.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+add_test(NAME unit:dependency-direction-catches-a-test-header
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_FILE=${CMAKE_CURRENT_BINARY_DIR}/planted_root_form.cpp
+                 -DPLANT_AS=verify/planted.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
 set_tests_properties(unit:dependency-direction unit:dependency-direction-catches-an-include
-                     unit:dependency-direction-catches-a-link PROPERTIES LABELS "unit")
-set_tests_properties(unit:dependency-direction-catches-an-include unit:dependency-direction-catches-a-link
-                     PROPERTIES WILL_FAIL TRUE)
+                     unit:dependency-direction-catches-a-link unit:dependency-direction-catches-a-root-form-include
+                     unit:dependency-direction-catches-a-relative-include
+                     unit:dependency-direction-catches-a-test-header PROPERTIES LABELS "unit")
+# Each self-test passes only on the message of its own planted violation (exit code ignored).
+set_tests_properties(unit:dependency-direction-catches-an-include PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reference/solver/planted.cpp \\(core\\) includes reference/scene/scene.hpp \\(scene\\)")
+set_tests_properties(unit:dependency-direction-catches-a-link PROPERTIES PASS_REGULAR_EXPRESSION
+                     "target demkit_reference links json")
+set_tests_properties(unit:dependency-direction-catches-a-root-form-include PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reference/solver/planted.cpp \\(core\\) includes oracles/tests/test_laws.hpp \\(oracles\\)")
+set_tests_properties(unit:dependency-direction-catches-a-relative-include PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reference/solver/planted.cpp \\(core\\) includes ../../oracles/include/demkit/oracles/law.hpp \\(oracles\\)")
+set_tests_properties(unit:dependency-direction-catches-a-test-header PROPERTIES PASS_REGULAR_EXPRESSION
+                     "verify/planted.cpp \\(verify\\) includes the test header oracles/tests/test_laws.hpp")
 
 # The bad-input catalogue (tests/bad_input/catalogue.txt): exit 2, one stderr line, no stdout,
 # no file left behind, for every parser and flag; fuzz crashes become entries once fixed.
