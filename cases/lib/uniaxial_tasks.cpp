@@ -113,7 +113,9 @@ json checks_json(const std::vector<BalanceCheck>& v) {
                  {"t", c.t},
                  {"residual", c.residual},
                  {"scale", c.scale},
-                 {"pass", c.pass}});
+                 {"pass", c.pass},
+                 {"quasi_static", c.quasi_static},
+                 {"ke_pe", c.ke_pe}});
   return a;
 }
 

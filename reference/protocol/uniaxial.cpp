@@ -118,7 +118,7 @@ void UniaxialTest::record_balance() {
 }
 
 void UniaxialTest::check_balance(const std::string& moment, double num, double scale, std::size_t n,
-                                 double t_end) {
+                                 double t_end, bool moving_allowed) {
   if (n == 0) return;
   BalanceCheck c;
   c.moment = moment;
@@ -126,8 +126,13 @@ void UniaxialTest::check_balance(const std::string& moment, double num, double s
   c.scale = scale / static_cast<double>(n);
   c.residual = num / static_cast<double>(n) / c.scale;
   c.pass = std::abs(c.residual) <= p_.stages.balance_rel_tol;
+  if (!c.pass && moving_allowed) {
+    const double pe = solver_->potential_energy();
+    c.ke_pe = pe > 0 ? solver_->kinetic_energy() / pe : kNaN;
+    c.quasi_static = !(c.ke_pe >= p_.stages.settle_ke_pe);  // NaN (nothing above z = 0): fail
+  }
   checks_.push_back(c);
-  if (!c.pass)
+  if (!c.pass && c.quasi_static)
     throw RunFailure("uniaxial self-check: vertical force balance fails at " + moment +
                      " (t = " + fmt(t_end) + " s, seed " + std::to_string(seed_) +
                      "): F_top + W - F_bottom - F_side = " + fmt(c.residual * 100) + " % of " +
@@ -305,7 +310,7 @@ BranchResult UniaxialTest::branch() {
     if (S.steps() % every_ == 0) emit(sample(Stage::relax, kNaN, 0));
   }
   emit(sample(Stage::relax, kNaN, 0));
-  check_balance("relax");
+  check_balance("relax", /*moving_allowed=*/true);
   if (hooks_.stage_end) hooks_.stage_end(Stage::relax, S);
 
   const double vu = st.unconfined_speed;

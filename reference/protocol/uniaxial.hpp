@@ -76,6 +76,11 @@ struct BalanceCheck {
   double residual = 0;  // mean (F_top + W - F_bottom - F_side) / scale over the window
   double scale = 0;     // max(F_top + W, F_bottom), N
   bool pass = true;
+  // relax only: a sample still moving at the end of the relaxation (KE/PE at or above the fill's
+  // settle_ke_pe, e.g. a cohesionless sample slumping once the mould is gone) is not at a
+  // quasi-static moment, so a residual there is its inertia, not a fault: recorded, not fatal.
+  bool quasi_static = true;
+  double ke_pe = 0;  // KE/PE when the check was made (relax), else 0
 };
 
 struct FillResult {
@@ -139,9 +144,9 @@ private:
   CurveRow sample(Stage s, double eps_a, double inertial) const;
   void emit(const CurveRow& r);
   void check_balance(const std::string& moment, double num_sum, double scale_sum, std::size_t n,
-                     double t);
-  void check_balance(const std::string& moment) {
-    check_balance(moment, bal_num_, bal_scale_, bal_count_, solver_->time());
+                     double t, bool moving_allowed = false);
+  void check_balance(const std::string& moment, bool moving_allowed = false) {
+    check_balance(moment, bal_num_, bal_scale_, bal_count_, solver_->time(), moving_allowed);
   }
   void record_balance();
   void advance(Stage s, std::uint64_t& stage_steps, double t0);

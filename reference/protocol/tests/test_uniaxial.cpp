@@ -124,3 +124,43 @@ TEST(Uniaxial, BranchFromCheckpointEqualsSeparateRunBitwise) {
   EXPECT_EQ(hi.sigma1, p.sigma1[1]);
   EXPECT_LT(hi.porosity_c, a.porosity_c);  // consolidated further
 }
+
+// Without adhesion the sample slumps once the mould is gone, so the end of the relaxation is not
+// a quasi-static moment: the force balance there is exempt when (and only when) the sample is
+// still moving by the fill's own settle rule (KE/PE >= settle_ke_pe). Measured on this sample:
+// residual 25.6 % of the load, KE/PE = 0.037 (before the exemption the branch threw RunFailure
+// at "relax"). The exemption is recorded; every other moment keeps the tolerance.
+TEST(Uniaxial, RelaxBalanceIsExemptOnlyWhileTheSampleMoves) {
+  UniaxialParams p = small_params();
+  p.law.f0 = 0;  // cohesionless
+  p.stages.balance_rel_tol = 0.05;
+  p.sigma1 = {4e3};
+  UniaxialTest t(p, 3);
+  t.fill();
+  t.load_to(p.sigma1[0]);
+  const BranchResult b = t.branch();  // must not throw at "relax"
+  int relax = 0;
+  for (const BalanceCheck& c : t.balance_checks()) {
+    if (c.moment != "relax") {
+      EXPECT_TRUE(c.quasi_static) << c.moment;
+      continue;
+    }
+    ++relax;
+    EXPECT_FALSE(c.pass) << c.residual;  // the slump's inertia: far outside 5 %
+    EXPECT_FALSE(c.quasi_static);
+    EXPECT_GE(c.ke_pe, p.stages.settle_ke_pe);
+  }
+  EXPECT_EQ(relax, 1);
+  EXPECT_GE(b.sigma_u, 0.0);
+
+  // A moment that is not exempt still fails the run when the balance misses its tolerance.
+  UniaxialParams q = p;
+  q.stages.balance_rel_tol = 1e-12;
+  UniaxialTest u(q, 3);
+  EXPECT_THROW(
+      {
+        u.fill();
+        u.load_to(q.sigma1[0]);
+      },
+      RunFailure);
+}
