@@ -258,6 +258,8 @@ TEST(HardCheckpoint, ForgedArrayCountsAreRefusedWithoutAllocating) {
   // 24 arrays have one of these lengths: 7 per body, 1 per sphere, 5 per pair, 2 per wall slot,
   // 9 per wall.
   EXPECT_GE(counts, 24u) << edits << " edits";
-  // An allocation of 2^30 entries would raise the peak by gigabytes.
-  EXPECT_LT(peak_rss_kb() - rss_before, 200 * 1024) << "kB";
+  // An allocation of 2^30 entries (>= 1 GiB, zero-filled by resize) would raise the peak by at
+  // least 1 048 576 kB; the bound leaves room for AddressSanitizer's quarantine (+360 MB measured
+  // in build-sanitize/, where freed memory is held back).
+  EXPECT_LT(peak_rss_kb() - rss_before, 512 * 1024) << "kB";
 }
