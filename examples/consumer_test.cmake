@@ -21,7 +21,8 @@ foreach(f lib/cmake/demkit/demkitConfig.cmake lib/cmake/demkit/demkitConfigVersi
   endif()
 endforeach()
 step("configure the consumer" ${CMAKE_COMMAND} -S ${SRC} -B ${WORK}/build -G ${GENERATOR}
-     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix)
+     -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK}/prefix
+     "-DCMAKE_EXE_LINKER_FLAGS=${LINK_FLAGS}")
 step("build the consumer" ${CMAKE_COMMAND} --build ${WORK}/build)
 step("run the consumer" ${WORK}/build/consumer)
 if(NOT OUT MATCHES "restitution 0\\.4(0000000|\n| )" OR NOT OUT MATCHES "contact_time 0\\.0001674(3[5-9]|4[0-4])"
