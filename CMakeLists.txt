@@ -10,6 +10,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# DEMKIT_NATIVE: tune for the build machine (-march=native). Measured option, off by default: it
+# lets the compiler contract multiply-adds (FMA), so results differ in the last bits between the
+# portable and the native build and between machines. Goldens and bitwise tests (BedChecksum) are
+# defined on the portable build; the native build skips BedChecksum (README, "Build options").
+option(DEMKIT_NATIVE "Compile with -march=native (results not bitwise portable)" OFF)
+if(DEMKIT_NATIVE)
+  add_compile_options(-march=native)
+endif()
 include(cmake/sanitize.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -9,5 +9,8 @@ set(_bed "${PROJECT_SOURCE_DIR}/../shared/scenes/settled-bed-4407.csv")
 if(NOT EXISTS "${_bed}" AND EXISTS "${PROJECT_SOURCE_DIR}/../../shared/scenes/settled-bed-4407.csv")
   set(_bed "${PROJECT_SOURCE_DIR}/../../shared/scenes/settled-bed-4407.csv")
 endif()
-target_compile_definitions(test_solver PRIVATE DEMKIT_BED_CSV="${_bed}")
+# DEMKIT_NATIVE (-march=native) builds contract multiply-adds: the bed's bits differ and
+# BedChecksum skips there (its value is defined on the portable build).
+target_compile_definitions(test_solver PRIVATE DEMKIT_BED_CSV="${_bed}"
+                                               DEMKIT_NATIVE_BUILD=$<BOOL:${DEMKIT_NATIVE}>)
 gtest_discover_tests(test_solver PROPERTIES LABELS unit)

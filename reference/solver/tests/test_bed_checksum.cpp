@@ -85,6 +85,9 @@ constexpr std::uint64_t kBedChecksum = 0x0523cd1e94ab6f37ull;
 }  // namespace
 
 TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
+  if (DEMKIT_NATIVE_BUILD != 0)
+    GTEST_SKIP() << "DEMKIT_NATIVE=ON (-march=native): FMA contraction changes the bits; the "
+                    "checksum is defined on the portable build";
   DemSystem s;
   if (!bed(s)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
   for (int threads : {1, 2}) {
