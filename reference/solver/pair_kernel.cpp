@@ -61,50 +61,68 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
   const double dt = sys_.dt;
   // One particle type (most scenes): the law is read once, not looked up per pair.
   const PairLaw* const only_law = sys_.types == 1 ? &sys_.pair_law[0] : nullptr;
+  // Data pointers held in locals: the per-pair byte store to touching_ may alias any object, so
+  // members read through `this` would be reloaded after it on every pair; locals are not.
+  const V3* const pos = S.position.data();
+  const double* const rad = S.radius.data();
+  const std::uint32_t* const body = S.body.data();
+  const V3* const vpred = vpred_.data();
+  const V3* const wpred = wpred_.data();
+  const double* const sqrt_mstar = pair_sqrt_mstar_.data();
+  std::uint8_t* const touching = touching_.data();
+  NormalState* const pn = pn_.data();
+  TangentialState* const pt = pt_.data();
+  double* const pfn = pfn_.data();
+  double* const pfhys = pfhys_.data();
+  V3* const force = force_.data();
+  V3* const torque = torque_.data();
+  V3* const pf = pf_.data();
+  V3* const pti = pti_.data();
+  V3* const ptj = ptj_.data();
   // Fused: one thread computes and accumulates in pair order. Otherwise each thread stores the
   // results of its share of the pairs in their slots and gather_contacts() adds them to every
   // body in the same pair order, so both give the same bits.
   const BodyRange mine = share(nlist_.size());
   for (std::size_t k = mine.begin; k < mine.end; ++k) {
     const std::uint32_t i = first[k], j = second[k];
-    const V3 d = S.position[i] - S.position[j];
+    const V3 d = pos[i] - pos[j];
     const double dist2 = d.squaredNorm();
-    const double ri = S.radius[i], rj = S.radius[j], rs = ri + rj;
+    const double ri = rad[i], rj = rad[j], rs = ri + rj;
     if (dist2 >= rs * rs) {
-      if (touching_[k]) {  // separation: the contact and its history end
-        touching_[k] = 0;
-        pn_[k] = NormalState{};
-        if constexpr (Tangential) pt_[k] = TangentialState{};
-        pfn_[k] = 0;
-        pfhys_[k] = 0;
+      if (touching[k]) {  // separation: the contact and its history end
+        touching[k] = 0;
+        pn[k] = NormalState{};
+        if constexpr (Tangential) pt[k] = TangentialState{};
+        pfn[k] = 0;
+        pfhys[k] = 0;
       }
       continue;
     }
-    touching_[k] = 1;
+    touching[k] = 1;
     const double dist = std::sqrt(dist2);
     const V3 n = d * (1.0 / dist);  // from j to i
     const double delta = rs - dist;
-    const std::uint32_t bi = Clumps ? S.body[i] : i, bj = Clumps ? S.body[j] : j;
+    const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
     // Levers from the body centres to the contact point (the middle of the overlap). For
     // spheres they are -ai n and +aj n, which folds both spin terms into one cross product.
     V3 li, lj, vrel;
     double ai = 0, aj = 0;
     if constexpr (Clumps) {
-      const V3 c = S.position[j] + (rj - 0.5 * delta) * n;
+      const V3 c = pos[j] + (rj - 0.5 * delta) * n;
       li = c - bodies.position[bi];
       lj = c - bodies.position[bj];
-      vrel = (vpred_[bi] + wpred_[bi].cross(li)) - (vpred_[bj] + wpred_[bj].cross(lj));
+      vrel = (vpred[bi] + wpred[bi].cross(li)) - (vpred[bj] + wpred[bj].cross(lj));
     } else {
       ai = ri - 0.5 * delta;
       aj = rj - 0.5 * delta;
-      vrel = (vpred_[bi] - vpred_[bj]) - (ai * wpred_[bi] + aj * wpred_[bj]).cross(n);
+      vrel = (vpred[bi] - vpred[bj]) - (ai * wpred[bi] + aj * wpred[bj]).cross(n);
     }
     const PairLaw& law = only_law ? *only_law : sys_.law(S.type[i], S.type[j]);
     ContactKinematics kin;
     kin.normal = n;
     kin.v_rel = vrel;
     kin.delta = delta;
-    kin.sqrt_m_star = pair_sqrt_mstar_[k];
+    kin.sqrt_m_star = sqrt_mstar[k];
     if constexpr (HertzMindlin) {  // SPEC §4 between two particles: R* and m* of this pair
       kin.m_star = kin.sqrt_m_star * kin.sqrt_m_star;
       kin.R_star = ri * rj / rs;
@@ -112,7 +130,7 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
     kin.dt = dt;
     TangentialState no_spring;
     const ContactForce cf = contact_force<Tangential, true, HertzMindlin>(
-        law, kin, pn_[k], Tangential ? pt_[k] : no_spring);
+        law, kin, pn[k], Tangential ? pt[k] : no_spring);
     const V3& F = cf.force;
     V3 ti, tj;
     if constexpr (Clumps) {
@@ -130,17 +148,17 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
         tj += rolling_couple(law, cf, Rj, bodies.omega[bj], roll_stop_[bj]);
       }
     }
-    pfn_[k] = cf.f_n;
-    pfhys_[k] = cf.f_hys;
+    pfn[k] = cf.f_n;
+    pfhys[k] = cf.f_hys;
     if constexpr (Fused) {
-      force_[bi] += F;
-      force_[bj] -= F;
-      torque_[bi] += ti;
-      torque_[bj] += tj;
+      force[bi] += F;
+      force[bj] -= F;
+      torque[bi] += ti;
+      torque[bj] += tj;
     } else {
-      pf_[k] = F;
-      pti_[k] = ti;
-      ptj_[k] = tj;
+      pf[k] = F;
+      pti[k] = ti;
+      ptj[k] = tj;
     }
   }
 }
