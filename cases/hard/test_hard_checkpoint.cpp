@@ -73,15 +73,29 @@ void expect_same(const SceneRun& a, const SceneRun& b) {
   EXPECT_EQ(a.solver().time(), b.solver().time());
 }
 
-std::string refusal(const std::string& bytes, const json& scene) {
-  SceneRun r(load(scene));
+// The message of loading `bytes` into `into` ("" when it loads).
+std::string refusal_by(SceneRun& into, const std::string& bytes) {
   std::istringstream in(bytes);
   try {
-    r.solver().load_checkpoint(in);
+    into.solver().load_checkpoint(in);
   } catch (const std::exception& e) {
     return e.what();
   }
   return "";
+}
+
+std::string refusal(const std::string& bytes, const json& scene) {
+  SceneRun r(load(scene));
+  return refusal_by(r, bytes);
+}
+
+// The checkpoint of `r` after `steps` more steps.
+std::string checkpoint_after(SceneRun& r, int steps) {
+  for (int i = 0; i < steps; ++i)
+    r.step();
+  std::stringstream ck;
+  r.solver().save_checkpoint(ck);
+  return ck.str();
 }
 
 }  // namespace
@@ -111,11 +125,7 @@ bool starts(const std::string& s, const std::string& prefix) {
 
 TEST(HardCheckpoint, TruncatedForeignOrGarbageIsRefused) {
   SceneRun r(load(busy_scene()));
-  for (int i = 0; i < 200; ++i)
-    r.step();
-  std::stringstream ck;
-  r.solver().save_checkpoint(ck);
-  const std::string full = ck.str();
+  const std::string full = checkpoint_after(r, 200);
   ASSERT_EQ(refusal(full, busy_scene()), "");
   for (double f : {0.0, 0.001, 0.2, 0.5, 0.9, 0.999}) {
     const std::string cut =
@@ -143,11 +153,7 @@ TEST(HardCheckpoint, TruncatedForeignOrGarbageIsRefused) {
 // masses.
 TEST(HardCheckpoint, ForeignSceneWithTheSameCountsIsRefused) {
   SceneRun r(load(busy_scene()));
-  for (int i = 0; i < 50; ++i)
-    r.step();
-  std::stringstream ck;
-  r.solver().save_checkpoint(ck);
-  const std::string full = ck.str();
+  const std::string full = checkpoint_after(r, 50);
   json other_dt = busy_scene();
   other_dt["dt_factor"] = 0.05;
   for (const json& other : {busy_scene(30, 2e4), other_dt}) {
@@ -166,15 +172,7 @@ TEST(HardCheckpoint, ForeignSceneWithTheSameCountsIsRefused) {
 // leaves the solver as it was.
 TEST(HardCheckpoint, PartlyOverwrittenOrFlippedIsRefused) {
   SceneRun r(load(busy_scene()));
-  for (int i = 0; i < 200; ++i)
-    r.step();
-  std::stringstream a_ck;
-  r.solver().save_checkpoint(a_ck);
-  for (int i = 0; i < 3; ++i)
-    r.step();
-  std::stringstream b_ck;
-  r.solver().save_checkpoint(b_ck);
-  const std::string a = a_ck.str(), b = b_ck.str();
+  const std::string a = checkpoint_after(r, 200), b = checkpoint_after(r, 3);
   ASSERT_EQ(a.size(), b.size()) << "the test wants equal lengths (same listed pairs)";
   for (double f : {0.01, 0.3, 0.6, 0.95}) {
     const std::size_t k = static_cast<std::size_t>(f * static_cast<double>(a.size()));
@@ -215,11 +213,7 @@ long peak_rss_kb() {
 // as corrupt, nothing allocated, the solver untouched.
 TEST(HardCheckpoint, ForgedArrayCountsAreRefusedWithoutAllocating) {
   SceneRun r(load(busy_scene()));
-  for (int i = 0; i < 200; ++i)
-    r.step();
-  std::stringstream ck;
-  r.solver().save_checkpoint(ck);
-  const std::string full = ck.str();
+  const std::string full = checkpoint_after(r, 200);
   constexpr std::size_t kHeader = 7 * sizeof(std::uint64_t);
   // The payload's array counts: every uint64 equal to a count the state has (30 bodies, 60
   // spheres, 2 walls, 120 wall slots, the listed pairs). A match inside an array's data (two
@@ -227,15 +221,6 @@ TEST(HardCheckpoint, ForgedArrayCountsAreRefusedWithoutAllocating) {
   // crash.
   const std::size_t pairs = r.solver().listed_pairs();
   SceneRun into(load(busy_scene()));  // a refused load leaves it as it was: one for every edit
-  const auto refused = [&into](const std::string& bytes) -> std::string {
-    std::istringstream in(bytes);
-    try {
-      into.solver().load_checkpoint(in);
-    } catch (const std::exception& e) {
-      return e.what();
-    }
-    return "";
-  };
   std::size_t counts = 0, edits = 0;
   const long rss_before = peak_rss_kb();
   for (std::size_t at = kHeader; at + 8 <= full.size(); ++at) {
@@ -248,7 +233,7 @@ TEST(HardCheckpoint, ForgedArrayCountsAreRefusedWithoutAllocating) {
       std::memcpy(bad.data() + at, &huge, sizeof huge);
       const std::uint64_t h = fnv1a(bad.data() + kHeader, bad.size() - kHeader);
       std::memcpy(bad.data() + kHeader - sizeof h, &h, sizeof h);
-      const std::string e = refused(bad);
+      const std::string e = refusal_by(into, bad);
       ++edits;
       EXPECT_TRUE(e.empty() || starts(e, "checkpoint: ")) << "byte " << at << ": " << e;
       refused_as_count &= starts(e, "checkpoint: corrupt (an array of " + std::to_string(huge));
