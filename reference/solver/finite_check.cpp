@@ -17,9 +17,10 @@ void Solver::check_finite() {
     }
   // Stopped at a list rebuild (diverged_) with every body state finite but a sphere position
   // not: name that sphere's body.
-  const auto& S0 = sys_.spheres;
-  for (std::size_t s = 0; bad == B.size() && diverged_ && s < S0.size(); ++s)
-    if (!S0.position[s].allFinite()) bad = S0.body[s];
+  if (bad == B.size() && diverged_) {
+    const std::size_t s = first_nonfinite_sphere();
+    if (s < sys_.spheres.size()) bad = sys_.spheres.body[s];
+  }
   if (bad == B.size()) {
     last_finite_step_ = steps_;
     return;
@@ -58,10 +59,12 @@ void Solver::check_finite() {
   throw NumericalError(m.str(), steps_, bad);
 }
 
-bool Solver::spheres_finite() const {
-  for (const auto& p : sys_.spheres.position)
-    if (!p.allFinite()) return false;
-  return true;
+std::size_t Solver::first_nonfinite_sphere() const {
+  const auto& P = sys_.spheres.position;
+  std::size_t s = 0;
+  while (s < P.size() && P[s].allFinite())
+    ++s;
+  return s;
 }
 
 }  // namespace demkit::ref

@@ -266,7 +266,7 @@ void Solver::step_team(bool fused) {
     // here and step() stops the run with a NumericalError naming step, body and contact.
 #pragma omp single
     {
-      diverged_ = !spheres_finite();
+      diverged_ = first_nonfinite_sphere() < sys_.spheres.size();
       if (!diverged_) rebuild_lists(moved != 0);
     }
     if (diverged_) return;

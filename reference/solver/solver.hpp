@@ -126,8 +126,9 @@ private:
   void build_wall_candidates();
   bool walls_moved_past_half_skin() const;
   void cache_pair_masses();
-  void check_finite();          // finite_check.cpp
-  bool spheres_finite() const;  // finite_check.cpp: every sphere position finite
+  void check_finite();  // finite_check.cpp
+  // finite_check.cpp: the first sphere whose position is not finite (the sphere count if none)
+  std::size_t first_nonfinite_sphere() const;
 
   DemSystem sys_;
   SolverOptions opt_;
