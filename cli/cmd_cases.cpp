@@ -4,6 +4,7 @@
 //   demkit run CASE.json [--out DIR]            run, print the quantities (JSON); --out also
 //                                               writes files (scene cases: the scene's CSV/VTK
 //                                               outputs in DIR/<case>/)
+//   demkit run CASE.json --out DIR --resume     uniaxial: continue a killed run from DIR/work
 //   demkit goldens --regenerate CASE... [--cases DIR] | --all   recompute goldens, print the diff
 //   demkit goldens --regenerate CASE --from-result DIR/result.json   (uniaxial: no re-run)
 //   demkit report --cases DIR --out DIR         run everything with convergence studies (for
@@ -19,6 +20,7 @@
 #include "cases/lib/golden.hpp"
 #include "cases/lib/report.hpp"
 #include "cli/commands.hpp"
+#include "input/input_error.hpp"
 #include "input/json_reader.hpp"
 #include "reference/io/atomic_file.hpp"
 
@@ -85,15 +87,25 @@ void add_case_commands(CLI::App& app, Action& action) {
                   "also write <DIR>/<case>.json and the loop CSV (single cases) or the scene's "
                   "outputs (scene cases)");
   add_uniaxial_options(run);
+  static bool resume = false;
+  run->add_flag("--resume", resume,
+                "uniaxial cases: continue the killed run in --out DIR from its last checkpoints "
+                "(the result is the uninterrupted run's, bit for bit)");
   run->callback([&action] {
     action = [] {
       const auto c = cases::load_case(files.at(0));
       const bool uniaxial = std::holds_alternative<cases::UniaxialSpec>(c.spec);
+      if (resume && !uniaxial)
+        throw input::InputError("--resume: only uniaxial cases run from checkpoints (" + c.id +
+                                " is not one)");
+      if (resume && out_dir.empty())
+        throw input::InputError("--resume: needs --out DIR, the directory of the run to resume");
       const bool scene = uniaxial || std::holds_alternative<cases::SceneSpec>(c.spec);
       std::string name = c.id;
       std::replace(name.begin(), name.end(), '/', '_');
       cases::RunOptions o;
       o.want_loops = !out_dir.empty() && !scene;
+      o.resume = resume;
       if (scene && !out_dir.empty())
         o.out_dir = uniaxial ? out_dir : (fs::path(out_dir) / name).string();
       const auto r = cases::run_case(c, o);

@@ -13,3 +13,11 @@ add_test(NAME hard:killed-run-outputs
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_run.py --demkit $<TARGET_FILE:demkit>
                  --work ${CMAKE_CURRENT_BINARY_DIR}/kill_run)
 set_tests_properties(hard:killed-run-outputs PROPERTIES LABELS hard TIMEOUT 300)
+
+# A uniaxial run killed at any moment (at its checkpoints, or at fractions of its wall time) and
+# resumed with `demkit run --resume` gives the uninterrupted run's result and curves bitwise;
+# other parameters, a truncated and a foreign checkpoint are refused (exit 2).
+add_test(NAME hard:resumed-uniaxial-run
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/resume_uniaxial.py $<TARGET_FILE:demkit>
+                 ${CMAKE_CURRENT_BINARY_DIR}/resume_uniaxial)
+set_tests_properties(hard:resumed-uniaxial-run PROPERTIES LABELS hard TIMEOUT 300 PROCESSORS 2)

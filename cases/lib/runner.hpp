@@ -42,6 +42,9 @@ struct RunOptions {
   double dt_scale = 1;                // multiplies the scene's dt
   std::optional<std::uint64_t> seed;  // replaces the scene's seed
   std::string out_dir;                // where the scene's outputs go ("" = none)
+  // Uniaxial cases: continue the run in out_dir/work (left by a killed run) from its checkpoints
+  // instead of starting afresh; refused when that run was of another case or other parameters.
+  bool resume = false;
 };
 
 CaseResult run_case(const Case& c, const RunOptions& opt = {});

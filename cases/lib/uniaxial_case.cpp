@@ -23,6 +23,13 @@ using nlohmann::json;
 
 namespace {
 
+// "<name>.tmp.<digits>": a file an AtomicFile was writing (reference/io/atomic_file.hpp).
+bool is_atomic_temporary(const std::string& name) {
+  const auto at = name.rfind(".tmp.");
+  if (at == std::string::npos || at + 5 == name.size()) return false;
+  return name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+}
+
 // Reads the optional numbers of a sub-object into fields, by name; unknown keys are errors.
 struct Fields {
   ObjectReader r;
@@ -303,7 +310,43 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
     jo.ctx.work = tmp;
   } else {
     jo.ctx.work = (fs::absolute(opt.out_dir) / "work").string();
-    fs::remove_all(jo.ctx.work);
+    const std::string stamp = (fs::path(jo.ctx.work) / "case.json").string();
+    const json mine = {{"case", c.id}, {"parameters", s.resolved}};
+    jo.ctx.resume = opt.resume && fs::exists(stamp);
+    if (jo.ctx.resume) {
+      const json theirs = input::load_json_file(stamp);
+      if (theirs != mine) {
+        std::string what = theirs.value("case", json()) == mine["case"] ? "parameters" : "case";
+        if (what == "parameters")
+          for (const auto& [k, v] : mine["parameters"].items())
+            if (theirs.value("parameters", json::object()).value(k, json()) != v) {
+              what = "parameters." + k;
+              break;
+            }
+        throw input::InputError("--resume: " + jo.ctx.work +
+                                " is a run of another case or other "
+                                "parameters (" +
+                                what +
+                                " differs); run without --resume to "
+                                "start afresh");
+      }
+      // The killed run's temporaries (AtomicFile's "<file>.tmp.<pid>", never renamed into place).
+      std::vector<fs::path> stale;
+      for (const auto& e : fs::recursive_directory_iterator(fs::absolute(opt.out_dir)))
+        if (e.is_regular_file() && is_atomic_temporary(e.path().filename().string()))
+          stale.push_back(e.path());
+      for (const auto& f : stale)
+        fs::remove(f);
+      if (!set.quiet)
+        std::cerr << "demkit: resuming the run in " << jo.ctx.work << " (" << stale.size()
+                  << " unfinished temporary file(s) of the killed run removed)\n";
+    } else {
+      if (opt.resume && !set.quiet)
+        std::cerr << "demkit: --resume: no run to resume in " << jo.ctx.work
+                  << "; starting from the beginning\n";
+      fs::remove_all(jo.ctx.work);
+      ref::io::write_file_atomically(stamp, mine.dump(1) + "\n");
+    }
   }
   struct Cleanup {
     std::string dir;

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "input/input_error.hpp"
 #include "reference/protocol/uniaxial.hpp"
 
 extern char** environ;
@@ -45,6 +46,7 @@ pid_t spawn(const JobOptions& o, const Task& t) {
     args.push_back(o.ctx.out);
   }
   if (o.ctx.quiet) args.push_back("--quiet");
+  if (o.ctx.resume) args.push_back("--resume");
   std::vector<char*> argv;
   for (auto& a : args)
     argv.push_back(a.data());
@@ -75,22 +77,33 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
   fs::create_directories(o.ctx.work);
   for (auto seed : seeds)
     fs::create_directories(fs::path(o.ctx.work) / ("seed" + std::to_string(seed)));
+  // Resuming: a task whose result file exists finished (results are renamed into place last).
+  auto finished = [&](const Task& t) {
+    return o.ctx.resume && fs::exists(t.path ? path_result_file(o.ctx, t.seed)
+                                             : level_result_file(o.ctx, t.seed, t.level));
+  };
   if (o.exe.empty() || o.jobs <= 1) {
-    for (auto seed : seeds) {
-      run_here(s, {true, seed, -1}, o.ctx);
-      for (int i = 0; i < levels; ++i)
-        run_here(s, {false, seed, i}, o.ctx);
-    }
+    for (auto seed : seeds)
+      for (int i = -1; i < levels; ++i) {
+        const Task t{i < 0, seed, i};
+        if (!finished(t)) run_here(s, t, o.ctx);
+      }
     return;
   }
   std::deque<Task> ready;
-  for (auto seed : seeds)
-    ready.push_back({true, seed, -1});
   std::set<std::pair<std::uint64_t, int>> queued;
   std::set<std::uint64_t> paths_done;  // exited, successfully or not
+  for (auto seed : seeds) {
+    if (finished({true, seed, -1}))
+      paths_done.insert(seed);
+    else
+      ready.push_back({true, seed, -1});
+    for (int i = 0; i < levels; ++i)
+      if (finished({false, seed, i})) queued.insert({seed, i});
+  }
   std::map<pid_t, Task> running;
   std::vector<std::string> failed;
-  bool only_run_failures = true;
+  bool only_run_failures = true, any_bad_input = false;
   for (;;) {
     bool progress = false;
     // Level tasks whose checkpoint has appeared (a failed path's missing ones never will).
@@ -124,8 +137,11 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
       running.erase(it);
       if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
         failed.push_back(t.name());
-        // exit 1: the task's run failed (self-check, stop rule, divergence), not the code
-        if (!(WIFEXITED(status) && WEXITSTATUS(status) == 1)) only_run_failures = false;
+        // exit 1: the task's run failed (self-check, stop rule, divergence), not the code;
+        // exit 2: bad input (a damaged checkpoint found by --resume)
+        const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        if (code == 2) any_bad_input = true;
+        if (code != 1 && code != 2) only_run_failures = false;
       }
       if (t.path) paths_done.insert(t.seed);
       progress = true;
@@ -151,6 +167,7 @@ void run_tasks(const UniaxialSpec& s, const JobOptions& o) {
     for (const auto& f : failed)
       m += " [" + f + "]";
     m += " (their messages are above)";
+    if (only_run_failures && any_bad_input) throw input::InputError(m);
     if (only_run_failures) throw ref::protocol::RunFailure(m);
     throw std::runtime_error(m);
   }

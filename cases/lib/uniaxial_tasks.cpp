@@ -1,14 +1,18 @@
 #include "cases/lib/uniaxial_tasks.hpp"
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
+#include "input/input_error.hpp"
+#include "input/json_reader.hpp"
 #include "reference/io/atomic_file.hpp"
 #include "reference/io/csv_series.hpp"
 #include "reference/io/vtk.hpp"
@@ -77,6 +81,45 @@ void write_curve(const std::string& path, const std::vector<CurveRow>& rows) {
   for (const auto& r : rows)
     csv.row(curve_values(r));
   csv.finish();
+}
+
+// Curve rows in a path-state file: each value as its bit pattern (a JSON number cannot hold
+// NaN, and the resumed run must write the same CSV text, sign of NaN included).
+json rows_json(const std::vector<CurveRow>& rows) {
+  json a = json::array();
+  for (const auto& r : rows) {
+    json v = json::array();
+    for (double x : curve_values(r))
+      v.push_back(std::bit_cast<std::uint64_t>(x));
+    a.push_back(std::move(v));
+  }
+  return a;
+}
+
+std::vector<CurveRow> rows_from_json(const json& a) {
+  std::vector<CurveRow> rows;
+  for (const auto& v : a) {
+    if (!v.is_array() || v.size() != curve_columns().size())
+      throw input::InputError("--resume: a curve row of the path state has " +
+                              std::to_string(v.size()) + " values, not " +
+                              std::to_string(curve_columns().size()));
+    std::vector<double> x;
+    for (const auto& e : v)
+      x.push_back(std::bit_cast<double>(e.get<std::uint64_t>()));
+    CurveRow r;
+    r.stage = static_cast<Stage>(static_cast<int>(x[0]));
+    r.step = static_cast<std::uint64_t>(x[2]);
+    double* const fields[] = {&r.t,      &r.H,    &r.eps_a,   &r.sigma_a, &r.eta,
+                              &r.Z,      &r.f_at, &r.tensile, &r.F_top,   &r.F_bottom,
+                              &r.F_side, &r.ke,   &r.pe,      &r.inertial};
+    const std::size_t at[] = {1, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+    for (std::size_t k = 0; k < std::size(at); ++k)
+      *fields[k] = x[at[k]];
+    if (std::memcmp(curve_values(r).data(), x.data(), x.size() * sizeof(double)) != 0)
+      throw std::runtime_error("resume: a curve row of the path state does not round-trip");
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 // Progress lines on stderr, at most one every 5 s of wall time.
@@ -153,10 +196,18 @@ void save_checkpoint(const UniaxialTest& t, const std::string& path) {
   f.commit();
 }
 
-void load_checkpoint(UniaxialTest& t, const std::string& path) {
+// A checkpoint the run wrote itself that does not load is a defect (internal error); one found by
+// --resume in a work directory may have been damaged or replaced by hand: bad input (exit 2).
+void load_checkpoint(UniaxialTest& t, const std::string& path, bool resume) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot read checkpoint " + path);
-  t.restore(in);
+  try {
+    t.restore(in);
+  } catch (const std::runtime_error& e) {
+    if (!resume) throw;
+    throw input::InputError("--resume: " + path + ": " + e.what() +
+                            " (run without --resume to start afresh)");
+  }
 }
 
 // Hooks that collect the rows and write VTK snapshots at the end of every stage.
@@ -204,6 +255,12 @@ std::string level_result_file(const TaskContext& ctx, std::uint64_t seed, int le
           ("level" + std::to_string(level) + ".json"))
       .string();
 }
+std::string path_state_file(const TaskContext& ctx, std::uint64_t seed, int level) {
+  return (fs::path(ctx.work) / ("seed" + std::to_string(seed)) /
+          (level < 0 ? std::string("fill.state.json")
+                     : "level" + std::to_string(level) + ".state.json"))
+      .string();
+}
 std::string seed_dir(std::uint64_t seed) {
   return "seed" + std::to_string(seed);
 }
@@ -214,42 +271,83 @@ std::string level_dir(std::uint64_t seed, double sigma1) {
 void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext& ctx) {
   const auto t0 = Clock::now();
   const auto& p = s.params;
+  const int n_levels = static_cast<int>(p.sigma1.size());
   Recorder rec{s, ctx, seed_dir(seed), {}, {}};
   rec.progress.label = "seed " + std::to_string(seed) + (s.branching ? " path" : " fill");
   rec.progress.quiet = ctx.quiet;
   UniaxialTest t(p, seed, rec.hooks());
   rec.progress.dt = t.layout().dt.dt;
-  rec.progress.stage_estimate = 2 * std::sqrt(2 * t.layout().rain_top / p.gravity) + 0.05;
-  const FillResult f = t.fill();
-  rec.write(seed_dir(seed) + "/fill.csv");
   json r;
   r["seed"] = seed;
-  r["fill"] = {{"time", f.time},
-               {"Z", f.Z},
-               {"ke_pe", f.ke_pe},
-               {"z_change", f.z_change},
-               {"highest", f.highest},
-               {"steps", f.steps}};  // the layout (rain_top, mould_top, ...): result.json geometry
-  const std::uint64_t fill_steps = t.solver().steps();
-  json levels = json::array();
-  if (!s.branching) {
-    save_checkpoint(t, checkpoint_file(ctx, seed, -1));
-  } else {
+  std::uint64_t fill_steps = 0;
+  json levels = json::array(), balance_before = json::array();
+  double wall_before = 0;
+  // A resumable point: the state file first, then the checkpoint (renamed into place last).
+  auto checkpoint_here = [&](int level) {
+    json st;
+    st["fill"] = r["fill"];
+    st["fill_steps"] = fill_steps;
+    st["levels"] = levels;
+    st["balance"] = balance_before;
+    for (const auto& c : checks_json(t.balance_checks()))
+      st["balance"].push_back(c);
+    st["steps"] = t.solver().steps();
+    st["wall_seconds"] = wall_before + seconds_since(t0);
+    st["rows"] = rows_json(rec.rows);
+    write_json(path_state_file(ctx, seed, level), st);
+    save_checkpoint(t, checkpoint_file(ctx, seed, level));
+  };
+  int from = -2;  // the checkpoint resumed from (-1 the fill's), -2: none
+  if (ctx.resume)
+    for (int i = s.branching ? n_levels - 1 : -1; i >= -1 && from == -2; --i)
+      if (fs::exists(checkpoint_file(ctx, seed, i)) && fs::exists(path_state_file(ctx, seed, i)))
+        from = i;
+  if (from == -2) {
+    rec.progress.stage_estimate = 2 * std::sqrt(2 * t.layout().rain_top / p.gravity) + 0.05;
+    const FillResult f = t.fill();
+    rec.write(seed_dir(seed) + "/fill.csv");
+    // the layout (rain_top, mould_top, ...) is in result.json's geometry
+    r["fill"] = {{"time", f.time},       {"Z", f.Z},
+                 {"ke_pe", f.ke_pe},     {"z_change", f.z_change},
+                 {"highest", f.highest}, {"steps", f.steps}};
+    fill_steps = t.solver().steps();
     rec.rows.clear();
+    checkpoint_here(-1);
+    from = -1;
+  } else {
+    const std::string ck = checkpoint_file(ctx, seed, from), sf = path_state_file(ctx, seed, from);
+    load_checkpoint(t, ck, ctx.resume);
+    const json st = input::load_json_file(sf);
+    if (st.value("steps", std::uint64_t{0}) != t.solver().steps())
+      throw input::InputError("--resume: " + sf + " is not the state of " + ck + " (step " +
+                              st.value("steps", json(nullptr)).dump() + " against the " +
+                              "checkpoint's " + std::to_string(t.solver().steps()) + ")");
+    r["fill"] = st.at("fill");
+    fill_steps = st.at("fill_steps").get<std::uint64_t>();
+    levels = st.at("levels");
+    balance_before = st.at("balance");
+    wall_before = st.at("wall_seconds").get<double>();
+    rec.rows = rows_from_json(st.at("rows"));
+    if (!ctx.quiet)
+      std::cerr << "[" << rec.progress.label << "] resumed from " << ck << " (step "
+                << t.solver().steps() << ")\n";
+  }
+  if (s.branching) {
     rec.progress.stage_estimate = 0;
-    for (std::size_t i = 0; i < p.sigma1.size(); ++i) {
-      rec.dir = level_dir(seed, p.sigma1[i]);
-      rec.progress.label = "seed " + std::to_string(seed) + " path to " + kpa(p.sigma1[i]) + " kPa";
-      t.load_to(p.sigma1[i]);
-      save_checkpoint(t, checkpoint_file(ctx, seed, static_cast<int>(i)));
+    for (int i = from + 1; i < n_levels; ++i) {
+      const double sigma1 = p.sigma1[static_cast<std::size_t>(i)];
+      rec.dir = level_dir(seed, sigma1);
+      rec.progress.label = "seed " + std::to_string(seed) + " path to " + kpa(sigma1) + " kPa";
+      t.load_to(sigma1);
       rec.write(rec.dir + "/confined.csv");
       const auto& L = t.loading();
-      levels.push_back({{"sigma1", p.sigma1[i]},
+      levels.push_back({{"sigma1", sigma1},
                         {"sigma_cross", L.sigma_cross},
                         {"H_sigma1", L.H_sigma1},
                         {"eps_sigma1", L.eps_sigma1},
                         {"t_sigma1", L.t_sigma1},
                         {"steps", t.solver().steps()}});
+      checkpoint_here(i);
     }
     const auto& L = t.loading();
     r["fill_porosity"] = L.have_eta_f ? json(L.eta_f) : json(nullptr);
@@ -261,8 +359,10 @@ void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext&
   r["steps"] = t.solver().steps();
   r["sphere_steps"] = sphere_steps(t, t.solver().steps());
   r["spheres"] = t.layout().spheres;
-  r["wall_seconds"] = seconds_since(t0);
-  r["balance"] = checks_json(t.balance_checks());
+  r["wall_seconds"] = wall_before + seconds_since(t0);
+  r["balance"] = balance_before;
+  for (const auto& c : checks_json(t.balance_checks()))
+    r["balance"].push_back(c);
   write_json(path_result_file(ctx, seed), r);
 }
 
@@ -278,9 +378,9 @@ void run_level_task(const UniaxialSpec& s, std::uint64_t seed, int level, const 
   json r;
   std::uint64_t loading_steps = 0;
   if (s.branching) {
-    load_checkpoint(t, checkpoint_file(ctx, seed, level));
+    load_checkpoint(t, checkpoint_file(ctx, seed, level), ctx.resume);
   } else {
-    load_checkpoint(t, checkpoint_file(ctx, seed, -1));
+    load_checkpoint(t, checkpoint_file(ctx, seed, -1), ctx.resume);
     const std::uint64_t st0 = t.solver().steps();
     t.load_to(sigma1);
     loading_steps = t.solver().steps() - st0;

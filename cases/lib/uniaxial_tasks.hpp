@@ -6,6 +6,13 @@
 //                           checkpoint at every crossing; otherwise a checkpoint of the fill
 //   level task (seed, i)    branching: restore the crossing's checkpoint, unload + unconfined;
 //                           otherwise: restore the fill, load to sigma1_i, unload + unconfined
+//
+// Resuming (TaskContext::resume, `demkit run CASE --out DIR --resume`): a path task continues
+// from its latest checkpoint (the fill's, or a crossing's) with the state it had there (the
+// path-state file beside it: results so far, balance checks, curve rows), so a run killed at any
+// moment and resumed gives the uninterrupted run's results and curves bit for bit. Each
+// path-state file is written before its checkpoint is renamed into place: a checkpoint that
+// exists has its state.
 #pragma once
 
 #include <cstdint>
@@ -17,9 +24,10 @@
 namespace demkit::cases::uniaxial {
 
 struct TaskContext {
-  std::string work;    // checkpoints and task results
-  std::string out;     // CSV/VTK outputs ("" = none)
-  bool quiet = false;  // no progress on stderr
+  std::string work;     // checkpoints and task results
+  std::string out;      // CSV/VTK outputs ("" = none)
+  bool quiet = false;   // no progress on stderr
+  bool resume = false;  // path tasks continue from their latest checkpoint in `work`
 };
 
 void run_path_task(const UniaxialSpec& s, std::uint64_t seed, const TaskContext& ctx);
@@ -29,6 +37,8 @@ void run_level_task(const UniaxialSpec& s, std::uint64_t seed, int level, const 
 std::string checkpoint_file(const TaskContext& ctx, std::uint64_t seed, int level);
 std::string path_result_file(const TaskContext& ctx, std::uint64_t seed);
 std::string level_result_file(const TaskContext& ctx, std::uint64_t seed, int level);
+// The path task's state at checkpoint_file(ctx, seed, level), for resuming.
+std::string path_state_file(const TaskContext& ctx, std::uint64_t seed, int level);
 // Output directories below ctx.out: "seed<S>" and "seed<S>/sigma<kPa>kPa".
 std::string seed_dir(std::uint64_t seed);
 std::string level_dir(std::uint64_t seed, double sigma1);

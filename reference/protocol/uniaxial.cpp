@@ -17,7 +17,7 @@ namespace demkit::ref::protocol {
 namespace {
 
 using V3 = Eigen::Vector3d;
-constexpr std::uint64_t kStateMagic = 0x3158414955ull;  // "UIAX1"
+constexpr std::uint64_t kStateMagic = 0x3258414955ull;  // "UIAX2" (UIAX1 had no balance ring)
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string fmt(double x) {  // 4 significant digits
@@ -215,9 +215,15 @@ void UniaxialTest::load_to(double sigma1) {
   auto& W = S.system().walls;
   const auto& st = p_.stages;
   const double v = st.consolidation_speed;
+  const std::vector<MotionSegment> down = {MotionSegment::forever(V3(0, 0, -v))};
   if (load_.sigma1 == 0) {
-    W.set_program(layout_.top, {MotionSegment::forever(V3(0, 0, -v))});
+    W.set_program(layout_.top, down);
     rows_.clear();
+  } else if (W.program[layout_.top] != down) {
+    // Continuing after restore(): the checkpoint holds the platen's motion state (segment, its
+    // start, velocity), not its program, which is the loading's; setting the program again would
+    // restart the segment.
+    W.program[layout_.top] = down;
   }
   load_.sigma1 = sigma1;
   const double t0 = S.time();
@@ -391,18 +397,53 @@ BranchResult UniaxialTest::branch() {
 void UniaxialTest::save(std::ostream& o) const {
   static_assert(std::is_trivially_copyable_v<LoadingState>);
   solver_->save_checkpoint(o);
-  o.write(reinterpret_cast<const char*>(&kStateMagic), sizeof kStateMagic);
-  o.write(reinterpret_cast<const char*>(&load_), sizeof load_);
+  auto put = [&o](const auto& x) { o.write(reinterpret_cast<const char*>(&x), sizeof x); };
+  put(kStateMagic);
+  put(load_);
+  // The balance window (ring, position, running sums): a run continued from the checkpoint makes
+  // the same balance checks, to the bit, as the run that saved it.
+  const std::uint64_t ring = bal_ring_.size(), next = bal_next_, count = bal_count_;
+  put(ring);
+  put(next);
+  put(count);
+  put(bal_num_);
+  put(bal_scale_);
+  o.write(reinterpret_cast<const char*>(bal_ring_.data()),
+          static_cast<std::streamsize>(ring * sizeof(bal_ring_[0])));
   if (!o) throw std::runtime_error("uniaxial checkpoint: write failed");
 }
 
 void UniaxialTest::restore(std::istream& in) {
   solver_->load_checkpoint(in);
-  std::uint64_t magic = 0;
-  in.read(reinterpret_cast<char*>(&magic), sizeof magic);
-  in.read(reinterpret_cast<char*>(&load_), sizeof load_);
+  auto get = [&in](auto& x) { in.read(reinterpret_cast<char*>(&x), sizeof x); };
+  std::uint64_t magic = 0, ring = 0, next = 0, count = 0;
+  LoadingState load{};
+  double num = 0, scale = 0;
+  get(magic);
   if (!in || magic != kStateMagic)
-    throw std::runtime_error("uniaxial checkpoint: no protocol state after the solver's");
+    throw std::runtime_error("uniaxial checkpoint: no protocol state (format UIAX2) after the "
+                             "solver's");
+  get(load);
+  get(ring);
+  get(next);
+  get(count);
+  get(num);
+  get(scale);
+  if (!in || ring != bal_ring_.size() || next >= ring || count > ring)
+    throw std::runtime_error("uniaxial checkpoint: truncated protocol state, or a balance window "
+                             "of another length (" +
+                             std::to_string(ring) + " steps, this case has " +
+                             std::to_string(bal_ring_.size()) + ")");
+  std::vector<std::pair<double, double>> data(ring);
+  in.read(reinterpret_cast<char*>(data.data()),
+          static_cast<std::streamsize>(ring * sizeof(data[0])));
+  if (!in) throw std::runtime_error("uniaxial checkpoint: truncated balance window");
+  load_ = load;
+  bal_ring_ = std::move(data);
+  bal_next_ = next;
+  bal_count_ = count;
+  bal_num_ = num;
+  bal_scale_ = scale;
   checks_.clear();
 }
 

@@ -11,8 +11,9 @@
 //                 until no sphere touches the platen), stage 3 (mould removed, relax_time with
 //                 the platen held, then down at unconfined_speed until a stop rule)
 //
-// save()/restore() hold the Solver checkpoint and the stage state, so branch() after restore()
-// in another process gives the same bits as branch() in the process that loaded (tested).
+// save()/restore() hold the Solver checkpoint, the stage state and the force-balance window, so
+// branch() or load_to() after restore() in another process gives the same bits as in the process
+// that saved (tested).
 //
 // Observation. Every step: sigma_a = top platen load / A (A the mould's cross-section), the
 // stop rules, the running peak, the inertial number I = (v/H) d / sqrt(sigma_a/rho) where

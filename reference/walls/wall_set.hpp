@@ -80,6 +80,10 @@ struct MotionSegment {
   StopKind stop = StopKind::never;
   double value = 0.0;
 
+  bool operator==(const MotionSegment& o) const {
+    return kind == o.kind && velocity == o.velocity && stop == o.stop && value == o.value;
+  }
+
   static MotionSegment move_for(const Eigen::Vector3d& v, double T) {
     return {SegmentKind::move, v, StopKind::time, T};
   }

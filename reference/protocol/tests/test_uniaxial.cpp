@@ -38,17 +38,18 @@ bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
+// Every listed double member of a and b has the same bits.
+template <class T>
+void expect_same_bits(const T& a, const T& b, std::initializer_list<double T::*> fields) {
+  for (auto f : fields)
+    EXPECT_TRUE(same_bits(a.*f, b.*f)) << a.*f << " vs " << b.*f;
+}
+
 void expect_same(const BranchResult& a, const BranchResult& b) {
-  for (auto [x, y] : {std::pair{a.sigma_u, b.sigma_u},
-                      {a.strain_at_peak, b.strain_at_peak},
-                      {a.porosity_c, b.porosity_c},
-                      {a.Z_peak, b.Z_peak},
-                      {a.f_atp, b.f_atp},
-                      {a.bulk_plasticity, b.bulk_plasticity},
-                      {a.inertial_number_max, b.inertial_number_max},
-                      {a.t_peak, b.t_peak},
-                      {a.H_c, b.H_c}})
-    EXPECT_TRUE(same_bits(x, y)) << x << " vs " << y;
+  using B = BranchResult;
+  expect_same_bits(a, b,
+                   {&B::sigma_u, &B::strain_at_peak, &B::porosity_c, &B::Z_peak, &B::f_atp,
+                    &B::bulk_plasticity, &B::inertial_number_max, &B::t_peak, &B::H_c});
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.stop_reason, b.stop_reason);
 }
@@ -123,6 +124,43 @@ TEST(Uniaxial, BranchFromCheckpointEqualsSeparateRunBitwise) {
   const BranchResult hi = b1.branch();
   EXPECT_EQ(hi.sigma1, p.sigma1[1]);
   EXPECT_LT(hi.porosity_c, a.porosity_c);  // consolidated further
+}
+
+// Resuming a killed path (demkit run --resume): restoring the checkpoint of the lower crossing in
+// a new UniaxialTest and continuing the path to the higher level gives the uninterrupted path's
+// crossing, balance checks and branch bit for bit (before, the restored platen had no loading
+// program and the path never reached the higher level; the balance window started empty).
+TEST(Uniaxial, PathContinuedFromCheckpointEqualsUninterruptedPathBitwise) {
+  const UniaxialParams p = small_params();
+  UniaxialTest whole(p, 3);
+  whole.fill();
+  std::stringstream ck0;
+  whole.load_to(p.sigma1[0]);
+  whole.save(ck0);
+  const std::size_t checks_before = whole.balance_checks().size();
+  whole.load_to(p.sigma1[1]);
+  const LoadingState a = whole.loading();
+  const std::vector<BalanceCheck> checks_a(whole.balance_checks().begin() +
+                                               static_cast<long>(checks_before),
+                                           whole.balance_checks().end());
+  const std::uint64_t steps_a = whole.solver().steps();
+  const BranchResult ba = whole.branch();
+
+  UniaxialTest resumed(p, 3);
+  resumed.restore(ck0);
+  resumed.load_to(p.sigma1[1]);
+  const LoadingState b = resumed.loading();
+  EXPECT_EQ(resumed.solver().steps(), steps_a);
+  using L = LoadingState;
+  expect_same_bits(a, b,
+                   {&L::H_contact, &L::eta_f, &L::eta_f_alt, &L::sigma_cross, &L::H_sigma1,
+                    &L::eps_sigma1, &L::t_sigma1, &L::inertial_max});
+  ASSERT_EQ(resumed.balance_checks().size(), checks_a.size());
+  for (std::size_t i = 0; i < checks_a.size(); ++i) {
+    EXPECT_EQ(resumed.balance_checks()[i].moment, checks_a[i].moment);
+    EXPECT_TRUE(same_bits(resumed.balance_checks()[i].residual, checks_a[i].residual));
+  }
+  expect_same(ba, resumed.branch());
 }
 
 // Without adhesion the sample slumps once the mould is gone, so the end of the relaxation is not
