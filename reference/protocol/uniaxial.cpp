@@ -53,6 +53,13 @@ double UniaxialTest::sigma_a() const {
 double UniaxialTest::platen_z() const {
   return solver_->system().walls.position(layout_.top).z();
 }
+double UniaxialTest::highest_sphere_top() const {
+  const auto& sp = solver_->system().spheres;
+  double top = 0;
+  for (std::size_t i = 0; i < sp.size(); ++i)
+    top = std::max(top, sp.position[i].z() + sp.radius[i]);
+  return top;
+}
 double UniaxialTest::porosity(double H) const {
   return 1.0 - layout_.solid_volume / (layout_.area * H);
 }
@@ -194,10 +201,7 @@ FillResult UniaxialTest::fill() {
   check_balance("fill");
   // Stage 2 set-up: the top platen goes platen_gap above the highest sphere (it waited above the
   // mould, touching nothing; the solver relists the wall's candidates when it has moved).
-  const auto& sp = S.system().spheres;
-  double top = 0;
-  for (std::size_t i = 0; i < sp.size(); ++i)
-    top = std::max(top, sp.position[i].z() + sp.radius[i]);
+  const double top = highest_sphere_top();
   f.highest = top;
   if (!(top + p_.geometry.platen_gap < layout_.mould_top))
     throw RunFailure("uniaxial fill: the settled bed reaches the mould top");
@@ -327,7 +331,15 @@ BranchResult UniaxialTest::branch() {
   double H0 = b.H_c, peak = 0, eps_peak = 0, eps = kNaN, peak_num = 0, peak_scale = 0;
   std::size_t peak_n = 0;
   std::size_t rows_before = rows_.size();
-  for (;;) {
+  // A sample whose top has fallen below half its consolidated height in the relaxation can only
+  // end by the collapse rule below (the platen would travel half the height without a touch; a
+  // resting heap does not rise): decided now, not after driving the platen through the gap
+  // (about 1e6 steps per level for the paper-size cohesionless case).
+  if (highest_sphere_top() < 0.5 * b.H_c) {
+    b.stop_reason = "collapsed";
+    emit(sample(Stage::unconfined, eps, 0));
+  }
+  while (b.stop_reason.empty()) {
     advance(Stage::unconfined, n, t0);
     const double s = sigma_a(), H = platen_z();
     if (!contact && s > 0) {

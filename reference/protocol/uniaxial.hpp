@@ -104,7 +104,10 @@ struct BranchResult {
   double sigma1 = 0, sigma_cross = 0;  // target, and sigma_a at the crossing step
   double sigma_u = 0, strain_at_peak = 0, t_peak = 0;
   bool peak_reached = false;
-  std::string stop_reason;  // "drop" | "post_peak_strain" | "max_strain"
+  // "drop" | "post_peak_strain" | "max_strain" | "collapsed" (the unconfined sample slumped: its
+  // top below half the consolidated height when the relaxation ends, or the platen travelled
+  // half that height without a touch; sigma_u = 0, no peak)
+  std::string stop_reason;
   double porosity_c = 0, H_c = 0, H_sigma1 = 0, H_eta_f = 0;
   double eta_f = 0, eta_f_alt = 0;
   double Z_peak = 0, f_atp = 0, bulk_plasticity = 0, rumpf = 0, rumpf_x = 0;
@@ -142,6 +145,7 @@ private:
   double sigma_a() const;
   double platen_z() const;
   double porosity(double H) const;
+  double highest_sphere_top() const;  // z of the highest sphere's top, m
   CurveRow sample(Stage s, double eps_a, double inertial) const;
   void emit(const CurveRow& r);
   void check_balance(const std::string& moment, double num_sum, double scale_sum, std::size_t n,

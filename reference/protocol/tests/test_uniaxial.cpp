@@ -202,3 +202,27 @@ TEST(Uniaxial, RelaxBalanceIsExemptOnlyWhileTheSampleMoves) {
       },
       RunFailure);
 }
+
+// A cohesionless sample that slumps in the relaxation ends as "collapsed" when the relaxation ends
+// (its top below half the consolidated height), with sigma_u = 0 and no descent of the platen.
+// Measured on this sample with the shortcut disabled: the same verdict (collapsed, no contact)
+// after 27 811 branch steps, the platen travelling 0.5 H_c = 2.6 mm through the gap; the bound
+// below (1.5 x the relaxation's 14 927 steps) fails that run and holds with the shortcut.
+TEST(Uniaxial, SlumpedSampleIsCollapsedWithoutDrivingThePlatenThroughTheGap) {
+  UniaxialParams p = small_params();
+  p.law.f0 = 0;  // cohesionless
+  p.stages.relax_time = 0.15;
+  p.sigma1 = {4e3};
+  UniaxialTest t(p, 3);
+  t.fill();
+  t.load_to(p.sigma1[0]);
+  const std::uint64_t before = t.solver().steps();
+  const BranchResult b = t.branch();
+  EXPECT_EQ(b.stop_reason, "collapsed");
+  EXPECT_EQ(b.sigma_u, 0.0);
+  EXPECT_FALSE(b.peak_reached);
+  EXPECT_TRUE(std::isnan(b.strain_at_peak));
+  const double relax_steps = p.stages.relax_time / t.layout().dt.dt;
+  // unloading + relaxation, nothing after it
+  EXPECT_LT(static_cast<double>(t.solver().steps() - before), relax_steps + 0.5 * relax_steps);
+}
