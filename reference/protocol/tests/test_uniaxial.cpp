@@ -34,6 +34,19 @@ UniaxialParams small_params() {
   return p;
 }
 
+// The small set without adhesion, one level (4 kPa).
+UniaxialParams cohesionless_params() {
+  UniaxialParams p = small_params();
+  p.law.f0 = 0;
+  p.sigma1 = {4e3};
+  return p;
+}
+
+void fill_and_load(UniaxialTest& t, const UniaxialParams& p) {
+  t.fill();
+  t.load_to(p.sigma1[0]);
+}
+
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
 }
@@ -169,13 +182,10 @@ TEST(Uniaxial, PathContinuedFromCheckpointEqualsUninterruptedPathBitwise) {
 // residual 25.6 % of the load, KE/PE = 0.037 (before the exemption the branch threw RunFailure
 // at "relax"). The exemption is recorded; every other moment keeps the tolerance.
 TEST(Uniaxial, RelaxBalanceIsExemptOnlyWhileTheSampleMoves) {
-  UniaxialParams p = small_params();
-  p.law.f0 = 0;  // cohesionless
+  UniaxialParams p = cohesionless_params();
   p.stages.balance_rel_tol = 0.05;
-  p.sigma1 = {4e3};
   UniaxialTest t(p, 3);
-  t.fill();
-  t.load_to(p.sigma1[0]);
+  fill_and_load(t, p);
   const BranchResult b = t.branch();  // must not throw at "relax"
   int relax = 0;
   for (const BalanceCheck& c : t.balance_checks()) {
@@ -209,13 +219,10 @@ TEST(Uniaxial, RelaxBalanceIsExemptOnlyWhileTheSampleMoves) {
 // after 27 811 branch steps, the platen travelling 0.5 H_c = 2.6 mm through the gap; the bound
 // below (1.5 x the relaxation's 14 927 steps) fails that run and holds with the shortcut.
 TEST(Uniaxial, SlumpedSampleIsCollapsedWithoutDrivingThePlatenThroughTheGap) {
-  UniaxialParams p = small_params();
-  p.law.f0 = 0;  // cohesionless
+  UniaxialParams p = cohesionless_params();
   p.stages.relax_time = 0.15;
-  p.sigma1 = {4e3};
   UniaxialTest t(p, 3);
-  t.fill();
-  t.load_to(p.sigma1[0]);
+  fill_and_load(t, p);
   const std::uint64_t before = t.solver().steps();
   const BranchResult b = t.branch();
   EXPECT_EQ(b.stop_reason, "collapsed");
