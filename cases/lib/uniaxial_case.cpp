@@ -23,13 +23,6 @@ using nlohmann::json;
 
 namespace {
 
-// "<name>.tmp.<digits>": a file an AtomicFile was writing (reference/io/atomic_file.hpp).
-bool is_atomic_temporary(const std::string& name) {
-  const auto at = name.rfind(".tmp.");
-  if (at == std::string::npos || at + 5 == name.size()) return false;
-  return name.find_first_not_of("0123456789", at + 5) == std::string::npos;
-}
-
 // Reads the optional numbers of a sub-object into fields, by name; unknown keys are errors.
 struct Fields {
   ObjectReader r;
@@ -323,17 +316,14 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
               what = "parameters." + k;
               break;
             }
-        throw input::InputError("--resume: " + jo.ctx.work +
-                                " is a run of another case or other "
-                                "parameters (" +
-                                what +
-                                " differs); run without --resume to "
-                                "start afresh");
+        throw input::InputError("--resume: " + jo.ctx.work + " is a run of another case or " +
+                                "other parameters (" + what + " differs); run without --resume " +
+                                "to start afresh");
       }
       // The killed run's temporaries (AtomicFile's "<file>.tmp.<pid>", never renamed into place).
       std::vector<fs::path> stale;
       for (const auto& e : fs::recursive_directory_iterator(fs::absolute(opt.out_dir)))
-        if (e.is_regular_file() && is_atomic_temporary(e.path().filename().string()))
+        if (e.is_regular_file() && ref::io::is_atomic_temporary(e.path().filename().string()))
           stale.push_back(e.path());
       for (const auto& f : stale)
         fs::remove(f);

@@ -57,23 +57,19 @@ const std::vector<std::string>& curve_columns() {
   return c;
 }
 
+// The double members of a CurveRow in CSV column order, "stage" and "step" left out: t is column
+// 1, the others columns 3, 4, ... (one table for writing the rows and for reading them back).
+constexpr double CurveRow::*kRowDoubles[] = {
+    &CurveRow::t,      &CurveRow::H,    &CurveRow::eps_a,   &CurveRow::sigma_a, &CurveRow::eta,
+    &CurveRow::Z,      &CurveRow::f_at, &CurveRow::tensile, &CurveRow::F_top,   &CurveRow::F_bottom,
+    &CurveRow::F_side, &CurveRow::ke,   &CurveRow::pe,      &CurveRow::inertial};
+
 std::vector<double> curve_values(const CurveRow& r) {
-  return {static_cast<double>(static_cast<int>(r.stage)),
-          r.t,
-          static_cast<double>(r.step),
-          r.H,
-          r.eps_a,
-          r.sigma_a,
-          r.eta,
-          r.Z,
-          r.f_at,
-          r.tensile,
-          r.F_top,
-          r.F_bottom,
-          r.F_side,
-          r.ke,
-          r.pe,
-          r.inertial};
+  std::vector<double> v = {static_cast<double>(static_cast<int>(r.stage)), r.t,
+                           static_cast<double>(r.step)};
+  for (std::size_t k = 1; k < std::size(kRowDoubles); ++k)
+    v.push_back(r.*kRowDoubles[k]);
+  return v;
 }
 
 void write_curve(const std::string& path, const std::vector<CurveRow>& rows) {
@@ -109,12 +105,9 @@ std::vector<CurveRow> rows_from_json(const json& a) {
     CurveRow r;
     r.stage = static_cast<Stage>(static_cast<int>(x[0]));
     r.step = static_cast<std::uint64_t>(x[2]);
-    double* const fields[] = {&r.t,      &r.H,    &r.eps_a,   &r.sigma_a, &r.eta,
-                              &r.Z,      &r.f_at, &r.tensile, &r.F_top,   &r.F_bottom,
-                              &r.F_side, &r.ke,   &r.pe,      &r.inertial};
-    const std::size_t at[] = {1, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
-    for (std::size_t k = 0; k < std::size(at); ++k)
-      *fields[k] = x[at[k]];
+    r.t = x[1];
+    for (std::size_t k = 1; k < std::size(kRowDoubles); ++k)
+      r.*kRowDoubles[k] = x[k + 2];
     if (std::memcmp(curve_values(r).data(), x.data(), x.size() * sizeof(double)) != 0)
       throw std::runtime_error("resume: a curve row of the path state does not round-trip");
     rows.push_back(r);

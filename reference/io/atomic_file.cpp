@@ -40,4 +40,10 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   f.commit();
 }
 
+bool is_atomic_temporary(const std::string& name) {
+  const auto at = name.rfind(".tmp.");
+  if (at == std::string::npos || at + 5 == name.size()) return false;
+  return name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+}
+
 }  // namespace demkit::ref::io

@@ -29,6 +29,10 @@ private:
   bool committed_ = false;
 };
 
+// True for a name of the form "<file>.tmp.<digits>": an AtomicFile's temporary, which a killed
+// process leaves behind.
+bool is_atomic_temporary(const std::string& file_name);
+
 // Writes `text` to `path` through an AtomicFile.
 void write_file_atomically(const std::string& path, const std::string& text);
 
