@@ -99,11 +99,14 @@ void add_bench_commands(CLI::App& app, Action& action) {
   static long long steps = 20000;
   static double radius = 7.5e-3;
   static int threads = 1;
+  static std::string simd = "best";
   bed->add_option("--scene", scene, "CSV: id,x,y,z,diameter,density")->required();
   bed->add_option("--steps", steps, "time steps (dt = 1e-6 s)");
   bed->add_option("--threads", threads, "OpenMP threads");
   bed->add_option("--law", law, "hooke | eepa | eskal");
   bed->add_option("--radius", radius, "radius of the cylinder wall, m (default 7.5e-3)");
+  bed->add_option("--simd", simd,
+                  "pair kernel: best | scalar | sse2 | avx2 | avx512 (same bits; default best)");
   bed->callback([&action] {
     action = [] {
       if (law != "hooke" && law != "eepa" && law != "eskal")
@@ -113,6 +116,13 @@ void add_bench_commands(CLI::App& app, Action& action) {
       if (threads < 1 || threads > 256) throw input::InputError("--threads: must be in 1..256");
       ref::SolverOptions opt;
       opt.threads = threads;
+      try {
+        opt.simd = ref::simd_width_from_name(simd);
+      } catch (const std::invalid_argument& e) {
+        throw input::InputError(std::string("--") + e.what());
+      }
+      if (opt.simd != ref::SimdWidth::best && ref::simd_width_available(opt.simd) != opt.simd)
+        throw input::InputError("--simd: this CPU cannot run " + simd);
       ref::Solver solver(bed_scene(scene, law, radius), opt);
       const std::size_t n = solver.system().spheres.size();
       const auto t0 = std::chrono::steady_clock::now();
@@ -143,6 +153,7 @@ void add_bench_commands(CLI::App& app, Action& action) {
       j["wall_time_s"] = wall;
       j["law"] = law;
       j["kernel"] = solver.features().name();
+      j["simd"] = ref::simd_width_name(solver.simd_width());
       j["neighbor_builds"] = solver.neighbor_builds();
       j["listed_pairs"] = solver.listed_pairs();
       j["hardware_threads"] = std::thread::hardware_concurrency();

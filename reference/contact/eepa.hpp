@@ -40,26 +40,38 @@ inline double pow_n(double delta, double n, bool is_one) {
   return is_one ? delta : std::pow(delta, n);
 }
 
+// The branch table of SPEC §1 on dn = delta^n and dc = delta^chi, written as selections: every
+// branch is evaluated and one kept, so a vectorised caller (the solver's batched kernel) runs it
+// across pairs without a data-dependent jump, and a scalar caller gets the same bits. Returns the
+// hysteretic force; `dpn` is the plastic history delta_p^n, replaced by its new value.
+struct Hysteresis {
+  double f_hys;
+  double delta_p_n;  // the new history
+  Branch branch;
+};
+[[gnu::always_inline]] inline Hysteresis eepa_branches(const EepaCoeffs& c, double dpn, double dn,
+                                                       double dc) {
+  const double t = c.k2 * (dn - dpn);
+  const double k1dn = c.k1 * dn;
+  const double adh = c.kadh * dc;
+  const bool load = t >= k1dn;
+  const bool unload = !load & (t > -adh);
+  const double f_load = c.f0 + k1dn, f_unload = c.f0 + t, f_adhesive = c.f0 - adh;
+  const double s_load = c.lambda_p * dn, s_adhesive = dn + c.kadh_over_k2 * dc;
+  return {load ? f_load : (unload ? f_unload : f_adhesive),
+          load ? s_load : (unload ? dpn : s_adhesive),
+          load ? Branch::load : (unload ? Branch::unload : Branch::adhesive)};
+}
+
 // The hysteretic part only (no dashpot): branch table of SPEC §1. Updates `s`.
 // delta > 0 is required (the caller handles separation).
 inline double eepa_hysteretic(const EepaCoeffs& c, NormalState& s, double delta, Branch& branch) {
   const double dn = pow_n(delta, c.n, c.n_is_one);
   const double dc = c.chi_is_n ? dn : std::pow(delta, c.chi);
-  const double t = c.k2 * (dn - s.delta_p_n);
-  const double k1dn = c.k1 * dn;
-  const double adh = c.kadh * dc;
-  if (t >= k1dn) {
-    branch = Branch::load;
-    s.delta_p_n = c.lambda_p * dn;
-    return c.f0 + k1dn;
-  }
-  if (t > -adh) {
-    branch = Branch::unload;
-    return c.f0 + t;
-  }
-  branch = Branch::adhesive;
-  s.delta_p_n = dn + c.kadh_over_k2 * dc;
-  return c.f0 - adh;
+  const Hysteresis h = eepa_branches(c, s.delta_p_n, dn, dc);
+  s.delta_p_n = h.delta_p_n;
+  branch = h.branch;
+  return h.f_hys;
 }
 
 // Full normal force. beta_n = c.damping_n * sqrt(m*). delta_dot > 0 while approaching.

@@ -84,6 +84,10 @@ public:
   std::size_t build_count() const { return builds_; }
   // Sphere positions of the last build (what needs_rebuild() measures displacements from).
   std::span<const Eigen::Vector3d> reference_positions() const { return reference_; }
+  // (skin/2)^2: a sphere farther than this from its reference position needs a rebuild; a list
+  // never built (or built for another sphere count) has none, and needs one for every position.
+  double move_limit2() const { return limit2_; }
+  bool built_for(std::size_t spheres) const { return built_ && reference_.size() == spheres; }
   double cell_size() const { return cell_; }
   std::array<int, 3> grid() const { return dims_; }
 

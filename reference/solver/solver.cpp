@@ -7,6 +7,7 @@
 
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
+#include "reference/contact/vec3.hpp"
 #include "reference/solver/share.hpp"
 
 namespace demkit::ref {
@@ -95,6 +96,7 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
       body_sphere_[fill[S.body[s]]++] = static_cast<std::uint32_t>(s);
   }
 
+  moved_by_thread_.assign(static_cast<std::size_t>(opt_.threads), 0);
   refresh_positions(0, ns);
   rebuild_lists(true);
   compute_forces();
@@ -221,6 +223,48 @@ void Solver::predict(BodyRange r) {
   }
 }
 
+bool Solver::advance_spheres(BodyRange r) {
+  // The arithmetic of verlet_first_half() (kick_drift, isotropic), predict(),
+  // refresh_positions() and NeighborList::needs_rebuild(), in their order, per body.
+  auto& B = sys_.bodies;
+  const double dt = sys_.dt, h = 0.5 * dt;
+  const Vec3 g(sys_.gravity);
+  Eigen::Vector3d* const x = B.position.data();
+  Eigen::Vector3d* const v = B.velocity.data();
+  Eigen::Vector3d* const w = B.omega.data();
+  const double* const inv_mass = B.inv_mass.data();
+  const double* const mass = B.mass.data();
+  const Eigen::Vector3d* const inv_inertia = B.inv_inertia.data();
+  Eigen::Vector3d* const F = force_.data();
+  Eigen::Vector3d* const T = torque_.data();
+  Eigen::Vector3d* const vp = vpred_.data();
+  Eigen::Vector3d* const wp = wpred_.data();
+  Eigen::Vector3d* const xs = sys_.spheres.position.data();
+  const bool rolling = !roll_stop_.empty();
+  const std::size_t ns = sys_.spheres.size();
+  bool moved = !nlist_.built_for(ns);
+  const Eigen::Vector3d* const ref = moved ? nullptr : nlist_.reference_positions().data();
+  const double limit2 = nlist_.move_limit2();
+  for (std::size_t b = r.begin; b < r.end; ++b) {
+    const double hm = h * inv_mass[b], hi = h * inv_inertia[b].x();
+    const Vec3 f = load(F[b]), t = load(T[b]);
+    const Vec3 vb = load(v[b]) + hm * f;
+    const Vec3 xb = load(x[b]) + dt * vb;
+    const Vec3 wb = load(w[b]) + hi * t;
+    store(v[b], vb);
+    store(x[b], xb);
+    store(w[b], wb);
+    store(vp[b], vb + hm * f);
+    store(wp[b], wb + hi * t);
+    store(F[b], std::isfinite(mass[b]) ? mass[b] * g : Vec3{});
+    store(T[b], Vec3{});
+    if (rolling) roll_stop_[b] = rolling_stop_torque(B.inertia[b].x(), std::sqrt(norm2(wb)), dt);
+    store(xs[b], xb);
+    if (ref) moved |= norm2(xb - load(ref[b])) > limit2;
+  }
+  return moved;
+}
+
 void Solver::compute_forces() {
   const BodyRange all{0, sys_.bodies.size()};
   predict(all);
@@ -242,25 +286,44 @@ void Solver::step_team(bool fused) {
   auto& B = sys_.bodies;
   const double dt = sys_.dt;
   const BodyRange bodies = share(B.size());
-  verlet_first_half(B, force_, torque_, dt, sys_.rotation, 1, bodies);
-  predict(bodies);
+  int moved = 0;
+  if (spheres_fast_path()) {
+    // Sphere s is body s and both shares are the same: no barrier between drift and skin test.
+#ifdef _OPENMP
+    const auto me = static_cast<std::size_t>(omp_get_thread_num());
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());
+#else
+    const std::size_t me = 0, team = 1;
+#endif
+    moved_by_thread_[me] = advance_spheres(bodies);
 #pragma omp single nowait
-  {
-    sys_.walls.step_motion(dt);
-    sys_.walls.begin_step();
-    moved_ = 0;
-  }
+    {
+      sys_.walls.step_motion(dt);
+      sys_.walls.begin_step();
+    }
 #pragma omp barrier
-  const BodyRange spheres = share(sys_.spheres.size());
-  refresh_positions(spheres.begin, spheres.end);
-  if (nlist_.needs_rebuild(sys_.spheres.position, spheres.begin, spheres.end)) {
+    for (std::size_t t = 0; t < team; ++t)
+      moved |= moved_by_thread_[t];
+  } else {
+    verlet_first_half(B, force_, torque_, dt, sys_.rotation, 1, bodies);
+    predict(bodies);
+#pragma omp single nowait
+    {
+      sys_.walls.step_motion(dt);
+      sys_.walls.begin_step();
+      moved_ = 0;
+    }
+#pragma omp barrier
+    const BodyRange spheres = share(sys_.spheres.size());
+    refresh_positions(spheres.begin, spheres.end);
+    if (nlist_.needs_rebuild(sys_.spheres.position, spheres.begin, spheres.end)) {
 #pragma omp atomic write
-    moved_ = 1;
-  }
+      moved_ = 1;
+    }
 #pragma omp barrier
-  int moved;
 #pragma omp atomic read
-  moved = moved_;
+    moved = moved_;
+  }
   if (moved || walls_moved_past_half_skin()) {
     // A non-finite position (a diverging run) is not handed to the list builders: the step ends
     // here and step() stops the run with a NumericalError naming step, body and contact.

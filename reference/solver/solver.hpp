@@ -43,6 +43,16 @@
 
 namespace demkit::ref {
 
+// Vector width of the batched pair kernel (pair_batch.cpp). best: the widest the CPU has
+// (AVX-512, AVX2, else SSE2); scalar: the one-pair-at-a-time kernel (pair_kernel.cpp). Every
+// width gives the same bits. A width the CPU lacks falls back to scalar.
+enum class SimdWidth { best, scalar, sse2, avx2, avx512 };
+// What the CPU gives for `want` (scalar if it cannot run it).
+SimdWidth simd_width_available(SimdWidth want);
+const char* simd_width_name(SimdWidth w);  // "best", "scalar", "sse2", "avx2", "avx512"
+// The width of a name of simd_width_name(); std::invalid_argument naming the choices otherwise.
+SimdWidth simd_width_from_name(const std::string& name);
+
 struct SolverOptions {
   int threads = 1;   // OpenMP threads for the force loops
   double skin = -1;  // neighbour skin (m); < 0: 0.1 x the smallest sphere diameter
@@ -52,6 +62,9 @@ struct SolverOptions {
   // Use the most general pair kernel (clumps + tangential + rolling) whatever the scene holds:
   // only for measuring what the specialisation saves (bench/bench_solver).
   bool generic_kernel = false;
+  // Width of the batched pair kernel (one particle type, EEPA with n = chi = 1; other scenes run
+  // the scalar kernel whatever this says).
+  SimdWidth simd = SimdWidth::best;
   // Every this many steps the bodies' state is checked for NaN/inf (one pass over the bodies);
   // a non-finite state throws NumericalError (numerical_error.hpp). 0: never.
   std::uint64_t finite_check_every = 64;
@@ -83,6 +96,8 @@ public:
   std::uint64_t steps() const { return steps_; }
   const Features& features() const { return feat_; }
   int threads() const { return opt_.threads; }
+  // The pair kernel in use: scalar, or the batched kernel's width.
+  SimdWidth simd_width() const { return simd_; }
 
   // Observation (between steps).
   std::size_t listed_pairs() const { return nlist_.size(); }
@@ -113,9 +128,19 @@ private:
   template <bool C, bool T, bool R, bool H> void pick();
   template <bool H> void pick_for(int code);  // code: clumps 4 + tangential 2 + rolling 1
   void select_kernels();
+  // The batched kernel (pair_batch.cpp): touching test, law across SIMD lanes, sum in pair order.
+  template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void pair_batch();
+  template <bool C, bool T, bool R> void pick_batch();
+  bool select_batch_kernels();  // false: the scene needs the scalar kernel
   // Phases of a step, each on the calling thread's share (solver.cpp).
   void step_team(bool fused);
   void predict(BodyRange r);  // dashpot velocities, force = gravity, torque = 0
+  // Spheres with isotropic spin (no clumps): the first half-kick and drift, predict(), the sphere
+  // centres and the skin test of each body of r in one pass; true if one moved past half a skin.
+  bool advance_spheres(BodyRange r);
+  bool spheres_fast_path() const {
+    return !feat_.clumps && sys_.rotation == RotationMode::isotropic;
+  }
   void refresh_positions(std::size_t lo, std::size_t hi);
   void wall_forces();                             // into the per-slot buffers
   void gather_contacts(bool fused, BodyRange r);  // pair slots (unless fused), wall slots
@@ -135,6 +160,13 @@ private:
   Features feat_;
   void (Solver::*pair_fused_)() = nullptr;   // one thread: compute and accumulate
   void (Solver::*pair_stored_)() = nullptr;  // threads: compute into slots
+  SimdWidth simd_ = SimdWidth::scalar;
+  // Per thread: the compact list of its touching pairs and the law's output rows (pair_batch).
+  struct PairScratch {
+    std::vector<std::uint32_t> list;
+    std::vector<double> out;
+  };
+  std::vector<PairScratch> pair_scratch_;
 
   double time_ = 0;
   std::uint64_t steps_ = 0;
@@ -157,6 +189,9 @@ private:
   // Per body, its spheres in ascending order (CSR; clumps only).
   std::vector<std::uint32_t> body_sphere_start_, body_sphere_;
   int moved_ = 0;  // a sphere of some thread's share moved past half a skin (step_team)
+  // Per thread, the same flag written by advance_spheres() every step (no reset needed, so the
+  // sphere path has no barrier between the drift and the skin test).
+  std::vector<std::uint8_t> moved_by_thread_;
 
   // sphere-wall contacts: slot s * nwalls + w
   std::vector<TangentialState> wt_;

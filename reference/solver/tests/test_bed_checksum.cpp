@@ -100,3 +100,108 @@ TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
         << std::hex << "threads " << threads << ": 0x" << checksum(solver);
   }
 }
+
+// The batched pair kernel (pair_batch.cpp) at every vector width this CPU has gives the scalar
+// kernel's trajectory bit for bit, on one and two threads (the Hooke bed: tangential springs,
+// both walls) and on the EEPA bed with adhesion (ESKAL n = 1: every branch of the law).
+TEST(BedChecksum, EveryVectorWidthGivesTheScalarKernelsBits) {
+  if (DEMKIT_NATIVE_BUILD != 0) {
+    GTEST_SKIP() << "defined on the portable build";
+  }
+  for (const bool eskal : {false, true}) {
+    DemSystem s;
+    if (!bed(s)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
+    if (eskal) {
+      EepaParams p = hooke();
+      p.k2 = 3500;
+      p.f0 = -0.003;
+      p.kt = 1000;
+      set_uniform_law(s, p);
+    }
+    SolverOptions scalar;
+    scalar.simd = SimdWidth::scalar;
+    Solver ref(s, scalar);
+    ASSERT_EQ(ref.simd_width(), SimdWidth::scalar);
+    ref.run(200);
+    const std::uint64_t want = checksum(ref);
+    if (!eskal) {
+      EXPECT_EQ(want, kBedChecksum);
+    }
+    for (const SimdWidth w : {SimdWidth::sse2, SimdWidth::avx2, SimdWidth::avx512}) {
+      if (simd_width_available(w) != w) continue;  // the CPU lacks it
+      for (int threads : {1, 2}) {
+        SolverOptions opt;
+        opt.simd = w;
+        opt.threads = threads;
+        Solver solver(s, opt);
+        ASSERT_EQ(solver.simd_width(), w);
+        solver.run(200);
+        EXPECT_EQ(checksum(solver), want)
+            << "eskal " << eskal << " width " << static_cast<int>(w) << " threads " << threads;
+      }
+    }
+  }
+}
+
+// The same for paired-sphere clumps with adhesion (kadh > 0: the adhesive branch), rolling
+// friction and the eq13 friction limit, packed so that they collide, load and pull apart: the
+// clump levers, the rolling couple added in pass C and every EEPA branch of the batched kernel.
+TEST(BedChecksum, ClumpsWithAdhesionAndRollingAtEveryVectorWidth) {
+  if (DEMKIT_NATIVE_BUILD != 0) {
+    GTEST_SKIP() << "defined on the portable build";
+  }
+  DemSystem s;
+  EepaParams p;
+  p.k1 = 1000;
+  p.k2 = 5000;
+  p.f0 = -0.002;
+  p.kadh = 800;
+  p.e = 0.5;
+  p.kt = 2000.0 / 7;
+  p.mu = 0.5;
+  p.mu_r = 0.001;
+  set_uniform_law(s, p);
+  s.gravity = V3(0, 0, -9.81);
+  const Clump pair = paired_particle();
+  std::uint64_t lcg = 12345;
+  const auto u = [&] {  // uniform in [-1, 1)
+    lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(lcg >> 11) * 0x1p-52 - 1.0;
+  };
+  for (int layer = 0; layer < 6; ++layer)
+    for (int a = -3; a <= 3; ++a)
+      for (int b = -3; b <= 3; ++b) {
+        const V3 x(a * 1.3e-3 + 5e-5 * u(), b * 1.3e-3 + 5e-5 * u(), 0.8e-3 + layer * 1.3e-3);
+        add_clump_body(
+            s, pair, x,
+            Eigen::Quaterniond(Eigen::AngleAxisd(3 * u(), V3(u(), u(), 1).normalized())));
+        s.bodies.velocity.back() = V3(0.05 * u(), 0.05 * u(), -0.1);
+      }
+  EepaParams wall = p;
+  wall.k2 = wall.k1;
+  wall.f0 = wall.kadh = 0;
+  wall.mu_r = 0;
+  add_linear_wall(s, WallGeometry::plane(V3::Zero(), V3(0, 0, 1)), wall, "floor");
+  s.dt = 2e-6;
+  const auto run = [&](SimdWidth w, int threads) {
+    SolverOptions opt;
+    opt.simd = w;
+    opt.threads = threads;
+    opt.min_parallel = 0;  // two threads really split the pairs
+    Solver solver(s, opt);
+    EXPECT_EQ(solver.simd_width(), w);
+    solver.run(1500);
+    std::size_t tensile = 0;
+    double mean = 0;
+    solver.tensile_contacts(tensile, mean);
+    EXPECT_GT(tensile, 0u) << "some contacts must be adhesive";
+    EXPECT_GT(solver.sphere_contacts(), 100u);
+    return checksum(solver);
+  };
+  const std::uint64_t want = run(SimdWidth::scalar, 1);
+  for (const SimdWidth w : {SimdWidth::sse2, SimdWidth::avx2, SimdWidth::avx512}) {
+    if (simd_width_available(w) != w) continue;
+    for (int threads : {1, 2})
+      EXPECT_EQ(run(w, threads), want) << "width " << simd_width_name(w) << " threads " << threads;
+  }
+}

@@ -1,0 +1,348 @@
+// The batched pair kernel of the Solver (one particle type, EEPA with n = chi = 1: the bed and
+// the paper's cases). Three passes over the calling thread's share of the listed pairs:
+//
+//   A. touching test on every listed pair (one compare, no root): the touching ones are written
+//      to a compact list without a data-dependent jump; a pair that has just separated gets its
+//      history reset (rare, predictable);
+//   B. the contact law on the compact list, one loop that the compiler vectorises across pairs
+//      (`omp simd`: 2 pairs per SSE2 instruction, 4 with AVX2, 8 with AVX-512, chosen once at
+//      run time from the CPU). The EEPA branches, the spring projection and the Coulomb cap are
+//      evaluated for every lane and selected, so no pair waits for a mispredicted jump. Results
+//      go to structure-of-arrays rows, one per quantity;
+//   C. in pair order, on one lane at a time: the new history and forces are written back, the
+//      rolling couple added (its cap needs the body's spin), and the forces summed into the
+//      bodies (one thread) or stored in the pair's slots (several threads).
+//
+// Bits: pass B performs, per pair, the same IEEE operations in the same order as the scalar
+// kernel (pair_kernel.cpp) — selection instead of jumps changes which results are kept, not how
+// they are computed; no multiply-add is contracted (-ffp-contract=off for this file, see
+// CMakeLists.txt); pass C sums in pair order. So every width gives the scalar kernel's bits
+// (BedChecksum and test_solver's SimdWidths tests run each width the CPU has).
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "reference/contact/law.hpp"
+#include "reference/contact/rolling.hpp"
+#include "reference/contact/vec3.hpp"
+#include "reference/solver/share.hpp"
+#include "reference/solver/solver.hpp"
+
+namespace demkit::ref {
+
+namespace {
+
+// Rows of pass B's output, each `cap` doubles.
+enum Row : int {
+  Fx,
+  Fy,
+  Fz,  // force on the first sphere's body
+  Tix,
+  Tiy,
+  Tiz,  // torque on the first body
+  Tjx,
+  Tjy,
+  Tjz,  // torque on the second body
+  Fn,
+  Fhys,  // normal force, hysteretic force
+  Dpn,   // new plastic history delta_p^n
+  Sx,
+  Sy,
+  Sz,  // new tangential spring
+  ArmI,
+  ArmJ,  // rolling arms (contact point to each body's centre of mass)
+  kRows
+};
+
+struct BatchIn {
+  const std::uint32_t* first;
+  const std::uint32_t* second;
+  const std::uint32_t* list;  // compact touching list (pair indices)
+  std::size_t count;
+  const double* pos;  // sphere centres, xyz per sphere
+  const double* rad;
+  const std::uint32_t* body;
+  const double* bpos;   // body centres (clumps)
+  const double* vpred;  // predicted body velocities, xyz per body
+  const double* wpred;  // predicted body spins
+  const double* sqrt_mstar;
+  const NormalState* pn;
+  const TangentialState* pt;
+  const EepaCoeffs* c;
+  double dt;
+  double* out;  // kRows rows of `cap` doubles
+  std::size_t cap;
+};
+
+static_assert(sizeof(NormalState) == sizeof(double));
+static_assert(sizeof(TangentialState) == 3 * sizeof(double));
+
+// One pair of pass B: the arithmetic of pair_forces() / contact_force() with selections. Every
+// Vec3 is initialised once (the vectoriser cannot take a reassigned aggregate), and what depends
+// on the law is a template parameter or a value, not a branch.
+template <bool Clumps, bool Tangential, bool TotalNormal>
+[[gnu::always_inline]] inline void law_lanes(const BatchIn& in) {
+  const EepaCoeffs c = *in.c;
+  const double dt = in.dt;
+  // limit_force: f_n = max(f_n, 0) as "f_n < floor ? 0 : f_n"; -inf never clamps.
+  const double floor = c.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
+  double* const o = in.out;
+  const std::size_t cap = in.cap;
+  const auto* const pn = reinterpret_cast<const double*>(in.pn);
+  const auto* const pt = reinterpret_cast<const double*>(in.pt);
+#pragma omp simd
+  for (std::size_t t = 0; t < in.count; ++t) {
+    const std::uint32_t k = in.list[t];
+    const std::uint32_t i = in.first[k], j = in.second[k];
+    const Vec3 pj{in.pos[3 * j], in.pos[3 * j + 1], in.pos[3 * j + 2]};
+    const Vec3 d = Vec3{in.pos[3 * i], in.pos[3 * i + 1], in.pos[3 * i + 2]} - pj;
+    const double dist2 = norm2(d);
+    const double ri = in.rad[i], rj = in.rad[j], rs = ri + rj;
+    const double dist = std::sqrt(dist2);
+    const Vec3 n = d * (1.0 / dist);
+    const double delta = rs - dist;
+    const std::uint32_t bi = Clumps ? in.body[i] : i, bj = Clumps ? in.body[j] : j;
+    const Vec3 vi{in.vpred[3 * bi], in.vpred[3 * bi + 1], in.vpred[3 * bi + 2]};
+    const Vec3 vj{in.vpred[3 * bj], in.vpred[3 * bj + 1], in.vpred[3 * bj + 2]};
+    const Vec3 wi{in.wpred[3 * bi], in.wpred[3 * bi + 1], in.wpred[3 * bi + 2]};
+    const Vec3 wj{in.wpred[3 * bj], in.wpred[3 * bj + 1], in.wpred[3 * bj + 2]};
+    // Levers: clumps from the contact point (the middle of the overlap) to each body centre;
+    // spheres fold both spin terms into one cross product with -ai n and +aj n.
+    const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
+    const Vec3 cp = pj + (rj - 0.5 * delta) * n;
+    const Vec3 li = cp - Vec3{in.bpos[3 * bi], in.bpos[3 * bi + 1], in.bpos[3 * bi + 2]};
+    const Vec3 lj = cp - Vec3{in.bpos[3 * bj], in.bpos[3 * bj + 1], in.bpos[3 * bj + 2]};
+    const Vec3 vrel = Clumps ? (vi + cross(wi, li)) - (vj + cross(wj, lj))
+                             : (vi - vj) - cross(ai * wi + aj * wj, n);
+    const double sqrt_m = in.sqrt_mstar[k];
+    const double vn = dot(vrel, n);
+    // eepa_normal() with n = chi = 1 (eepa.hpp); delta <= 0 (a rounding case) ends the contact.
+    const bool inside = delta > 0.0;
+    const Hysteresis h = eepa_branches(c, pn[k], delta, delta);
+    const double beta_n = c.damping_n * sqrt_m;
+    const double f_hys = inside ? h.f_hys : 0.0;
+    const double f_nd = inside ? beta_n * -vn : 0.0;
+    const double dpn_new = inside ? h.delta_p_n : 0.0;
+    const double f_sum = f_hys + f_nd;
+    const double f_n = f_sum < floor ? 0.0 : f_sum;
+    const Vec3 Fnormal = f_n * n;
+    // friction_limit() and tangential_step() (tangential.hpp)
+    const double fct =
+        TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
+    const Vec3 spring = Tangential ? Vec3{pt[3 * k], pt[3 * k + 1], pt[3 * k + 2]} : Vec3{};
+    const TangentialStep st =
+        tangential_step(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt);
+    const Vec3 F = Tangential ? Fnormal + st.f_t : Fnormal;
+    const Vec3 cn = cross(n, F);
+    const Vec3 ti = Clumps ? cross(li, F) : (-ai) * cn;
+    const Vec3 tj = Clumps ? -cross(lj, F) : (-aj) * cn;
+    o[Fx * cap + t] = F.x;
+    o[Fy * cap + t] = F.y;
+    o[Fz * cap + t] = F.z;
+    o[Tix * cap + t] = ti.x;
+    o[Tiy * cap + t] = ti.y;
+    o[Tiz * cap + t] = ti.z;
+    o[Tjx * cap + t] = tj.x;
+    o[Tjy * cap + t] = tj.y;
+    o[Tjz * cap + t] = tj.z;
+    o[Fn * cap + t] = f_n;
+    o[Fhys * cap + t] = f_hys;
+    o[Dpn * cap + t] = dpn_new;
+    if constexpr (Tangential) {
+      o[Sx * cap + t] = st.f_ts.x;
+      o[Sy * cap + t] = st.f_ts.y;
+      o[Sz * cap + t] = st.f_ts.z;
+    }
+    o[ArmI * cap + t] = Clumps ? std::sqrt(norm2(li)) : ai;
+    o[ArmJ * cap + t] = Clumps ? std::sqrt(norm2(lj)) : aj;
+  }
+}
+
+// One function per instruction set (chosen once by Solver::select_kernels); the body is the same.
+template <bool C, bool T, bool N> void law_sse2(const BatchIn& in) {
+  law_lanes<C, T, N>(in);
+}
+template <bool C, bool T, bool N> [[gnu::target("avx2")]] void law_avx2(const BatchIn& in) {
+  law_lanes<C, T, N>(in);
+}
+template <bool C, bool T, bool N> [[gnu::target("avx512f")]] void law_avx512(const BatchIn& in) {
+  law_lanes<C, T, N>(in);
+}
+
+template <bool C, bool T, bool N> void law_at(SimdWidth w, const BatchIn& in) {
+  switch (w) {
+  case SimdWidth::avx512:
+    law_avx512<C, T, N>(in);
+    break;
+  case SimdWidth::avx2:
+    law_avx2<C, T, N>(in);
+    break;
+  default:
+    law_sse2<C, T, N>(in);
+    break;
+  }
+}
+
+}  // namespace
+
+SimdWidth simd_width_available(SimdWidth want) {
+  if (want == SimdWidth::scalar || want == SimdWidth::sse2) return want;
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_cpu_init();
+  const bool avx512 = __builtin_cpu_supports("avx512f");
+  const bool avx2 = __builtin_cpu_supports("avx2");
+#else
+  const bool avx512 = false, avx2 = false;
+#endif
+  if (want == SimdWidth::best)
+    return avx512 ? SimdWidth::avx512 : avx2 ? SimdWidth::avx2 : SimdWidth::sse2;
+  if (want == SimdWidth::avx512) return avx512 ? want : SimdWidth::scalar;
+  return avx2 ? want : SimdWidth::scalar;  // avx2
+}
+
+namespace {
+constexpr std::array<const char*, 5> kSimdNames{"best", "scalar", "sse2", "avx2", "avx512"};
+}  // namespace
+
+const char* simd_width_name(SimdWidth w) {
+  return kSimdNames[static_cast<std::size_t>(w)];
+}
+
+SimdWidth simd_width_from_name(const std::string& name) {
+  for (std::size_t i = 0; i < kSimdNames.size(); ++i)
+    if (name == kSimdNames[i]) return static_cast<SimdWidth>(i);
+  throw std::invalid_argument("simd: must be best, scalar, sse2, avx2 or avx512 (got " + name +
+                              ")");
+}
+
+template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::pair_batch() {
+  const auto first = nlist_.first(), second = nlist_.second();
+  const auto& S = sys_.spheres;
+  const auto& bodies = sys_.bodies;
+  const PairLaw& law = sys_.pair_law[0];
+  const BodyRange mine = share(nlist_.size());
+#ifdef _OPENMP
+  PairScratch& scratch = pair_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+#else
+  PairScratch& scratch = pair_scratch_[0];
+#endif
+  const std::size_t cap = mine.end - mine.begin;
+  if (scratch.list.size() < cap) {  // grows at a neighbour build only (the share grows)
+    scratch.list.resize(cap);
+    scratch.out.resize(kRows * cap);
+  }
+  const std::size_t row = scratch.list.size();  // row stride of `out`
+  std::uint32_t* const list = scratch.list.data();
+  std::uint8_t* const touching = touching_.data();
+  NormalState* const pn = pn_.data();
+  TangentialState* const pt = pt_.data();
+  double* const pfn = pfn_.data();
+  double* const pfhys = pfhys_.data();
+  const Eigen::Vector3d* const pos = S.position.data();
+  const double* const rad = S.radius.data();
+
+  // A. touching test and compact list.
+  std::size_t m = 0;
+  for (std::size_t k = mine.begin; k < mine.end; ++k) {
+    const std::uint32_t i = first[k], j = second[k];
+    const Vec3 d = load(pos[i]) - load(pos[j]);
+    const double rs = rad[i] + rad[j];
+    const bool touch = !(norm2(d) >= rs * rs);  // as pair_forces(): NaN counts as touching
+    list[m] = static_cast<std::uint32_t>(k);
+    m += touch;
+    if (!touch && touching[k]) {  // separation: the contact and its history end
+      pn[k] = NormalState{};
+      if constexpr (Tangential) pt[k] = TangentialState{};
+      pfn[k] = 0;
+      pfhys[k] = 0;
+    }
+    touching[k] = touch;
+  }
+
+  // B. the law on the touching pairs, across lanes.
+  const BatchIn in{first.data(),
+                   second.data(),
+                   list,
+                   m,
+                   pos->data(),
+                   rad,
+                   S.body.data(),
+                   bodies.position.data()->data(),
+                   vpred_.data()->data(),
+                   wpred_.data()->data(),
+                   pair_sqrt_mstar_.data(),
+                   pn,
+                   pt,
+                   &law.eepa,
+                   sys_.dt,
+                   scratch.out.data(),
+                   row};
+  if (law.eepa.friction_limit == FrictionLimit::total_normal)
+    law_at<Clumps, Tangential, true>(simd_, in);
+  else
+    law_at<Clumps, Tangential, false>(simd_, in);
+
+  // C. write back and sum, in pair order.
+  const double* const o = scratch.out.data();
+  Eigen::Vector3d* const force = force_.data();
+  Eigen::Vector3d* const torque = torque_.data();
+  const std::uint32_t* const body = S.body.data();
+  for (std::size_t t = 0; t < m; ++t) {
+    const std::uint32_t k = list[t];
+    pn[k].delta_p_n = o[Dpn * row + t];
+    if constexpr (Tangential)
+      store(pt[k].f_ts, Vec3{o[Sx * row + t], o[Sy * row + t], o[Sz * row + t]});
+    pfn[k] = o[Fn * row + t];
+    pfhys[k] = o[Fhys * row + t];
+    const Vec3 F{o[Fx * row + t], o[Fy * row + t], o[Fz * row + t]};
+    Vec3 ti{o[Tix * row + t], o[Tiy * row + t], o[Tiz * row + t]};
+    Vec3 tj{o[Tjx * row + t], o[Tjy * row + t], o[Tjz * row + t]};
+    const std::uint32_t i = first[k], j = second[k];
+    const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
+    if constexpr (Rolling) {
+      if (law.mu_r > 0) {
+        const double f_hys = o[Fhys * row + t];
+        ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * row + t], bodies.omega[bi],
+                                      roll_stop_[bi]));
+        tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * row + t], bodies.omega[bj],
+                                      roll_stop_[bj]));
+      }
+    }
+    if constexpr (Fused) {
+      add_to(force[bi], F);
+      sub_from(force[bj], F);
+      add_to(torque[bi], ti);
+      add_to(torque[bj], tj);
+    } else {
+      store(pf_[k], F);
+      store(pti_[k], ti);
+      store(ptj_[k], tj);
+    }
+  }
+}
+
+template <bool C, bool T, bool R> void Solver::pick_batch() {
+  pair_fused_ = &Solver::pair_batch<C, T, R, true>;
+  pair_stored_ = &Solver::pair_batch<C, T, R, false>;
+}
+
+bool Solver::select_batch_kernels() {
+  // One particle type, EEPA with n = chi = 1, and a width the CPU has.
+  if (opt_.generic_kernel || feat_.hertz_mindlin || sys_.pair_law.size() != 1) return false;
+  const EepaCoeffs& c = sys_.pair_law[0].eepa;
+  if (!c.n_is_one || !c.chi_is_n) return false;
+  simd_ = simd_width_available(opt_.simd);
+  if (simd_ == SimdWidth::scalar) return false;
+  pair_scratch_.resize(static_cast<std::size_t>(opt_.threads));
+  const int code = (feat_.clumps ? 4 : 0) + (feat_.tangential ? 2 : 0) + (feat_.rolling ? 1 : 0);
+  const auto pick_code = [&]<int... K>(std::integer_sequence<int, K...>) {
+    ((code == K ? pick_batch<(K & 4) != 0, (K & 2) != 0, (K & 1) != 0>() : void()), ...);
+  };
+  pick_code(std::make_integer_sequence<int, 8>{});
+  return true;
+}
+
+}  // namespace demkit::ref
