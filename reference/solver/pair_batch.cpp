@@ -218,7 +218,9 @@ SimdWidth simd_width_from_name(const std::string& name) {
                               ")");
 }
 
-template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::pair_batch() {
+template <bool Clumps, bool Tangential, bool Rolling, Solver::PairSum Sum>
+void Solver::pair_batch() {
+  constexpr bool Fused = Sum == PairSum::fused, Owner = Sum == PairSum::owner;
   const auto first = nlist_.first(), second = nlist_.second();
   const auto& S = sys_.spheres;
   const auto& bodies = sys_.bodies;
@@ -229,13 +231,16 @@ template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::p
 #else
   PairScratch& scratch = pair_scratch_[0];
 #endif
-  const std::size_t cap = mine.end - mine.begin;
-  if (scratch.list.size() < cap) {  // grows at a neighbour build only (the share grows)
-    scratch.list.resize(cap);
-    scratch.out.resize(kRows * cap);
+  // Owner: the pairs of this thread's bodies (build_owner_lists), with which sides are its own.
+  const std::size_t items = Owner ? scratch.own.size() : mine.end - mine.begin;
+  if (scratch.list.size() < items) {  // grows at a neighbour build only
+    scratch.list.resize(items);
+    scratch.sides.resize(items);
+    scratch.out.resize(kRows * items);
   }
   const std::size_t row = scratch.list.size();  // row stride of `out`
   std::uint32_t* const list = scratch.list.data();
+  std::uint8_t* const sides = scratch.sides.data();
   std::uint8_t* const touching = touching_.data();
   NormalState* const pn = pn_.data();
   TangentialState* const pt = pt_.data();
@@ -244,22 +249,33 @@ template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::p
   const Eigen::Vector3d* const pos = S.position.data();
   const double* const rad = S.radius.data();
 
-  // A. touching test and compact list.
+  // A. touching test and compact list. Owner: the state of a pair is the first body's thread's
+  // to write (side bit 1); the other thread computes the pair only for its own body.
   std::size_t m = 0;
-  for (std::size_t k = mine.begin; k < mine.end; ++k) {
+  for (std::size_t e = 0; e < items; ++e) {
+    const std::uint32_t k = Owner ? scratch.own[e] : static_cast<std::uint32_t>(mine.begin + e);
+    const std::uint8_t side = Owner ? scratch.own_sides[e] : 3;
     const std::uint32_t i = first[k], j = second[k];
     const Vec3 d = load(pos[i]) - load(pos[j]);
     const double rs = rad[i] + rad[j];
     const bool touch = !(norm2(d) >= rs * rs);  // as pair_forces(): NaN counts as touching
-    list[m] = static_cast<std::uint32_t>(k);
+    list[m] = k;
+    sides[m] = side;
     m += touch;
-    if (!touch && touching[k]) {  // separation: the contact and its history end
-      pn[k] = NormalState{};
-      if constexpr (Tangential) pt[k] = TangentialState{};
-      pfn[k] = 0;
-      pfhys[k] = 0;
+    if (side & 1) {
+      if (!touch && touching[k]) {  // separation: the contact and its history end
+        pn[k] = NormalState{};
+        if constexpr (Tangential) pt[k] = TangentialState{};
+        pfn[k] = 0;
+        pfhys[k] = 0;
+        if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
+          pf_[k].setZero();
+          pti_[k].setZero();
+          ptj_[k].setZero();
+        }
+      }
+      touching[k] = touch;
     }
-    touching[k] = touch;
   }
 
   // B. the law on the touching pairs, across lanes.
@@ -284,6 +300,10 @@ template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::p
     law_at<Clumps, Tangential, true>(simd_, in);
   else
     law_at<Clumps, Tangential, false>(simd_, in);
+  if constexpr (Owner) {
+#pragma omp barrier
+    // every thread has read the old history of the pairs it shares before the owners write it
+  }
 
   // C. write back and sum, in pair order.
   const double* const o = scratch.out.data();
@@ -292,11 +312,14 @@ template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::p
   const std::uint32_t* const body = S.body.data();
   for (std::size_t t = 0; t < m; ++t) {
     const std::uint32_t k = list[t];
-    pn[k].delta_p_n = o[Dpn * row + t];
-    if constexpr (Tangential)
-      store(pt[k].f_ts, Vec3{o[Sx * row + t], o[Sy * row + t], o[Sz * row + t]});
-    pfn[k] = o[Fn * row + t];
-    pfhys[k] = o[Fhys * row + t];
+    const bool own_i = !Owner || (sides[t] & 1), own_j = !Owner || (sides[t] & 2);
+    if (own_i) {
+      pn[k].delta_p_n = o[Dpn * row + t];
+      if constexpr (Tangential)
+        store(pt[k].f_ts, Vec3{o[Sx * row + t], o[Sy * row + t], o[Sz * row + t]});
+      pfn[k] = o[Fn * row + t];
+      pfhys[k] = o[Fhys * row + t];
+    }
     const Vec3 F{o[Fx * row + t], o[Fy * row + t], o[Fz * row + t]};
     Vec3 ti{o[Tix * row + t], o[Tiy * row + t], o[Tiz * row + t]};
     Vec3 tj{o[Tjx * row + t], o[Tjy * row + t], o[Tjz * row + t]};
@@ -305,10 +328,12 @@ template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::p
     if constexpr (Rolling) {
       if (law.mu_r > 0) {
         const double f_hys = o[Fhys * row + t];
-        ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * row + t], bodies.omega[bi],
-                                      roll_stop_[bi]));
-        tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * row + t], bodies.omega[bj],
-                                      roll_stop_[bj]));
+        if (own_i)
+          ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * row + t], bodies.omega[bi],
+                                        roll_stop_[bi]));
+        if (own_j)
+          tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * row + t], bodies.omega[bj],
+                                        roll_stop_[bj]));
       }
     }
     if constexpr (Fused) {
@@ -316,6 +341,15 @@ template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::p
       sub_from(force[bj], F);
       add_to(torque[bi], ti);
       add_to(torque[bj], tj);
+    } else if constexpr (Owner) {  // each body's pairs in pair order, as fused
+      if (own_i) {
+        add_to(force[bi], F);
+        add_to(torque[bi], ti);
+      }
+      if (own_j) {
+        sub_from(force[bj], F);
+        add_to(torque[bj], tj);
+      }
     } else {
       store(pf_[k], F);
       store(pti_[k], ti);
@@ -325,8 +359,38 @@ template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void Solver::p
 }
 
 template <bool C, bool T, bool R> void Solver::pick_batch() {
-  pair_fused_ = &Solver::pair_batch<C, T, R, true>;
-  pair_stored_ = &Solver::pair_batch<C, T, R, false>;
+  pair_fused_ = &Solver::pair_batch<C, T, R, PairSum::fused>;
+  pair_stored_ = &Solver::pair_batch<C, T, R, PairSum::stored>;
+  pair_owner_ = &Solver::pair_batch<C, T, R, PairSum::owner>;
+}
+
+void Solver::build_owner_lists() {
+  // Per thread, the listed pairs that touch one of its bodies (in pair order) and which of the
+  // two bodies are its own. Taken when at most a quarter of the pairs are computed twice (the
+  // shares are contiguous body ranges: true when bodies are numbered along space, as a
+  // rainfall fill or a sorted scene is); otherwise the stored slots and the gather.
+  owner_mode_ = false;
+  if (!pair_owner_ || opt_.threads < 2) return;
+  const auto first = nlist_.first(), second = nlist_.second();
+  const auto& B = sys_.spheres.body;
+  const std::size_t nt = static_cast<std::size_t>(opt_.threads), nb = sys_.bodies.size();
+  const std::size_t np = nlist_.size();
+  std::size_t total = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    PairScratch& sc = pair_scratch_[t];
+    sc.own.clear();
+    sc.own_sides.clear();
+    const std::size_t lo = nb * t / nt, hi = nb * (t + 1) / nt;
+    for (std::size_t k = 0; k < np; ++k) {
+      const std::uint32_t bi = B[first[k]], bj = B[second[k]];
+      const unsigned side = (bi >= lo && bi < hi ? 1u : 0u) | (bj >= lo && bj < hi ? 2u : 0u);
+      if (!side) continue;
+      sc.own.push_back(static_cast<std::uint32_t>(k));
+      sc.own_sides.push_back(static_cast<std::uint8_t>(side));
+    }
+    total += sc.own.size();
+  }
+  owner_mode_ = 4 * total <= 5 * np;
 }
 
 bool Solver::select_batch_kernels() {

@@ -99,6 +99,11 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
         if constexpr (Tangential) pt[k] = TangentialState{};
         pfn[k] = 0;
         pfhys[k] = 0;
+        if constexpr (!Fused) {  // slots back to +0 (gather_contacts)
+          pf_[k].setZero();
+          pti_[k].setZero();
+          ptj_[k].setZero();
+        }
       }
       continue;
     }

@@ -46,6 +46,9 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   if (sys_.walls.law.size() != sys_.walls.size())
     throw std::invalid_argument("Solver: one wall law per wall");
   if (opt_.threads < 1) opt_.threads = 1;
+  // A -0 component of g becomes +0 (x + 0.0), so that no force sum starts at -0: the parallel
+  // gather relies on "sum + (+0) == sum" bit for bit (gather_contacts).
+  sys_.gravity += Eigen::Vector3d::Zero();
 
   feat_.clumps = detect_clumps(sys_);
   if (feat_.clumps) sys_.rotation = RotationMode::rigid;
@@ -134,11 +137,15 @@ void Solver::rebuild_lists(bool neighbours) {
 
 void Solver::after_neighbor_build() {
   const std::size_t np = nlist_.size();
-  pf_.resize(np);
-  pti_.resize(np);
-  ptj_.resize(np);
+  // Pair slots start at +0 and a pair's slots are set back to +0 when it separates, so the
+  // parallel gather adds every listed pair without a touching test (gather_contacts).
+  pf_.assign(np, V3::Zero());
+  pti_.assign(np, V3::Zero());
+  ptj_.assign(np, V3::Zero());
   cache_pair_masses();
   if (opt_.threads < 2) return;
+  build_owner_lists();
+  if (owner_mode_) return;  // no per-body pair lists needed
   // Per body, its pairs in pair order (k << 1 | side), for the parallel gather.
   const auto first = nlist_.first(), second = nlist_.second();
   const auto& B = sys_.spheres.body;
@@ -336,12 +343,14 @@ void Solver::step_team(bool fused) {
   }
   if (fused) {
     (this->*pair_fused_)();
+  } else if (owner_mode_) {
+    (this->*pair_owner_)();
   } else {
     (this->*pair_stored_)();
   }
   wall_forces();
 #pragma omp barrier
-  gather_contacts(fused, bodies);
+  gather_contacts(fused || owner_mode_, bodies);
   verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
 #pragma omp single nowait
   add_wall_loads();

@@ -129,7 +129,11 @@ private:
   template <bool H> void pick_for(int code);  // code: clumps 4 + tangential 2 + rolling 1
   void select_kernels();
   // The batched kernel (pair_batch.cpp): touching test, law across SIMD lanes, sum in pair order.
-  template <bool Clumps, bool Tangential, bool Rolling, bool Fused> void pair_batch();
+  // How a thread's pair results reach the bodies: summed at once (one thread), stored in the
+  // pair's slots and gathered per body, or summed by the thread that owns each body.
+  enum class PairSum { fused, stored, owner };
+  template <bool Clumps, bool Tangential, bool Rolling, PairSum Sum> void pair_batch();
+  void build_owner_lists();  // at each neighbour build (pair_batch.cpp)
   template <bool C, bool T, bool R> void pick_batch();
   bool select_batch_kernels();  // false: the scene needs the scalar kernel
   // Phases of a step, each on the calling thread's share (solver.cpp).
@@ -160,11 +164,16 @@ private:
   Features feat_;
   void (Solver::*pair_fused_)() = nullptr;   // one thread: compute and accumulate
   void (Solver::*pair_stored_)() = nullptr;  // threads: compute into slots
+  void (Solver::*pair_owner_)() = nullptr;   // threads: each sums its own bodies (batched only)
+  bool owner_mode_ = false;                  // pair_owner_ in use (build_owner_lists)
   SimdWidth simd_ = SimdWidth::scalar;
   // Per thread: the compact list of its touching pairs and the law's output rows (pair_batch).
   struct PairScratch {
-    std::vector<std::uint32_t> list;
+    std::vector<std::uint32_t> list;  // compact list of touching pairs
+    std::vector<std::uint8_t> sides;  // owner mode: own bodies of each (1: first, 2: second)
     std::vector<double> out;
+    std::vector<std::uint32_t> own;       // owner mode: the pairs of this thread's bodies
+    std::vector<std::uint8_t> own_sides;  // and which of their bodies are this thread's
   };
   std::vector<PairScratch> pair_scratch_;
 

@@ -94,9 +94,12 @@ void Solver::gather_contacts(bool fused, BodyRange r) {
     const auto* entry = body_pair_.data();
     for (std::size_t b = r.begin; b < r.end; ++b) {
       V3 f = force_[b], t = torque_[b];
+      // Every listed pair, touching or not: a pair that does not touch holds +0 in its slots
+      // (after_neighbor_build, and the kernels at separation), and adding +0 leaves a sum as it
+      // is, bit for bit (the sums start at gravity or +0 and a sum of them is never -0), so no
+      // data-dependent jump on touching is needed.
       for (std::uint32_t e = start[b]; e < start[b + 1]; ++e) {
         const std::uint32_t k = entry[e] >> 1;
-        if (!touching_[k]) continue;
         if (entry[e] & 1u) {
           f -= pf_[k];
           t += ptj_[k];
