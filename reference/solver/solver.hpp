@@ -98,6 +98,9 @@ public:
   int threads() const { return opt_.threads; }
   // The pair kernel in use: scalar, or the batched kernel's width.
   SimdWidth simd_width() const { return simd_; }
+  // Several threads: true if each sums the pairs of its own bodies, false if pair slots are
+  // gathered (decided at each neighbour build; both give the one-thread bits).
+  bool owner_sums() const { return owner_mode_; }
 
   // Observation (between steps).
   std::size_t listed_pairs() const { return nlist_.size(); }

@@ -205,3 +205,43 @@ TEST(BedChecksum, ClumpsWithAdhesionAndRollingAtEveryVectorWidth) {
       EXPECT_EQ(run(w, threads), want) << "width " << simd_width_name(w) << " threads " << threads;
   }
 }
+
+// Two threads on a bed whose spheres are numbered against space (t -> 1000003 t mod n): half of
+// the pairs cross the threads' shares, so the solver gathers pair slots instead of summing per
+// owner; every width still gives the one-thread scalar bits.
+TEST(BedChecksum, ScatteredNumberingGathersSlotsWithTheSameBits) {
+  if (DEMKIT_NATIVE_BUILD != 0) {
+    GTEST_SKIP() << "defined on the portable build";
+  }
+  DemSystem sorted;
+  if (!bed(sorted)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
+  DemSystem s;
+  set_uniform_law(s, hooke());
+  const std::size_t n = sorted.bodies.size();
+  for (std::size_t t = 0; t < n; ++t) {
+    const std::size_t i = (t * 1000003u) % n;  // a bijection: 1000003 is prime
+    const double r = sorted.spheres.radius[i];
+    add_sphere_body(s, sorted.bodies.position[i], r,
+                    sorted.bodies.mass[i] / (4.0 / 3.0 * 3.14159265358979323846 * r * r * r));
+  }
+  ASSERT_EQ(s.bodies.size(), n);
+  s.walls = sorted.walls;
+  s.gravity = sorted.gravity;
+  s.dt = sorted.dt;
+  SolverOptions scalar;
+  scalar.simd = SimdWidth::scalar;
+  Solver ref(s, scalar);
+  ref.run(200);
+  const std::uint64_t want = checksum(ref);
+  for (const SimdWidth w :
+       {SimdWidth::scalar, SimdWidth::sse2, SimdWidth::avx2, SimdWidth::avx512}) {
+    if (simd_width_available(w) != w) continue;
+    SolverOptions opt;
+    opt.simd = w;
+    opt.threads = 2;
+    Solver solver(s, opt);
+    EXPECT_FALSE(solver.owner_sums());
+    solver.run(200);
+    EXPECT_EQ(checksum(solver), want) << "width " << simd_width_name(w);
+  }
+}
