@@ -15,6 +15,7 @@ struct Vec3 {
   constexpr Vec3(double a, double b, double c) : x(a), y(b), z(c) {}
   explicit Vec3(const Eigen::Vector3d& v) : x(v.x()), y(v.y()), z(v.z()) {}
   Eigen::Vector3d eigen() const { return {x, y, z}; }
+  static Vec3 Zero() { return {}; }  // as Eigen's, for code written for both types
 };
 
 [[gnu::always_inline]] inline Vec3 operator+(const Vec3& a, const Vec3& b) {
@@ -40,6 +41,22 @@ struct Vec3 {
 }
 [[gnu::always_inline]] inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+// m ? a : b, component by component (a selection the vectoriser keeps branch-free).
+[[gnu::always_inline]] inline Vec3 select(bool m, const Vec3& a, const Vec3& b) {
+  return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
+}
+// The same operations on Eigen vectors, for the law code written for both types. Eigen's
+// vectorised squaredNorm()/dot() sum (x + y) + z, the order of Vec3's.
+[[gnu::always_inline]] inline double dot(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return a.dot(b);
+}
+[[gnu::always_inline]] inline double norm2(const Eigen::Vector3d& a) {
+  return a.squaredNorm();
+}
+[[gnu::always_inline]] inline Eigen::Vector3d select(bool m, const Eigen::Vector3d& a,
+                                                     const Eigen::Vector3d& b) {
+  return {m ? a.x() : b.x(), m ? a.y() : b.y(), m ? a.z() : b.z()};
 }
 // Read and add in place to an Eigen vector's storage.
 [[gnu::always_inline]] inline Vec3 load(const Eigen::Vector3d& v) {

@@ -132,10 +132,10 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     // friction_limit() and tangential_step() (tangential.hpp)
     const double fct =
         TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
-    const Vec3 spring = Tangential ? Vec3{pt[3 * k], pt[3 * k + 1], pt[3 * k + 2]} : Vec3{};
-    const TangentialStep st =
-        tangential_step(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt);
-    const Vec3 F = Tangential ? Fnormal + st.f_t : Fnormal;
+    Vec3 spring = Tangential ? Vec3{pt[3 * k], pt[3 * k + 1], pt[3 * k + 2]} : Vec3{};
+    Vec3 ft;
+    tangential_step<true>(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt, ft);
+    const Vec3 F = Tangential ? Fnormal + ft : Fnormal;
     const Vec3 cn = cross(n, F);
     const Vec3 ti = Clumps ? cross(li, F) : (-ai) * cn;
     const Vec3 tj = Clumps ? -cross(lj, F) : (-aj) * cn;
@@ -152,9 +152,9 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     o[Fhys * cap + t] = f_hys;
     o[Dpn * cap + t] = dpn_new;
     if constexpr (Tangential) {
-      o[Sx * cap + t] = st.f_ts.x;
-      o[Sy * cap + t] = st.f_ts.y;
-      o[Sz * cap + t] = st.f_ts.z;
+      o[Sx * cap + t] = spring.x;
+      o[Sy * cap + t] = spring.y;
+      o[Sz * cap + t] = spring.z;
     }
     o[ArmI * cap + t] = Clumps ? std::sqrt(norm2(li)) : ai;
     o[ArmJ * cap + t] = Clumps ? std::sqrt(norm2(lj)) : aj;

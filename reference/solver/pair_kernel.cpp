@@ -159,10 +159,9 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
       if constexpr (Tangential) {
         if (law.tangential) {
           const double fct = friction_limit(c, nf, delta);
-          const TangentialStep st = tangential_step(c.kt, c.damping_t * sqrt_m, fct,
-                                                    load(pt[k].f_ts), n, vrel - vn * n, dt);
-          store(pt[k].f_ts, st.f_ts);
-          const Vec3& f_t = st.f_t;
+          Vec3 f_ts = load(pt[k].f_ts), f_t;
+          tangential_step(c.kt, c.damping_t * sqrt_m, fct, f_ts, n, vrel - vn * n, dt, f_t);
+          store(pt[k].f_ts, f_ts);
           F = F + f_t;
         }
       }
