@@ -18,6 +18,7 @@
 // they are computed; no multiply-add is contracted (-ffp-contract=off for this file, see
 // CMakeLists.txt); pass C sums in pair order. So every width gives the scalar kernel's bits
 // (BedChecksum and test_solver's SimdWidths tests run each width the CPU has).
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -34,6 +35,10 @@
 namespace demkit::ref {
 
 namespace {
+
+// Touching pairs per block of passes B and C: the output rows of a block (kRows x kBlock
+// doubles, 17 kB) stay in L1 between the law and the sums.
+constexpr std::size_t kBlock = 128;
 
 // Rows of pass B's output, each `cap` doubles.
 enum Row : int {
@@ -236,9 +241,8 @@ void Solver::pair_batch() {
   if (scratch.list.size() < items) {  // grows at a neighbour build only
     scratch.list.resize(items);
     scratch.sides.resize(items);
-    scratch.out.resize(kRows * items);
   }
-  const std::size_t row = scratch.list.size();  // row stride of `out`
+  if (scratch.out.size() < kRows * kBlock) scratch.out.resize(kRows * kBlock);
   std::uint32_t* const list = scratch.list.data();
   std::uint8_t* const sides = scratch.sides.data();
   std::uint8_t* const touching = touching_.data();
@@ -263,7 +267,7 @@ void Solver::pair_batch() {
     sides[m] = side;
     m += touch;
     if (side & 1) {
-      if (!touch && touching[k]) {  // separation: the contact and its history end
+      if (!touch & (touching[k] != 0)) {  // separation (rare): the contact and its history end
         pn[k] = NormalState{};
         if constexpr (Tangential) pt[k] = TangentialState{};
         pfn[k] = 0;
@@ -278,82 +282,99 @@ void Solver::pair_batch() {
     }
   }
 
-  // B. the law on the touching pairs, across lanes.
-  const BatchIn in{first.data(),
-                   second.data(),
-                   list,
-                   m,
-                   pos->data(),
-                   rad,
-                   S.body.data(),
-                   bodies.position.data()->data(),
-                   vpred_.data()->data(),
-                   wpred_.data()->data(),
-                   pair_sqrt_mstar_.data(),
-                   pn,
-                   pt,
-                   &law.eepa,
-                   sys_.dt,
-                   scratch.out.data(),
-                   row};
-  if (law.eepa.friction_limit == FrictionLimit::total_normal)
-    law_at<Clumps, Tangential, true>(simd_, in);
-  else
-    law_at<Clumps, Tangential, false>(simd_, in);
-  if constexpr (Owner) {
-#pragma omp barrier
-    // every thread has read the old history of the pairs it shares before the owners write it
-  }
-
-  // C. write back and sum, in pair order.
+  // B and C by blocks of kBlock touching pairs, so that the law's output rows stay in L1 between
+  // being written and being read.
   const double* const o = scratch.out.data();
   Eigen::Vector3d* const force = force_.data();
   Eigen::Vector3d* const torque = torque_.data();
   const std::uint32_t* const body = S.body.data();
-  for (std::size_t t = 0; t < m; ++t) {
-    const std::uint32_t k = list[t];
-    const bool own_i = !Owner || (sides[t] & 1), own_j = !Owner || (sides[t] & 2);
-    if (own_i) {
-      pn[k].delta_p_n = o[Dpn * row + t];
-      if constexpr (Tangential)
-        store(pt[k].f_ts, Vec3{o[Sx * row + t], o[Sy * row + t], o[Sz * row + t]});
-      pfn[k] = o[Fn * row + t];
-      pfhys[k] = o[Fhys * row + t];
-    }
-    const Vec3 F{o[Fx * row + t], o[Fy * row + t], o[Fz * row + t]};
-    Vec3 ti{o[Tix * row + t], o[Tiy * row + t], o[Tiz * row + t]};
-    Vec3 tj{o[Tjx * row + t], o[Tjy * row + t], o[Tjz * row + t]};
-    const std::uint32_t i = first[k], j = second[k];
-    const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
-    if constexpr (Rolling) {
-      if (law.mu_r > 0) {
-        const double f_hys = o[Fhys * row + t];
-        if (own_i)
-          ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * row + t], bodies.omega[bi],
-                                        roll_stop_[bi]));
-        if (own_j)
-          tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * row + t], bodies.omega[bj],
-                                        roll_stop_[bj]));
+  if constexpr (Owner) scratch.deferred.clear();
+  for (std::size_t b0 = 0; b0 < m; b0 += kBlock) {
+    const std::size_t nb = std::min(kBlock, m - b0);
+    // B. the law on a block, across lanes.
+    const BatchIn in{first.data(),
+                     second.data(),
+                     list + b0,
+                     nb,
+                     pos->data(),
+                     rad,
+                     S.body.data(),
+                     bodies.position.data()->data(),
+                     vpred_.data()->data(),
+                     wpred_.data()->data(),
+                     pair_sqrt_mstar_.data(),
+                     pn,
+                     pt,
+                     &law.eepa,
+                     sys_.dt,
+                     scratch.out.data(),
+                     kBlock};
+    if (law.eepa.friction_limit == FrictionLimit::total_normal)
+      law_at<Clumps, Tangential, true>(simd_, in);
+    else
+      law_at<Clumps, Tangential, false>(simd_, in);
+
+    // C. write back and sum, in pair order.
+    for (std::size_t t = 0; t < nb; ++t) {
+      const std::uint32_t k = list[b0 + t];
+      const std::uint8_t side = sides[b0 + t];
+      const bool own_i = !Owner || (side & 1), own_j = !Owner || (side & 2);
+      if (Owner && side == 1) {
+        // A pair shared with the other thread: its history is written after the barrier below,
+        // once both have read the old one.
+        scratch.deferred.push_back(
+            {k, o[Dpn * kBlock + t], o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]});
+      } else if (own_i) {
+        pn[k].delta_p_n = o[Dpn * kBlock + t];
+        if constexpr (Tangential)
+          store(pt[k].f_ts, Vec3{o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]});
       }
-    }
-    if constexpr (Fused) {
-      add_to(force[bi], F);
-      sub_from(force[bj], F);
-      add_to(torque[bi], ti);
-      add_to(torque[bj], tj);
-    } else if constexpr (Owner) {  // each body's pairs in pair order, as fused
       if (own_i) {
+        pfn[k] = o[Fn * kBlock + t];
+        pfhys[k] = o[Fhys * kBlock + t];
+      }
+      const Vec3 F{o[Fx * kBlock + t], o[Fy * kBlock + t], o[Fz * kBlock + t]};
+      Vec3 ti{o[Tix * kBlock + t], o[Tiy * kBlock + t], o[Tiz * kBlock + t]};
+      Vec3 tj{o[Tjx * kBlock + t], o[Tjy * kBlock + t], o[Tjz * kBlock + t]};
+      const std::uint32_t i = first[k], j = second[k];
+      const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
+      if constexpr (Rolling) {
+        if (law.mu_r > 0) {
+          const double f_hys = o[Fhys * kBlock + t];
+          if (own_i)
+            ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * kBlock + t], bodies.omega[bi],
+                                          roll_stop_[bi]));
+          if (own_j)
+            tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * kBlock + t], bodies.omega[bj],
+                                          roll_stop_[bj]));
+        }
+      }
+      if constexpr (Fused) {
         add_to(force[bi], F);
-        add_to(torque[bi], ti);
-      }
-      if (own_j) {
         sub_from(force[bj], F);
+        add_to(torque[bi], ti);
         add_to(torque[bj], tj);
+      } else if constexpr (Owner) {  // each body's pairs in pair order, as fused
+        if (own_i) {
+          add_to(force[bi], F);
+          add_to(torque[bi], ti);
+        }
+        if (own_j) {
+          sub_from(force[bj], F);
+          add_to(torque[bj], tj);
+        }
+      } else {
+        store(pf_[k], F);
+        store(pti_[k], ti);
+        store(ptj_[k], tj);
       }
-    } else {
-      store(pf_[k], F);
-      store(pti_[k], ti);
-      store(ptj_[k], tj);
+    }
+  }
+  if constexpr (Owner) {
+#pragma omp barrier
+    for (const PairScratch::Deferred& d : scratch.deferred) {
+      pn[d.k].delta_p_n = d.dpn;
+      if constexpr (Tangential) store(pt[d.k].f_ts, Vec3{d.sx, d.sy, d.sz});
     }
   }
 }
@@ -389,6 +410,8 @@ void Solver::build_owner_lists() {
       sc.own_sides.push_back(static_cast<std::uint8_t>(side));
     }
     total += sc.own.size();
+    sc.deferred.reserve(static_cast<std::size_t>(
+        std::count(sc.own_sides.begin(), sc.own_sides.end(), std::uint8_t{1})));
   }
   owner_mode_ = 4 * total <= 5 * np;
 }

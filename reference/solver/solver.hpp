@@ -177,6 +177,11 @@ private:
     std::vector<double> out;
     std::vector<std::uint32_t> own;       // owner mode: the pairs of this thread's bodies
     std::vector<std::uint8_t> own_sides;  // and which of their bodies are this thread's
+    struct Deferred {
+      std::uint32_t k;
+      double dpn, sx, sy, sz;
+    };
+    std::vector<Deferred> deferred;  // owner mode: new history of pairs shared with a thread
   };
   std::vector<PairScratch> pair_scratch_;
 
