@@ -230,48 +230,6 @@ void Solver::predict(BodyRange r) {
   }
 }
 
-bool Solver::advance_spheres(BodyRange r) {
-  // The arithmetic of verlet_first_half() (kick_drift, isotropic), predict(),
-  // refresh_positions() and NeighborList::needs_rebuild(), in their order, per body.
-  auto& B = sys_.bodies;
-  const double dt = sys_.dt, h = 0.5 * dt;
-  const Vec3 g(sys_.gravity);
-  Eigen::Vector3d* const x = B.position.data();
-  Eigen::Vector3d* const v = B.velocity.data();
-  Eigen::Vector3d* const w = B.omega.data();
-  const double* const inv_mass = B.inv_mass.data();
-  const double* const mass = B.mass.data();
-  const Eigen::Vector3d* const inv_inertia = B.inv_inertia.data();
-  Eigen::Vector3d* const F = force_.data();
-  Eigen::Vector3d* const T = torque_.data();
-  Eigen::Vector3d* const vp = vpred_.data();
-  Eigen::Vector3d* const wp = wpred_.data();
-  Eigen::Vector3d* const xs = sys_.spheres.position.data();
-  const bool rolling = !roll_stop_.empty();
-  const std::size_t ns = sys_.spheres.size();
-  bool moved = !nlist_.built_for(ns);
-  const Eigen::Vector3d* const ref = moved ? nullptr : nlist_.reference_positions().data();
-  const double limit2 = nlist_.move_limit2();
-  for (std::size_t b = r.begin; b < r.end; ++b) {
-    const double hm = h * inv_mass[b], hi = h * inv_inertia[b].x();
-    const Vec3 f = load(F[b]), t = load(T[b]);
-    const Vec3 vb = load(v[b]) + hm * f;
-    const Vec3 xb = load(x[b]) + dt * vb;
-    const Vec3 wb = load(w[b]) + hi * t;
-    store(v[b], vb);
-    store(x[b], xb);
-    store(w[b], wb);
-    store(vp[b], vb + hm * f);
-    store(wp[b], wb + hi * t);
-    store(F[b], std::isfinite(mass[b]) ? mass[b] * g : Vec3{});
-    store(T[b], Vec3{});
-    if (rolling) roll_stop_[b] = rolling_stop_torque(B.inertia[b].x(), std::sqrt(norm2(wb)), dt);
-    store(xs[b], xb);
-    if (ref) moved |= norm2(xb - load(ref[b])) > limit2;
-  }
-  return moved;
-}
-
 void Solver::compute_forces() {
   const BodyRange all{0, sys_.bodies.size()};
   predict(all);
@@ -351,7 +309,10 @@ void Solver::step_team(bool fused) {
   wall_forces();
 #pragma omp barrier
   gather_contacts(fused || owner_mode_, bodies);
-  verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
+  if (spheres_fast_path())
+    kick_spheres(bodies);
+  else
+    verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
 #pragma omp single nowait
   add_wall_loads();
 }

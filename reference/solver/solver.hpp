@@ -145,6 +145,7 @@ private:
   // Spheres with isotropic spin (no clumps): the first half-kick and drift, predict(), the sphere
   // centres and the skin test of each body of r in one pass; true if one moved past half a skin.
   bool advance_spheres(BodyRange r);
+  void kick_spheres(BodyRange r);  // the second half-kick of the same scenes (sphere_pass.cpp)
   bool spheres_fast_path() const {
     return !feat_.clumps && sys_.rotation == RotationMode::isotropic;
   }

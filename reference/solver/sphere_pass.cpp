@@ -1,0 +1,225 @@
+// The per-body pass of a sphere scene (no clumps, isotropic spin): the first half-kick and
+// drift, the dashpot prediction, force = gravity, the sphere centres and the skin test, in one
+// loop over the calling thread's bodies that the compiler vectorises across bodies (`omp simd`,
+// the widths of the batched pair kernel, chosen with it). Per body, the same IEEE operations in
+// the same order as verlet_first_half() (kick_drift), predict(), refresh_positions() and
+// NeighborList::needs_rebuild(); compiled like pair_batch.cpp (no contraction, no errno, no
+// trapping) so that every width gives the same bits.
+#include <cmath>
+#include <limits>
+
+#include "reference/contact/vec3.hpp"
+#include "reference/solver/solver.hpp"
+
+namespace demkit::ref {
+
+namespace {
+
+struct SphereIn {
+  double* x;          // body centres (= sphere centres' source), xyz per body
+  double* v;          // velocities
+  double* w;          // spins
+  double* F;          // force: read (t), set to gravity
+  double* T;          // torque: read (t), set to 0
+  double* vp;         // predicted velocities
+  double* wp;         // predicted spins
+  double* xs;         // sphere centres
+  double* roll_stop;  // rolling no-reversal cap (Rolling only)
+  const double* inv_mass;
+  const double* mass;
+  const double* inv_inertia;  // xyz per body; isotropic: x
+  const double* inertia;
+  const double* ref;  // sphere centres at the last neighbour build (nullptr: not built)
+  double g[3];
+  double dt, limit2;
+  std::size_t begin, end;
+};
+
+template <bool Rolling, bool Check>
+[[gnu::always_inline]] inline bool sphere_lanes(const SphereIn& in) {
+  const double dt = in.dt, h = 0.5 * dt, limit2 = in.limit2;
+  const Vec3 g{in.g[0], in.g[1], in.g[2]};
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  // Every pointer in a local: stores through them could otherwise alias `in` for the compiler.
+  double* const __restrict x = in.x;
+  double* const __restrict v = in.v;
+  double* const __restrict w = in.w;
+  double* const __restrict F = in.F;
+  double* const __restrict T = in.T;
+  double* const __restrict vp = in.vp;
+  double* const __restrict wp = in.wp;
+  double* const __restrict xs = in.xs;
+  double* const __restrict roll_stop = in.roll_stop;
+  const double* const __restrict inv_mass = in.inv_mass;
+  const double* const __restrict mass = in.mass;
+  const double* const __restrict inv_inertia = in.inv_inertia;
+  const double* const __restrict inertia = in.inertia;
+  const double* const __restrict ref = in.ref;
+  const std::size_t begin = in.begin, end = in.end;
+  int moved = 0;
+#pragma omp simd reduction(| : moved)
+  for (std::size_t b = begin; b < end; ++b) {
+    const double hm = h * inv_mass[b], hi = h * inv_inertia[3 * b];
+    const Vec3 f{F[3 * b], F[3 * b + 1], F[3 * b + 2]};
+    const Vec3 t{T[3 * b], T[3 * b + 1], T[3 * b + 2]};
+    const Vec3 vb = Vec3{v[3 * b], v[3 * b + 1], v[3 * b + 2]} + hm * f;
+    const Vec3 xb = Vec3{x[3 * b], x[3 * b + 1], x[3 * b + 2]} + dt * vb;
+    const Vec3 wb = Vec3{w[3 * b], w[3 * b + 1], w[3 * b + 2]} + hi * t;
+    const Vec3 vpb = vb + hm * f, wpb = wb + hi * t;
+    const double m = mass[b];
+    const bool finite = std::abs(m) < inf;  // std::isfinite(m)
+    const Vec3 fg = m * g;
+    v[3 * b] = vb.x;
+    v[3 * b + 1] = vb.y;
+    v[3 * b + 2] = vb.z;
+    x[3 * b] = xb.x;
+    x[3 * b + 1] = xb.y;
+    x[3 * b + 2] = xb.z;
+    w[3 * b] = wb.x;
+    w[3 * b + 1] = wb.y;
+    w[3 * b + 2] = wb.z;
+    vp[3 * b] = vpb.x;
+    vp[3 * b + 1] = vpb.y;
+    vp[3 * b + 2] = vpb.z;
+    wp[3 * b] = wpb.x;
+    wp[3 * b + 1] = wpb.y;
+    wp[3 * b + 2] = wpb.z;
+    F[3 * b] = finite ? fg.x : 0.0;
+    F[3 * b + 1] = finite ? fg.y : 0.0;
+    F[3 * b + 2] = finite ? fg.z : 0.0;
+    T[3 * b] = 0.0;
+    T[3 * b + 1] = 0.0;
+    T[3 * b + 2] = 0.0;
+    if constexpr (Rolling) roll_stop[b] = inertia[3 * b] * std::sqrt(norm2(wb)) / dt;
+    xs[3 * b] = xb.x;
+    xs[3 * b + 1] = xb.y;
+    xs[3 * b + 2] = xb.z;
+    if constexpr (Check) {
+      const Vec3 d = xb - Vec3{ref[3 * b], ref[3 * b + 1], ref[3 * b + 2]};
+      moved |= norm2(d) > limit2 ? 1 : 0;
+    }
+  }
+  return moved != 0;
+}
+
+template <bool R, bool C> bool sphere_sse2(const SphereIn& in) {
+  return sphere_lanes<R, C>(in);
+}
+template <bool R, bool C> [[gnu::target("avx2")]] bool sphere_avx2(const SphereIn& in) {
+  return sphere_lanes<R, C>(in);
+}
+template <bool R, bool C> [[gnu::target("avx512f")]] bool sphere_avx512(const SphereIn& in) {
+  return sphere_lanes<R, C>(in);
+}
+
+template <bool R, bool C> bool sphere_at(SimdWidth w, const SphereIn& in) {
+  switch (w) {
+  case SimdWidth::avx512:
+    return sphere_avx512<R, C>(in);
+  case SimdWidth::avx2:
+    return sphere_avx2<R, C>(in);
+  default:
+    return sphere_sse2<R, C>(in);
+  }
+}
+
+// The second half-kick, isotropic (kick() of rigid_body.cpp): v += (h / m) F, w += (h / I) T.
+[[gnu::always_inline]] inline void kick_lanes(const SphereIn& in) {
+  const double h = 0.5 * in.dt;
+  double* const __restrict v = in.v;
+  double* const __restrict w = in.w;
+  const double* const __restrict F = in.F;
+  const double* const __restrict T = in.T;
+  const double* const __restrict inv_mass = in.inv_mass;
+  const double* const __restrict inv_inertia = in.inv_inertia;
+  const std::size_t begin = in.begin, end = in.end;
+#pragma omp simd
+  for (std::size_t b = begin; b < end; ++b) {
+    const double hm = h * inv_mass[b], hi = h * inv_inertia[3 * b];
+    for (int c = 0; c < 3; ++c) {
+      v[3 * b + c] += hm * F[3 * b + c];
+      w[3 * b + c] += hi * T[3 * b + c];
+    }
+  }
+}
+
+void kick_sse2(const SphereIn& in) {
+  kick_lanes(in);
+}
+[[gnu::target("avx2")]] void kick_avx2(const SphereIn& in) {
+  kick_lanes(in);
+}
+[[gnu::target("avx512f")]] void kick_avx512(const SphereIn& in) {
+  kick_lanes(in);
+}
+
+SphereIn sphere_in(BodyArrays& B, std::vector<Eigen::Vector3d>& force,
+                   std::vector<Eigen::Vector3d>& torque, double dt, BodyRange r) {
+  SphereIn in{};
+  in.x = B.position.data()->data();
+  in.v = B.velocity.data()->data();
+  in.w = B.omega.data()->data();
+  in.F = force.data()->data();
+  in.T = torque.data()->data();
+  in.inv_mass = B.inv_mass.data();
+  in.mass = B.mass.data();
+  in.inv_inertia = B.inv_inertia.data()->data();
+  in.inertia = B.inertia.data()->data();
+  in.dt = dt;
+  in.begin = r.begin;
+  in.end = r.end;
+  return in;
+}
+
+}  // namespace
+
+void Solver::kick_spheres(BodyRange r) {
+  const SphereIn in = sphere_in(sys_.bodies, force_, torque_, sys_.dt, r);
+  switch (simd_) {
+  case SimdWidth::avx512:
+    kick_avx512(in);
+    break;
+  case SimdWidth::avx2:
+    kick_avx2(in);
+    break;
+  default:
+    kick_sse2(in);
+    break;
+  }
+}
+
+bool Solver::advance_spheres(BodyRange r) {
+  auto& B = sys_.bodies;
+  const std::size_t ns = sys_.spheres.size();
+  const bool built = nlist_.built_for(ns);
+  SphereIn in{B.position.data()->data(),
+              B.velocity.data()->data(),
+              B.omega.data()->data(),
+              force_.data()->data(),
+              torque_.data()->data(),
+              vpred_.data()->data(),
+              wpred_.data()->data(),
+              sys_.spheres.position.data()->data(),
+              roll_stop_.data(),
+              B.inv_mass.data(),
+              B.mass.data(),
+              B.inv_inertia.data()->data(),
+              B.inertia.data()->data(),
+              built ? nlist_.reference_positions().data()->data() : nullptr,
+              {sys_.gravity.x(), sys_.gravity.y(), sys_.gravity.z()},
+              sys_.dt,
+              nlist_.move_limit2(),
+              r.begin,
+              r.end};
+  // The scalar kernel's scenes take the SSE2 loop (the width only decides speed, not bits).
+  const SimdWidth w = simd_ == SimdWidth::scalar ? SimdWidth::sse2 : simd_;
+  const bool rolling = !roll_stop_.empty();
+  bool moved;
+  if (rolling)
+    moved = built ? sphere_at<true, true>(w, in) : sphere_at<true, false>(w, in);
+  else
+    moved = built ? sphere_at<false, true>(w, in) : sphere_at<false, false>(w, in);
+  return moved || !built;
+}
+
+}  // namespace demkit::ref
