@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
 
 namespace demkit::ref {
 
@@ -57,6 +58,15 @@ struct Vec3 {
 [[gnu::always_inline]] inline Eigen::Vector3d select(bool m, const Eigen::Vector3d& a,
                                                      const Eigen::Vector3d& b) {
   return {m ? a.x() : b.x(), m ? a.y() : b.y(), m ? a.z() : b.z()};
+}
+// Element i of an array of xyz triples (a flat view of std::vector<Eigen::Vector3d> storage).
+[[gnu::always_inline]] inline Vec3 at3(const double* p, std::size_t i) {
+  return {p[3 * i], p[3 * i + 1], p[3 * i + 2]};
+}
+[[gnu::always_inline]] inline void put3(double* p, std::size_t i, const Vec3& a) {
+  p[3 * i] = a.x;
+  p[3 * i + 1] = a.y;
+  p[3 * i + 2] = a.z;
 }
 // Read and add in place to an Eigen vector's storage.
 [[gnu::always_inline]] inline Vec3 load(const Eigen::Vector3d& v) {

@@ -102,24 +102,24 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
   for (std::size_t t = 0; t < in.count; ++t) {
     const std::uint32_t k = in.list[t];
     const std::uint32_t i = in.first[k], j = in.second[k];
-    const Vec3 pj{in.pos[3 * j], in.pos[3 * j + 1], in.pos[3 * j + 2]};
-    const Vec3 d = Vec3{in.pos[3 * i], in.pos[3 * i + 1], in.pos[3 * i + 2]} - pj;
+    const Vec3 pj = at3(in.pos, j);
+    const Vec3 d = at3(in.pos, i) - pj;
     const double dist2 = norm2(d);
     const double ri = in.rad[i], rj = in.rad[j], rs = ri + rj;
     const double dist = std::sqrt(dist2);
     const Vec3 n = d * (1.0 / dist);
     const double delta = rs - dist;
     const std::uint32_t bi = Clumps ? in.body[i] : i, bj = Clumps ? in.body[j] : j;
-    const Vec3 vi{in.vpred[3 * bi], in.vpred[3 * bi + 1], in.vpred[3 * bi + 2]};
-    const Vec3 vj{in.vpred[3 * bj], in.vpred[3 * bj + 1], in.vpred[3 * bj + 2]};
-    const Vec3 wi{in.wpred[3 * bi], in.wpred[3 * bi + 1], in.wpred[3 * bi + 2]};
-    const Vec3 wj{in.wpred[3 * bj], in.wpred[3 * bj + 1], in.wpred[3 * bj + 2]};
+    const Vec3 vi = at3(in.vpred, bi);
+    const Vec3 vj = at3(in.vpred, bj);
+    const Vec3 wi = at3(in.wpred, bi);
+    const Vec3 wj = at3(in.wpred, bj);
     // Levers: clumps from the contact point (the middle of the overlap) to each body centre;
     // spheres fold both spin terms into one cross product with -ai n and +aj n.
     const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
     const Vec3 cp = pj + (rj - 0.5 * delta) * n;
-    const Vec3 li = cp - Vec3{in.bpos[3 * bi], in.bpos[3 * bi + 1], in.bpos[3 * bi + 2]};
-    const Vec3 lj = cp - Vec3{in.bpos[3 * bj], in.bpos[3 * bj + 1], in.bpos[3 * bj + 2]};
+    const Vec3 li = cp - at3(in.bpos, bi);
+    const Vec3 lj = cp - at3(in.bpos, bj);
     const Vec3 vrel = Clumps ? (vi + cross(wi, li)) - (vj + cross(wj, lj))
                              : (vi - vj) - cross(ai * wi + aj * wj, n);
     const double sqrt_m = in.sqrt_mstar[k];
@@ -137,7 +137,7 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     // friction_limit() and tangential_step() (tangential.hpp)
     const double fct =
         TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
-    Vec3 spring = Tangential ? Vec3{pt[3 * k], pt[3 * k + 1], pt[3 * k + 2]} : Vec3{};
+    Vec3 spring = Tangential ? at3(pt, k) : Vec3{};
     Vec3 ft;
     tangential_step<true>(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt, ft);
     const Vec3 F = Tangential ? Fnormal + ft : Fnormal;

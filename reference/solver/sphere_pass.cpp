@@ -60,42 +60,26 @@ template <bool Rolling, bool Check>
 #pragma omp simd reduction(| : moved)
   for (std::size_t b = begin; b < end; ++b) {
     const double hm = h * inv_mass[b], hi = h * inv_inertia[3 * b];
-    const Vec3 f{F[3 * b], F[3 * b + 1], F[3 * b + 2]};
-    const Vec3 t{T[3 * b], T[3 * b + 1], T[3 * b + 2]};
-    const Vec3 vb = Vec3{v[3 * b], v[3 * b + 1], v[3 * b + 2]} + hm * f;
-    const Vec3 xb = Vec3{x[3 * b], x[3 * b + 1], x[3 * b + 2]} + dt * vb;
-    const Vec3 wb = Vec3{w[3 * b], w[3 * b + 1], w[3 * b + 2]} + hi * t;
+    const Vec3 f = at3(F, b);
+    const Vec3 t = at3(T, b);
+    const Vec3 vb = at3(v, b) + hm * f;
+    const Vec3 xb = at3(x, b) + dt * vb;
+    const Vec3 wb = at3(w, b) + hi * t;
     const Vec3 vpb = vb + hm * f, wpb = wb + hi * t;
     const double m = mass[b];
     const bool finite = std::abs(m) < inf;  // std::isfinite(m)
     const Vec3 fg = m * g;
-    v[3 * b] = vb.x;
-    v[3 * b + 1] = vb.y;
-    v[3 * b + 2] = vb.z;
-    x[3 * b] = xb.x;
-    x[3 * b + 1] = xb.y;
-    x[3 * b + 2] = xb.z;
-    w[3 * b] = wb.x;
-    w[3 * b + 1] = wb.y;
-    w[3 * b + 2] = wb.z;
-    vp[3 * b] = vpb.x;
-    vp[3 * b + 1] = vpb.y;
-    vp[3 * b + 2] = vpb.z;
-    wp[3 * b] = wpb.x;
-    wp[3 * b + 1] = wpb.y;
-    wp[3 * b + 2] = wpb.z;
-    F[3 * b] = finite ? fg.x : 0.0;
-    F[3 * b + 1] = finite ? fg.y : 0.0;
-    F[3 * b + 2] = finite ? fg.z : 0.0;
-    T[3 * b] = 0.0;
-    T[3 * b + 1] = 0.0;
-    T[3 * b + 2] = 0.0;
+    put3(v, b, vb);
+    put3(x, b, xb);
+    put3(w, b, wb);
+    put3(vp, b, vpb);
+    put3(wp, b, wpb);
+    put3(F, b, select(finite, fg, Vec3{}));
+    put3(T, b, Vec3{});
     if constexpr (Rolling) roll_stop[b] = inertia[3 * b] * std::sqrt(norm2(wb)) / dt;
-    xs[3 * b] = xb.x;
-    xs[3 * b + 1] = xb.y;
-    xs[3 * b + 2] = xb.z;
+    put3(xs, b, xb);
     if constexpr (Check) {
-      const Vec3 d = xb - Vec3{ref[3 * b], ref[3 * b + 1], ref[3 * b + 2]};
+      const Vec3 d = xb - at3(ref, b);
       moved |= norm2(d) > limit2 ? 1 : 0;
     }
   }
