@@ -320,8 +320,8 @@ void Solver::pair_batch() {
       const std::uint8_t side = sides[b0 + t];
       const bool own_i = !Owner || (side & 1), own_j = !Owner || (side & 2);
       if (Owner && side == 1) {
-        // A pair shared with the other thread: its history is written after the barrier below,
-        // once both have read the old one.
+        // A pair shared with the other thread: its history is written after the step's next
+        // barrier (apply_deferred_history), once both have read the old one.
         scratch.deferred.push_back(
             {k, o[Dpn * kBlock + t], o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]});
       } else if (own_i) {
@@ -370,12 +370,22 @@ void Solver::pair_batch() {
       }
     }
   }
-  if constexpr (Owner) {
-#pragma omp barrier
-    for (const PairScratch::Deferred& d : scratch.deferred) {
-      pn[d.k].delta_p_n = d.dpn;
-      if constexpr (Tangential) store(pt[d.k].f_ts, Vec3{d.sx, d.sy, d.sz});
-    }
+}
+
+void Solver::apply_deferred_history() {
+  // Owner mode, after the step's barrier that follows the pair and wall passes: every thread has
+  // read the old history of the pairs it shares, so the owners write the new one now.
+#ifdef _OPENMP
+  PairScratch& scratch = pair_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+#else
+  PairScratch& scratch = pair_scratch_[0];
+#endif
+  NormalState* const pn = pn_.data();
+  TangentialState* const pt = pt_.data();
+  const bool tangential = !pt_.empty();
+  for (const PairScratch::Deferred& d : scratch.deferred) {
+    pn[d.k].delta_p_n = d.dpn;
+    if (tangential) store(pt[d.k].f_ts, Vec3{d.sx, d.sy, d.sz});
   }
 }
 

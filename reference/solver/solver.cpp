@@ -308,6 +308,7 @@ void Solver::step_team(bool fused) {
   }
   wall_forces();
 #pragma omp barrier
+  if (!fused && owner_mode_) apply_deferred_history();
   gather_contacts(fused || owner_mode_, bodies);
   if (spheres_fast_path())
     kick_spheres(bodies);

@@ -136,7 +136,8 @@ private:
   // pair's slots and gathered per body, or summed by the thread that owns each body.
   enum class PairSum { fused, stored, owner };
   template <bool Clumps, bool Tangential, bool Rolling, PairSum Sum> void pair_batch();
-  void build_owner_lists();  // at each neighbour build (pair_batch.cpp)
+  void build_owner_lists();       // at each neighbour build (pair_batch.cpp)
+  void apply_deferred_history();  // owner mode: shared pairs' new history, after a barrier
   template <bool C, bool T, bool R> void pick_batch();
   bool select_batch_kernels();  // false: the scene needs the scalar kernel
   // Phases of a step, each on the calling thread's share (solver.cpp).
