@@ -231,11 +231,7 @@ void Solver::pair_batch() {
   const auto& bodies = sys_.bodies;
   const PairLaw& law = sys_.pair_law[0];
   const BodyRange mine = share(nlist_.size());
-#ifdef _OPENMP
-  PairScratch& scratch = pair_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-#else
-  PairScratch& scratch = pair_scratch_[0];
-#endif
+  PairScratch& scratch = pair_scratch_[team_slot().me];
   // Owner: the pairs of this thread's bodies (build_owner_lists), with which sides are its own.
   const std::size_t items = Owner ? scratch.own.size() : mine.end - mine.begin;
   if (scratch.list.size() < items) {  // grows at a neighbour build only
@@ -375,11 +371,7 @@ void Solver::pair_batch() {
 void Solver::apply_deferred_history() {
   // Owner mode, after the step's barrier that follows the pair and wall passes: every thread has
   // read the old history of the pairs it shares, so the owners write the new one now.
-#ifdef _OPENMP
-  PairScratch& scratch = pair_scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-#else
-  PairScratch& scratch = pair_scratch_[0];
-#endif
+  PairScratch& scratch = pair_scratch_[team_slot().me];
   NormalState* const pn = pn_.data();
   TangentialState* const pt = pt_.data();
   const bool tangential = !pt_.empty();

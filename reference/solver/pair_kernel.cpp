@@ -1,11 +1,12 @@
-// The pair kernel of the Solver: one specialisation per scene feature set (clumps, tangential,
-// rolling, Hertz–Mindlin), chosen once at construction; sqrt(m*) cached per listed pair.
+// The scalar pair kernel of the Solver (one pair at a time, through contact_force(); scenes the
+// batched kernel of pair_batch.cpp does not take, and its bitwise reference in the tests): one
+// specialisation per scene feature set (clumps, tangential, rolling, Hertz–Mindlin), chosen once
+// at construction; sqrt(m*) cached per listed pair.
 #include <cmath>
 #include <utility>
 
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
-#include "reference/contact/vec3.hpp"
 #include "reference/solver/share.hpp"
 #include "reference/solver/solver.hpp"
 
@@ -88,9 +89,8 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
   const BodyRange mine = share(nlist_.size());
   for (std::size_t k = mine.begin; k < mine.end; ++k) {
     const std::uint32_t i = first[k], j = second[k];
-    const Vec3 pi = load(pos[i]), pj = load(pos[j]);
-    const Vec3 d = pi - pj;
-    const double dist2 = norm2(d);
+    const V3 d = pos[i] - pos[j];
+    const double dist2 = d.squaredNorm();
     const double ri = rad[i], rj = rad[j], rs = ri + rj;
     if (dist2 >= rs * rs) {
       if (touching[k]) {  // separation: the contact and its history end
@@ -109,91 +109,65 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
     }
     touching[k] = 1;
     const double dist = std::sqrt(dist2);
-    const Vec3 n = d * (1.0 / dist);  // from j to i
+    const V3 n = d * (1.0 / dist);  // from j to i
     const double delta = rs - dist;
     const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
     // Levers from the body centres to the contact point (the middle of the overlap). For
     // spheres they are -ai n and +aj n, which folds both spin terms into one cross product.
-    Vec3 li, lj, vrel;
+    V3 li, lj, vrel;
     double ai = 0, aj = 0;
-    const Vec3 vi = load(vpred[bi]), vj = load(vpred[bj]);
-    const Vec3 wi = load(wpred[bi]), wj = load(wpred[bj]);
     if constexpr (Clumps) {
-      const Vec3 c = pj + (rj - 0.5 * delta) * n;
-      li = c - load(bodies.position[bi]);
-      lj = c - load(bodies.position[bj]);
-      vrel = (vi + cross(wi, li)) - (vj + cross(wj, lj));
+      const V3 c = pos[j] + (rj - 0.5 * delta) * n;
+      li = c - bodies.position[bi];
+      lj = c - bodies.position[bj];
+      vrel = (vpred[bi] + wpred[bi].cross(li)) - (vpred[bj] + wpred[bj].cross(lj));
     } else {
       ai = ri - 0.5 * delta;
       aj = rj - 0.5 * delta;
-      vrel = (vi - vj) - cross(ai * wi + aj * wj, n);
+      vrel = (vpred[bi] - vpred[bj]) - (ai * wpred[bi] + aj * wpred[bj]).cross(n);
     }
     const PairLaw& law = only_law ? *only_law : sys_.law(S.type[i], S.type[j]);
-    Vec3 F;
-    double f_n, f_hys;
-    if (HertzMindlin && law.kind == LawKind::hertz_mindlin) {
-      // SPEC §4 between two particles: R* and m* of this pair
-      ContactKinematics kin;
-      kin.normal = n.eigen();
-      kin.v_rel = vrel.eigen();
-      kin.delta = delta;
-      kin.sqrt_m_star = sqrt_mstar[k];
+    ContactKinematics kin;
+    kin.normal = n;
+    kin.v_rel = vrel;
+    kin.delta = delta;
+    kin.sqrt_m_star = sqrt_mstar[k];
+    if constexpr (HertzMindlin) {  // SPEC §4 between two particles: R* and m* of this pair
       kin.m_star = kin.sqrt_m_star * kin.sqrt_m_star;
       kin.R_star = ri * rj / rs;
-      kin.dt = dt;
-      TangentialState no_spring;
-      const ContactForce cf =
-          contact_force<Tangential, false, true>(law, kin, pn[k], Tangential ? pt[k] : no_spring);
-      F = Vec3(cf.force);
-      f_n = cf.f_n;
-      f_hys = cf.f_hys;
-    } else {
-      // EEPA (SPEC §1–3): the arithmetic of contact_force() on Vec3.
-      const EepaCoeffs& c = law.eepa;
-      const double sqrt_m = sqrt_mstar[k];
-      const double vn = dot(vrel, n);
-      const NormalForce nf = eepa_normal(c, c.damping_n * sqrt_m, pn[k], delta, -vn);
-      f_n = nf.f_n;
-      f_hys = nf.f_hys;
-      F = nf.f_n * n;
-      if constexpr (Tangential) {
-        if (law.tangential) {
-          const double fct = friction_limit(c, nf, delta);
-          Vec3 f_ts = load(pt[k].f_ts), f_t;
-          tangential_step(c.kt, c.damping_t * sqrt_m, fct, f_ts, n, vrel - vn * n, dt, f_t);
-          store(pt[k].f_ts, f_ts);
-          F = F + f_t;
-        }
-      }
     }
-    Vec3 ti, tj;
+    kin.dt = dt;
+    TangentialState no_spring;
+    const ContactForce cf = contact_force<Tangential, true, HertzMindlin>(
+        law, kin, pn[k], Tangential ? pt[k] : no_spring);
+    const V3& F = cf.force;
+    V3 ti, tj;
     if constexpr (Clumps) {
-      ti = cross(li, F);
-      tj = -cross(lj, F);
+      ti = li.cross(F);
+      tj = -lj.cross(F);
     } else {
-      const Vec3 c = cross(n, F);
-      ti = (-ai) * c;
-      tj = (-aj) * c;
+      const V3 c = n.cross(F);
+      ti = -ai * c;
+      tj = -aj * c;
     }
     if constexpr (Rolling) {
       if (law.mu_r > 0) {
-        const double Ri = Clumps ? std::sqrt(norm2(li)) : ai,
-                     Rj = Clumps ? std::sqrt(norm2(lj)) : aj;
-        ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, Ri, bodies.omega[bi], roll_stop_[bi]));
-        tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, Rj, bodies.omega[bj], roll_stop_[bj]));
+        const double Ri = Clumps ? li.norm() : ai, Rj = Clumps ? lj.norm() : aj;
+        ti += rolling_couple(law, cf, Ri, bodies.omega[bi], roll_stop_[bi]);
+        tj += rolling_couple(law, cf, Rj, bodies.omega[bj], roll_stop_[bj]);
       }
     }
-    pfn[k] = f_n;
-    pfhys[k] = f_hys;
+    pfn[k] = cf.f_n;
+    pfhys[k] = cf.f_hys;
     if constexpr (Fused) {
-      add_to(force[bi], F);
-      sub_from(force[bj], F);
-      add_to(torque[bi], ti);
-      add_to(torque[bj], tj);
+      force[bi] += F;
+      force[bj] -= F;
+      torque[bi] += ti;
+      torque[bj] += tj;
     } else {
-      store(pf[k], F);
-      store(pti[k], ti);
-      store(ptj[k], tj);
+      pf[k] = F;
+      pti[k] = ti;
+      ptj[k] = tj;
     }
   }
 }

@@ -11,15 +11,23 @@
 
 namespace demkit::ref {
 
+// The calling thread's number and the team's size (0 and 1 outside a parallel region).
+struct TeamSlot {
+  std::size_t me, size;
+};
+inline TeamSlot team_slot() {
+#ifdef _OPENMP
+  return {static_cast<std::size_t>(omp_get_thread_num()),
+          static_cast<std::size_t>(omp_get_num_threads())};
+#else
+  return {0, 1};
+#endif
+}
+
 // [begin, end): contiguous, in thread order, the same in every phase (so a thread keeps its
 // bodies from the kick to the gather). Outside a parallel region: everything.
 inline BodyRange share(std::size_t n) {
-#ifdef _OPENMP
-  const auto t = static_cast<std::size_t>(omp_get_thread_num());
-  const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-#else
-  const std::size_t t = 0, nt = 1;
-#endif
+  const auto [t, nt] = team_slot();
   return {n * t / nt, n * (t + 1) / nt};
 }
 

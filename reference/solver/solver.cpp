@@ -254,12 +254,7 @@ void Solver::step_team(bool fused) {
   int moved = 0;
   if (spheres_fast_path()) {
     // Sphere s is body s and both shares are the same: no barrier between drift and skin test.
-#ifdef _OPENMP
-    const auto me = static_cast<std::size_t>(omp_get_thread_num());
-    const auto team = static_cast<std::size_t>(omp_get_num_threads());
-#else
-    const std::size_t me = 0, team = 1;
-#endif
+    const auto [me, team] = team_slot();
     moved_by_thread_[me] = advance_spheres(bodies);
 #pragma omp single nowait
     {

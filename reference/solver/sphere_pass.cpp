@@ -176,25 +176,16 @@ bool Solver::advance_spheres(BodyRange r) {
   auto& B = sys_.bodies;
   const std::size_t ns = sys_.spheres.size();
   const bool built = nlist_.built_for(ns);
-  SphereIn in{B.position.data()->data(),
-              B.velocity.data()->data(),
-              B.omega.data()->data(),
-              force_.data()->data(),
-              torque_.data()->data(),
-              vpred_.data()->data(),
-              wpred_.data()->data(),
-              sys_.spheres.position.data()->data(),
-              roll_stop_.data(),
-              B.inv_mass.data(),
-              B.mass.data(),
-              B.inv_inertia.data()->data(),
-              B.inertia.data()->data(),
-              built ? nlist_.reference_positions().data()->data() : nullptr,
-              {sys_.gravity.x(), sys_.gravity.y(), sys_.gravity.z()},
-              sys_.dt,
-              nlist_.move_limit2(),
-              r.begin,
-              r.end};
+  SphereIn in = sphere_in(B, force_, torque_, sys_.dt, r);
+  in.vp = vpred_.data()->data();
+  in.wp = wpred_.data()->data();
+  in.xs = sys_.spheres.position.data()->data();
+  in.roll_stop = roll_stop_.data();
+  in.ref = built ? nlist_.reference_positions().data()->data() : nullptr;
+  in.g[0] = sys_.gravity.x();
+  in.g[1] = sys_.gravity.y();
+  in.g[2] = sys_.gravity.z();
+  in.limit2 = nlist_.move_limit2();
   // The scalar kernel's scenes take the SSE2 loop (the width only decides speed, not bits).
   const SimdWidth w = simd_ == SimdWidth::scalar ? SimdWidth::sse2 : simd_;
   const bool rolling = !roll_stop_.empty();
