@@ -62,20 +62,47 @@ enum Row : int {
   kRows
 };
 
+// Rows of a block's input, gathered in pair order by pack_block() so that the law reads every
+// quantity with whole-vector loads (the compiler would otherwise emulate a gather per lane).
+enum InRow : int {
+  Dx,
+  Dy,
+  Dz,  // centre of the first sphere minus centre of the second
+  Ri,
+  Rj,  // radii
+  Vix,
+  Viy,
+  Viz,
+  Vjx,
+  Vjy,
+  Vjz,  // predicted body velocities
+  Wix,
+  Wiy,
+  Wiz,
+  Wjx,
+  Wjy,
+  Wjz,  // predicted body spins
+  SqM,  // sqrt of the pair's effective mass
+  Dp0,  // plastic history delta_p^n
+  S0x,
+  S0y,
+  S0z,  // tangential spring
+  kSphereRows,
+  Pjx = kSphereRows,  // clumps: centre of the second sphere, and both body centres
+  Pjy,
+  Pjz,
+  Bix,
+  Biy,
+  Biz,
+  Bjx,
+  Bjy,
+  Bjz,
+  kInRows
+};
+
 struct BatchIn {
-  const std::uint32_t* first;
-  const std::uint32_t* second;
-  const std::uint32_t* list;  // compact touching list (pair indices)
   std::size_t count;
-  const double* pos;  // sphere centres, xyz per sphere
-  const double* rad;
-  const std::uint32_t* body;
-  const double* bpos;   // body centres (clumps)
-  const double* vpred;  // predicted body velocities, xyz per body
-  const double* wpred;  // predicted body spins
-  const double* sqrt_mstar;
-  const NormalState* pn;
-  const TangentialState* pt;
+  const double* rows;  // kInRows rows of `cap` doubles (pack_block)
   const EepaCoeffs* c;
   double dt;
   double* out;  // kRows rows of `cap` doubles
@@ -96,37 +123,35 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
   const double floor = c.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
   double* const o = in.out;
   const std::size_t cap = in.cap;
-  const auto* const pn = reinterpret_cast<const double*>(in.pn);
-  const auto* const pt = reinterpret_cast<const double*>(in.pt);
+  const double* const r = in.rows;
 #pragma omp simd
   for (std::size_t t = 0; t < in.count; ++t) {
-    const std::uint32_t k = in.list[t];
-    const std::uint32_t i = in.first[k], j = in.second[k];
-    const Vec3 pj = at3(in.pos, j);
-    const Vec3 d = at3(in.pos, i) - pj;
+    const auto row3 = [&](int f) {
+      return Vec3{r[f * cap + t], r[(f + 1) * cap + t], r[(f + 2) * cap + t]};
+    };
+    const Vec3 d = row3(Dx);
     const double dist2 = norm2(d);
-    const double ri = in.rad[i], rj = in.rad[j], rs = ri + rj;
+    const double ri = r[Ri * cap + t], rj = r[Rj * cap + t], rs = ri + rj;
     const double dist = std::sqrt(dist2);
     const Vec3 n = d * (1.0 / dist);
     const double delta = rs - dist;
-    const std::uint32_t bi = Clumps ? in.body[i] : i, bj = Clumps ? in.body[j] : j;
-    const Vec3 vi = at3(in.vpred, bi);
-    const Vec3 vj = at3(in.vpred, bj);
-    const Vec3 wi = at3(in.wpred, bi);
-    const Vec3 wj = at3(in.wpred, bj);
+    const Vec3 vi = row3(Vix);
+    const Vec3 vj = row3(Vjx);
+    const Vec3 wi = row3(Wix);
+    const Vec3 wj = row3(Wjx);
     // Levers: clumps from the contact point (the middle of the overlap) to each body centre;
     // spheres fold both spin terms into one cross product with -ai n and +aj n.
     const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
-    const Vec3 cp = pj + (rj - 0.5 * delta) * n;
-    const Vec3 li = cp - at3(in.bpos, bi);
-    const Vec3 lj = cp - at3(in.bpos, bj);
+    const Vec3 cp = Clumps ? row3(Pjx) + (rj - 0.5 * delta) * n : Vec3{};
+    const Vec3 li = Clumps ? cp - row3(Bix) : Vec3{};
+    const Vec3 lj = Clumps ? cp - row3(Bjx) : Vec3{};
     const Vec3 vrel = Clumps ? (vi + cross(wi, li)) - (vj + cross(wj, lj))
                              : (vi - vj) - cross(ai * wi + aj * wj, n);
-    const double sqrt_m = in.sqrt_mstar[k];
+    const double sqrt_m = r[SqM * cap + t];
     const double vn = dot(vrel, n);
     // eepa_normal() with n = chi = 1 (eepa.hpp); delta <= 0 (a rounding case) ends the contact.
     const bool inside = delta > 0.0;
-    const Hysteresis h = eepa_branches(c, pn[k], delta, delta);
+    const Hysteresis h = eepa_branches(c, r[Dp0 * cap + t], delta, delta);
     const double beta_n = c.damping_n * sqrt_m;
     const double f_hys = inside ? h.f_hys : 0.0;
     const double f_nd = inside ? beta_n * -vn : 0.0;
@@ -137,7 +162,7 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     // friction_limit() and tangential_step() (tangential.hpp)
     const double fct =
         TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
-    Vec3 spring = Tangential ? at3(pt, k) : Vec3{};
+    Vec3 spring = Tangential ? row3(S0x) : Vec3{};
     Vec3 ft;
     tangential_step<true>(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt, ft);
     const Vec3 F = Tangential ? Fnormal + ft : Fnormal;
@@ -163,6 +188,57 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     }
     o[ArmI * cap + t] = Clumps ? std::sqrt(norm2(li)) : ai;
     o[ArmJ * cap + t] = Clumps ? std::sqrt(norm2(lj)) : aj;
+  }
+}
+
+// Gathers a block's input rows in pair order, one pair at a time: plain loads and stores, which
+// cost less than the per-lane emulated gathers the vectoriser would otherwise emit in the law.
+struct PackIn {
+  const std::uint32_t* first;
+  const std::uint32_t* second;
+  const std::uint32_t* list;
+  std::size_t count;
+  const double* pos;
+  const double* rad;
+  const std::uint32_t* body;
+  const double* bpos;
+  const double* vpred;
+  const double* wpred;
+  const double* sqrt_mstar;
+  const double* pn;  // delta_p^n per listed pair
+  const double* pt;  // tangential springs, xyz per listed pair
+  double* rows;      // kInRows rows of `cap` doubles
+  std::size_t cap;
+};
+
+template <bool Clumps, bool Tangential> void pack_block(const PackIn& p) {
+  double* const r = p.rows;
+  const std::size_t cap = p.cap;
+  const auto row3 = [&](int f, std::size_t t, const Vec3& a) {
+    r[f * cap + t] = a.x;
+    r[(f + 1) * cap + t] = a.y;
+    r[(f + 2) * cap + t] = a.z;
+  };
+  for (std::size_t t = 0; t < p.count; ++t) {
+    const std::uint32_t k = p.list[t];
+    const std::uint32_t i = p.first[k], j = p.second[k];
+    const std::uint32_t bi = Clumps ? p.body[i] : i, bj = Clumps ? p.body[j] : j;
+    const Vec3 pj = at3(p.pos, j);
+    row3(Dx, t, at3(p.pos, i) - pj);
+    r[Ri * cap + t] = p.rad[i];
+    r[Rj * cap + t] = p.rad[j];
+    row3(Vix, t, at3(p.vpred, bi));
+    row3(Vjx, t, at3(p.vpred, bj));
+    row3(Wix, t, at3(p.wpred, bi));
+    row3(Wjx, t, at3(p.wpred, bj));
+    r[SqM * cap + t] = p.sqrt_mstar[k];
+    r[Dp0 * cap + t] = p.pn[k];
+    if constexpr (Tangential) row3(S0x, t, at3(p.pt, k));
+    if constexpr (Clumps) {
+      row3(Pjx, t, pj);
+      row3(Bix, t, at3(p.bpos, bi));
+      row3(Bjx, t, at3(p.bpos, bj));
+    }
   }
 }
 
@@ -239,6 +315,7 @@ void Solver::pair_batch() {
     scratch.sides.resize(items);
   }
   if (scratch.out.size() < kRows * kBlock) scratch.out.resize(kRows * kBlock);
+  if (scratch.in.size() < kInRows * kBlock) scratch.in.resize(kInRows * kBlock);
   std::uint32_t* const list = scratch.list.data();
   std::uint8_t* const sides = scratch.sides.data();
   std::uint8_t* const touching = touching_.data();
@@ -287,24 +364,13 @@ void Solver::pair_batch() {
   if constexpr (Owner) scratch.deferred.clear();
   for (std::size_t b0 = 0; b0 < m; b0 += kBlock) {
     const std::size_t nb = std::min(kBlock, m - b0);
-    // B. the law on a block, across lanes.
-    const BatchIn in{first.data(),
-                     second.data(),
-                     list + b0,
-                     nb,
-                     pos->data(),
-                     rad,
-                     S.body.data(),
-                     bodies.position.data()->data(),
-                     vpred_.data()->data(),
-                     wpred_.data()->data(),
-                     pair_sqrt_mstar_.data(),
-                     pn,
-                     pt,
-                     &law.eepa,
-                     sys_.dt,
-                     scratch.out.data(),
-                     kBlock};
+    // B. the block's input rows, then the law across lanes.
+    pack_block<Clumps, Tangential>(
+        {first.data(), second.data(), list + b0, nb, pos->data(), rad, S.body.data(),
+         bodies.position.data()->data(), vpred_.data()->data(), wpred_.data()->data(),
+         pair_sqrt_mstar_.data(), reinterpret_cast<const double*>(pn),
+         reinterpret_cast<const double*>(pt), scratch.in.data(), kBlock});
+    const BatchIn in{nb, scratch.in.data(), &law.eepa, sys_.dt, scratch.out.data(), kBlock};
     if (law.eepa.friction_limit == FrictionLimit::total_normal)
       law_at<Clumps, Tangential, true>(simd_, in);
     else
