@@ -310,9 +310,9 @@ void Solver::pair_batch() {
   PairScratch& scratch = pair_scratch_[team_slot().me];
   // Owner: the pairs of this thread's bodies (build_owner_lists), with which sides are its own.
   const std::size_t items = Owner ? scratch.own.size() : mine.end - mine.begin;
-  if (scratch.list.size() < items) {  // grows at a neighbour build only
-    scratch.list.resize(items);
-    scratch.sides.resize(items);
+  if (scratch.list.size() < kBlock) {
+    scratch.list.resize(kBlock);
+    scratch.sides.resize(kBlock);
   }
   if (scratch.out.size() < kRows * kBlock) scratch.out.resize(kRows * kBlock);
   if (scratch.in.size() < kInRows * kBlock) scratch.in.resize(kInRows * kBlock);
@@ -326,47 +326,47 @@ void Solver::pair_batch() {
   const Eigen::Vector3d* const pos = S.position.data();
   const double* const rad = S.radius.data();
 
-  // A. touching test and compact list. Owner: the state of a pair is the first body's thread's
-  // to write (side bit 1); the other thread computes the pair only for its own body.
-  std::size_t m = 0;
-  for (std::size_t e = 0; e < items; ++e) {
-    const std::uint32_t k = Owner ? scratch.own[e] : static_cast<std::uint32_t>(mine.begin + e);
-    const std::uint8_t side = Owner ? scratch.own_sides[e] : 3;
-    const std::uint32_t i = first[k], j = second[k];
-    const Vec3 d = load(pos[i]) - load(pos[j]);
-    const double rs = rad[i] + rad[j];
-    const bool touch = !(norm2(d) >= rs * rs);  // as pair_forces(): NaN counts as touching
-    list[m] = k;
-    sides[m] = side;
-    m += touch;
-    if (side & 1) {
-      if (!touch & (touching[k] != 0)) {  // separation (rare): the contact and its history end
-        pn[k] = NormalState{};
-        if constexpr (Tangential) pt[k] = TangentialState{};
-        pfn[k] = 0;
-        pfhys[k] = 0;
-        if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
-          pf_[k].setZero();
-          pti_[k].setZero();
-          ptj_[k].setZero();
-        }
-      }
-      touching[k] = touch;
-    }
-  }
-
-  // B and C by blocks of kBlock touching pairs, so that the law's output rows stay in L1 between
-  // being written and being read.
   const double* const o = scratch.out.data();
   Eigen::Vector3d* const force = force_.data();
   Eigen::Vector3d* const torque = torque_.data();
   const std::uint32_t* const body = S.body.data();
   if constexpr (Owner) scratch.deferred.clear();
-  for (std::size_t b0 = 0; b0 < m; b0 += kBlock) {
-    const std::size_t nb = std::min(kBlock, m - b0);
+  // Blocks of up to kBlock touching pairs, each through A, B and C before the next: the spheres
+  // the touching test has just read are still in L1 when the block's input is gathered, and the
+  // law's output rows between being written and being read.
+  for (std::size_t e = 0; e < items;) {
+    // A. touching test and compact list. Owner: the state of a pair is the first body's
+    // thread's to write (side bit 1); the other thread computes the pair only for its own body.
+    std::size_t nb = 0;
+    for (; e < items && nb < kBlock; ++e) {
+      const std::uint32_t k = Owner ? scratch.own[e] : static_cast<std::uint32_t>(mine.begin + e);
+      const std::uint8_t side = Owner ? scratch.own_sides[e] : 3;
+      const std::uint32_t i = first[k], j = second[k];
+      const Vec3 d = load(pos[i]) - load(pos[j]);
+      const double rs = rad[i] + rad[j];
+      const bool touch = !(norm2(d) >= rs * rs);  // as pair_forces(): NaN counts as touching
+      list[nb] = k;
+      sides[nb] = side;
+      nb += touch;
+      if (side & 1) {
+        if (!touch & (touching[k] != 0)) {  // separation (rare): the contact and its history end
+          pn[k] = NormalState{};
+          if constexpr (Tangential) pt[k] = TangentialState{};
+          pfn[k] = 0;
+          pfhys[k] = 0;
+          if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
+            pf_[k].setZero();
+            pti_[k].setZero();
+            ptj_[k].setZero();
+          }
+        }
+        touching[k] = touch;
+      }
+    }
+    if (nb == 0) continue;
     // B. the block's input rows, then the law across lanes.
     pack_block<Clumps, Tangential>(
-        {first.data(), second.data(), list + b0, nb, pos->data(), rad, S.body.data(),
+        {first.data(), second.data(), list, nb, pos->data(), rad, S.body.data(),
          bodies.position.data()->data(), vpred_.data()->data(), wpred_.data()->data(),
          pair_sqrt_mstar_.data(), reinterpret_cast<const double*>(pn),
          reinterpret_cast<const double*>(pt), scratch.in.data(), kBlock});
@@ -378,8 +378,8 @@ void Solver::pair_batch() {
 
     // C. write back and sum, in pair order.
     for (std::size_t t = 0; t < nb; ++t) {
-      const std::uint32_t k = list[b0 + t];
-      const std::uint8_t side = sides[b0 + t];
+      const std::uint32_t k = list[t];
+      const std::uint8_t side = sides[t];
       const bool own_i = !Owner || (side & 1), own_j = !Owner || (side & 2);
       if (Owner && side == 1) {
         // A pair shared with the other thread: its history is written after the step's next
