@@ -2,6 +2,7 @@
 // batched kernel of pair_batch.cpp does not take, and its bitwise reference in the tests): one
 // specialisation per scene feature set (clumps, tangential, rolling, Hertz–Mindlin), chosen once
 // at construction; sqrt(m*) cached per listed pair.
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -32,6 +33,8 @@ template <bool H> void Solver::pick_for(int code) {
 }
 
 void Solver::select_kernels() {
+  wall_simd_ = opt_.generic_kernel ? SimdWidth::scalar : simd_width_available(opt_.simd);
+  wall_scratch_.resize(static_cast<std::size_t>(std::max(opt_.threads, 1)));
   if (select_batch_kernels()) return;
   simd_ = SimdWidth::scalar;
   // generic_kernel: the most general EEPA kernel; a scene with Hertz–Mindlin pairs always gets

@@ -151,7 +151,10 @@ private:
     return !feat_.clumps && sys_.rotation == RotationMode::isotropic;
   }
   void refresh_positions(std::size_t lo, std::size_t hi);
-  void wall_forces();                             // into the per-slot buffers
+  void wall_forces();                                      // into the per-slot buffers
+  void wall_contact_scalar(std::size_t w, std::size_t s);  // one candidate, every kind and law
+  bool wall_batch_takes(std::size_t w) const;     // plane or cylinder, linear law, no rolling
+  void wall_batch(std::size_t w);                 // this thread's candidates of w (wall_batch.cpp)
   void gather_contacts(bool fused, BodyRange r);  // pair slots (unless fused), wall slots
   void add_wall_loads();                          // one thread: wall by wall, sphere order
   void compute_forces();                          // all phases on one thread (construction)
@@ -172,6 +175,8 @@ private:
   void (Solver::*pair_owner_)() = nullptr;   // threads: each sums its own bodies (batched only)
   bool owner_mode_ = false;                  // pair_owner_ in use (build_owner_lists)
   SimdWidth simd_ = SimdWidth::scalar;
+  SimdWidth wall_simd_ = SimdWidth::scalar;        // scalar: every wall by the general path
+  std::vector<std::vector<double>> wall_scratch_;  // per thread: the batched wall pass's rows
   // Per thread: the compact list of its touching pairs and the law's output rows (pair_batch).
   struct PairScratch {
     std::vector<std::uint32_t> list;      // compact list of touching pairs

@@ -35,55 +35,59 @@ inline bool surely_apart(const WallGeometry& g, const V3& x, double r) {
 
 void Solver::wall_forces() {
   // Each thread takes its share of every wall's candidates; a slot belongs to one sphere and wall.
-  auto& W = sys_.walls;
+  const auto& W = sys_.walls;
+  for (std::size_t w = 0; w < W.size(); ++w) {
+    if (!W.active[w]) continue;
+    if (wall_batch_takes(w)) {
+      wall_batch(w);
+      continue;
+    }
+    const auto& cand = wall_cand_[w];
+    const BodyRange mine = share(cand.size());
+    for (std::size_t cc = mine.begin; cc < mine.end; ++cc)
+      wall_contact_scalar(w, cand[cc]);
+  }
+}
+
+void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
+  // The contact of sphere s with wall w into its slot (the general path: every wall kind and law).
+  const auto& W = sys_.walls;
   const std::size_t nw = W.size();
   const auto& S = sys_.spheres;
   const auto& bodies = sys_.bodies;
-  const double dt = sys_.dt;
-  const bool clumps = feat_.clumps;
-  for (std::size_t w = 0; w < nw; ++w) {
-    if (!W.active[w]) continue;
-    const auto& cand = wall_cand_[w];
-    const WallLaw& law = W.law[w];
-    const BodyRange mine = share(cand.size());
-    for (std::size_t cc = mine.begin; cc < mine.end; ++cc) {
-      const std::size_t s = cand[cc];
-      const std::uint32_t b = S.body[s];
-      const std::size_t slot = s * nw + w;
-      if (surely_apart(W.geometry[w], S.position[s], S.radius[s])) {
-        if (wtouch_[slot]) {
-          wtouch_[slot] = 0;
-          wt_[slot] = TangentialState{};
-        }
-        continue;
-      }
-      const WallContact c = W.contact(w, S.position[s], S.radius[s]);
-      if (!c.touching) {
-        if (wtouch_[slot]) {
-          wtouch_[slot] = 0;
-          wt_[slot] = TangentialState{};
-        }
-        continue;
-      }
-      wtouch_[slot] = 1;
-      const V3 lever = S.position[s] - bodies.position[b];
-      const V3 v_centre = vpred_[b] + wpred_[b].cross(lever);
-      // Rolling: the arm is the distance from the contact point to the body's centre of mass
-      // (r - delta for a lone sphere), the cap the torque that stops the body's spin in one step.
-      double arm = 0;
-      if (law.mu_r > 0)
-        arm = clumps ? (lever - (S.radius[s] - c.delta) * c.normal).norm() : S.radius[s] - c.delta;
-      const WallForce f =
-          wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b], wt_[slot],
-                             dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b], &bodies.omega[b]);
-      const V3& F = f.force;
-      const V3& Tq = f.torque;
-      const double fn = f.f_n;
-      wf_[slot] = F;
-      wtq_[slot] = Tq + lever.cross(F);
-      wfn_[slot] = fn;
+  const WallLaw& law = W.law[w];
+  const std::uint32_t b = S.body[s];
+  const std::size_t slot = s * nw + w;
+  if (surely_apart(W.geometry[w], S.position[s], S.radius[s])) {
+    if (wtouch_[slot]) {
+      wtouch_[slot] = 0;
+      wt_[slot] = TangentialState{};
     }
+    return;
   }
+  const WallContact c = W.contact(w, S.position[s], S.radius[s]);
+  if (!c.touching) {
+    if (wtouch_[slot]) {
+      wtouch_[slot] = 0;
+      wt_[slot] = TangentialState{};
+    }
+    return;
+  }
+  wtouch_[slot] = 1;
+  const V3 lever = S.position[s] - bodies.position[b];
+  const V3 v_centre = vpred_[b] + wpred_[b].cross(lever);
+  // Rolling: the arm is the distance from the contact point to the body's centre of mass
+  // (r - delta for a lone sphere), the cap the torque that stops the body's spin in one step.
+  double arm = 0;
+  if (law.mu_r > 0)
+    arm =
+        feat_.clumps ? (lever - (S.radius[s] - c.delta) * c.normal).norm() : S.radius[s] - c.delta;
+  const WallForce f =
+      wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b], wt_[slot],
+                         sys_.dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b], &bodies.omega[b]);
+  wf_[slot] = f.force;
+  wtq_[slot] = f.torque + lever.cross(f.force);
+  wfn_[slot] = f.f_n;
 }
 
 void Solver::gather_contacts(bool fused, BodyRange r) {

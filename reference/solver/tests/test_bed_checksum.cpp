@@ -5,6 +5,7 @@
 // commit message, with the new value and why the old one was not kept.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -243,5 +244,63 @@ TEST(BedChecksum, ScatteredNumberingGathersSlotsWithTheSameBits) {
     EXPECT_FALSE(solver.owner_sums());
     solver.run(200);
     EXPECT_EQ(checksum(solver), want) << "width " << simd_width_name(w);
+  }
+}
+
+// The batched wall pass (wall_batch.cpp) against the general one (simd = scalar): spheres thrown
+// at a tilted floor and at the lower end of an inside cylinder of finite length, so that faces
+// are taken by the lanes and end-circle contacts fall back to the general path in candidate
+// order; the wall law clamps tension and caps friction at mu |f_n| (the other selections).
+TEST(BedChecksum, BatchedWallsGiveTheGeneralPathsBits) {
+  if (DEMKIT_NATIVE_BUILD != 0) {
+    GTEST_SKIP() << "defined on the portable build";
+  }
+  DemSystem s;
+  set_uniform_law(s, hooke());
+  s.gravity = V3(0, 0, -9.81);
+  s.dt = 1e-6;
+  const double R = 4e-3, zmin = 1e-3, r = 0.4e-3;
+  std::uint64_t lcg = 777;
+  const auto u = [&] {  // uniform in [0, 1)
+    lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(lcg >> 11) * 0x1p-53;
+  };
+  for (int k = 0; k < 120; ++k) {
+    const double phi = 6.283185307179586 * k / 120, rho = 3.3e-3 + 0.3e-3 * u();
+    const V3 x(rho * std::cos(phi), rho * std::sin(phi), 0.6e-3 + 2.4e-3 * u());
+    const V3 v = 0.2 * V3(std::cos(phi), std::sin(phi), -1.0 - u());
+    add_sphere_body(s, x, r, 2500, 0, v, V3(100 * u(), -100 * u(), 50 * u()));
+  }
+  EepaParams wall = hooke();
+  wall.limit_force = true;
+  wall.friction_limit = FrictionLimit::total_normal;
+  add_linear_wall(s, WallGeometry::plane(V3::Zero(), V3(0.1, 0, 1)), wall, "floor");
+  add_linear_wall(s, WallGeometry::cylinder_inside(V3::Zero(), V3(0, 0, 1), R, zmin, 0.02), wall,
+                  "side");
+  int edge_seen = 0;
+  const auto run = [&](SimdWidth w, int threads) {
+    SolverOptions opt;
+    opt.simd = w;
+    opt.threads = threads;
+    opt.min_parallel = 0;
+    Solver solver(s, opt);
+    for (int step = 0; step < 3000; step += 100) {
+      solver.run(100);
+      if (w != SimdWidth::scalar) continue;
+      // end-circle contacts at some point of the run: a centre below zmin within r of the rim
+      for (const V3& x : solver.system().spheres.position) {
+        const double rho = std::hypot(x.x(), x.y());
+        if (x.z() < zmin && std::hypot(R - rho, zmin - x.z()) < r) ++edge_seen;
+      }
+    }
+    EXPECT_GT(solver.system().walls.normal_load(1), 0.0);
+    return checksum(solver);
+  };
+  const std::uint64_t want = run(SimdWidth::scalar, 1);
+  EXPECT_GT(edge_seen, 0) << "no sphere reached the cylinder's end circle";
+  for (const SimdWidth w : {SimdWidth::sse2, SimdWidth::avx2, SimdWidth::avx512}) {
+    if (simd_width_available(w) != w) continue;
+    for (int threads : {1, 2})
+      EXPECT_EQ(run(w, threads), want) << "width " << simd_width_name(w) << " threads " << threads;
   }
 }

@@ -1,0 +1,247 @@
+// The batched wall pass of the Solver: the contacts of one plane or inside-cylinder wall with
+// its candidate spheres, across SIMD lanes, for the linear (EEPA n = chi = 1) wall law without
+// rolling friction — the walls of the shared bed and of most packing scenes. By blocks of
+// kBlock candidates:
+//
+//   1. the candidates' input is gathered into rows in candidate order (scalar loads and stores);
+//   2. geometry and law for every lane of the block (`omp simd`, the width of the pair kernel),
+//      with the wall_contact() / wall_contact_force() / contact_force() arithmetic written as
+//      selections; a lane off the cylinder's axial range (an end-circle contact) is marked for
+//      the scalar path;
+//   3. in candidate order: the results into the wall slots (wall_forces' slots), the history of
+//      a contact that ended reset, the marked lanes through the scalar path.
+//
+// Bits: every lane performs the IEEE operations of the scalar path in the same order (no
+// contraction: -ffp-contract=off for this file), so the wall slots are the scalar path's bit for
+// bit (BedChecksum and the every-width tests of test_bed_checksum.cpp cover it).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "reference/contact/eepa.hpp"
+#include "reference/contact/tangential.hpp"
+#include "reference/contact/vec3.hpp"
+#include "reference/solver/share.hpp"
+#include "reference/solver/solver.hpp"
+
+namespace demkit::ref {
+
+namespace {
+
+constexpr std::size_t kBlock = 128;
+
+enum InRow : int { Px, Py, Pz, R, Bx, By, Bz, Vx, Vy, Vz, Wx, Wy, Wz, M, S0x, S0y, S0z, kInRows };
+enum OutRow : int { Mode, Fx, Fy, Fz, Qx, Qy, Qz, Fn, Sx, Sy, Sz, kOutRows };
+
+// Mode of a lane: not touching, touching (results in the rows), or for the scalar path.
+constexpr double kApart = 0, kTouching = 1, kScalar = 2;
+
+constexpr std::size_t kScratch = (std::size_t{kInRows} + std::size_t{kOutRows}) * kBlock;
+
+struct WallIn {
+  std::size_t count;
+  const double* rows;  // kInRows rows of kBlock
+  const EepaCoeffs* c;
+  const WallGeometry* g;
+  Vec3 vw;  // wall velocity
+  double dt;
+  double* out;  // kOutRows rows of kBlock
+};
+
+[[gnu::always_inline]] inline Vec3 divide(const Vec3& a, double s) {
+  return {a.x / s, a.y / s, a.z / s};
+}
+
+template <bool Cylinder, bool Tangential, bool TotalNormal>
+[[gnu::always_inline]] inline void wall_lanes(const WallIn& in) {
+  const EepaCoeffs c = *in.c;
+  const WallGeometry& g = *in.g;
+  const Vec3 gp = Vec3(g.point), gn = Vec3(g.normal);
+  const double gR = g.radius, zmin = g.zmin, zmax = g.zmax;
+  const Vec3 vw = in.vw;
+  const double dt = in.dt;
+  // eepa_normal's clamp as "f_n < floor ? 0 : f_n"; -inf never clamps.
+  const double floor = c.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
+  const double* const r = in.rows;
+  double* const o = in.out;
+#pragma omp simd
+  for (std::size_t t = 0; t < in.count; ++t) {
+    const auto row3 = [&](int f) {
+      return Vec3{r[f * kBlock + t], r[(f + 1) * kBlock + t], r[(f + 2) * kBlock + t]};
+    };
+    const Vec3 x = row3(Px);
+    const double rad = r[R * kBlock + t];
+    const Vec3 rel = x - gp;
+    // wall_contact(): plane_contact() or cylinder_inside_contact(), after surely_apart()
+    double mode, delta;
+    Vec3 n;
+    if constexpr (Cylinder) {
+      const double s = dot(rel, gn);
+      const Vec3 radial = rel - s * gn;
+      const double rho2 = norm2(radial);
+      const bool in_range = (s >= zmin) & (s <= zmax);
+      const double gap0 = gR - rad;
+      const bool apart = in_range & !(gR <= rad) & (rho2 <= gap0 * gap0);  // surely_apart()
+      const double rho = std::sqrt(rho2);
+      const Vec3 u = divide(radial, rho);
+      const double gap = gR - rho;
+      const bool face = in_range & (gap < rad) & (rho2 != 0.0);
+      mode = apart ? kApart : face ? kTouching : in_range || rho2 == 0.0 ? kApart : kScalar;
+      delta = rad - gap;
+      n = -u;
+    } else {
+      const double d = dot(rel, gn);
+      mode = d < rad ? kTouching : kApart;
+      delta = rad - d;
+      n = gn;
+    }
+    // wall_contact_force(): the sphere centre's velocity, the arm, the relative velocity
+    const Vec3 lever = x - row3(Bx);
+    const Vec3 wb = row3(Wx);
+    const Vec3 v_centre = row3(Vx) + cross(wb, lever);
+    const Vec3 arm = (-(rad - delta)) * n;
+    const Vec3 vrel = (v_centre + cross(wb, arm)) - vw;
+    const double sqrt_m = std::sqrt(r[M * kBlock + t]);
+    // contact_force(), EEPA branch with a fresh normal state (the linear law keeps none)
+    const double vn = dot(vrel, n);
+    const bool inside = delta > 0.0;
+    const Hysteresis h = eepa_branches(c, 0.0, delta, delta);
+    const double beta_n = c.damping_n * sqrt_m;
+    const double f_hys = inside ? h.f_hys : 0.0;
+    const double f_sum = f_hys + beta_n * -vn;
+    const double f_n = inside ? (f_sum < floor ? 0.0 : f_sum) : 0.0;
+    Vec3 F = f_n * n;
+    Vec3 spring = Tangential ? row3(S0x) : Vec3{};
+    if constexpr (Tangential) {
+      const double fct =
+          TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
+      Vec3 ft;
+      tangential_step<true>(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt, ft);
+      F = F + ft;
+    }
+    const Vec3 q = cross(arm, F) + cross(lever, F);
+    o[Mode * kBlock + t] = mode;
+    o[Fx * kBlock + t] = F.x;
+    o[Fy * kBlock + t] = F.y;
+    o[Fz * kBlock + t] = F.z;
+    o[Qx * kBlock + t] = q.x;
+    o[Qy * kBlock + t] = q.y;
+    o[Qz * kBlock + t] = q.z;
+    o[Fn * kBlock + t] = f_n;
+    o[Sx * kBlock + t] = spring.x;
+    o[Sy * kBlock + t] = spring.y;
+    o[Sz * kBlock + t] = spring.z;
+  }
+}
+
+template <bool C, bool T, bool N> void wall_sse2(const WallIn& in) {
+  wall_lanes<C, T, N>(in);
+}
+template <bool C, bool T, bool N> [[gnu::target("avx2")]] void wall_avx2(const WallIn& in) {
+  wall_lanes<C, T, N>(in);
+}
+template <bool C, bool T, bool N> [[gnu::target("avx512f")]] void wall_avx512(const WallIn& in) {
+  wall_lanes<C, T, N>(in);
+}
+
+template <bool C, bool T, bool N> void wall_at(SimdWidth w, const WallIn& in) {
+  switch (w) {
+  case SimdWidth::avx512:
+    wall_avx512<C, T, N>(in);
+    break;
+  case SimdWidth::avx2:
+    wall_avx2<C, T, N>(in);
+    break;
+  default:
+    wall_sse2<C, T, N>(in);
+    break;
+  }
+}
+
+template <bool C> void wall_law_at(SimdWidth w, bool tangential, bool total, const WallIn& in) {
+  if (!tangential)
+    wall_at<C, false, false>(w, in);
+  else if (total)
+    wall_at<C, true, true>(w, in);
+  else
+    wall_at<C, true, false>(w, in);
+}
+
+}  // namespace
+
+bool Solver::wall_batch_takes(std::size_t w) const {
+  if (wall_simd_ == SimdWidth::scalar) return false;
+  const WallLaw& law = sys_.walls.law[w];
+  const WallKind kind = sys_.walls.geometry[w].kind;
+  return law.kind == LawKind::eepa && law.eepa.n_is_one && law.eepa.chi_is_n && !(law.mu_r > 0) &&
+         (kind == WallKind::plane || kind == WallKind::cylinder_inside);
+}
+
+void Solver::wall_batch(std::size_t w) {
+  const auto& W = sys_.walls;
+  const std::size_t nw = W.size();
+  const auto& S = sys_.spheres;
+  const auto& bodies = sys_.bodies;
+  const WallLaw& law = W.law[w];
+  const auto& cand = wall_cand_[w];
+  const BodyRange mine = share(cand.size());
+  std::vector<double>& rows = wall_scratch_[team_slot().me];
+  if (rows.size() < kScratch) rows.resize(kScratch);
+  double* const r = rows.data();
+  double* const o = r + kInRows * kBlock;
+  const WallIn in0{0, r, &law.eepa, &W.geometry[w], Vec3(W.velocity[w]), sys_.dt, o};
+  const bool cylinder = W.geometry[w].kind == WallKind::cylinder_inside;
+  const bool tangential = law.tangential;
+  const bool total = law.eepa.friction_limit == FrictionLimit::total_normal;
+  for (std::size_t b0 = mine.begin; b0 < mine.end; b0 += kBlock) {
+    const std::size_t nb = std::min(kBlock, mine.end - b0);
+    // 1. gather
+    for (std::size_t t = 0; t < nb; ++t) {
+      const std::size_t s = cand[b0 + t];
+      const std::uint32_t b = S.body[s];
+      const auto put3 = [&](int f, const Eigen::Vector3d& v) {
+        r[f * kBlock + t] = v.x();
+        r[(f + 1) * kBlock + t] = v.y();
+        r[(f + 2) * kBlock + t] = v.z();
+      };
+      put3(Px, S.position[s]);
+      r[R * kBlock + t] = S.radius[s];
+      put3(Bx, bodies.position[b]);
+      put3(Vx, vpred_[b]);
+      put3(Wx, wpred_[b]);
+      r[M * kBlock + t] = bodies.mass[b];
+      if (tangential) put3(S0x, wt_[s * nw + w].f_ts);
+    }
+    // 2. the lanes
+    WallIn in = in0;
+    in.count = nb;
+    if (cylinder)
+      wall_law_at<true>(wall_simd_, tangential, total, in);
+    else
+      wall_law_at<false>(wall_simd_, tangential, total, in);
+    // 3. into the slots, in candidate order
+    for (std::size_t t = 0; t < nb; ++t) {
+      const std::size_t s = cand[b0 + t];
+      const std::size_t slot = s * nw + w;
+      const double mode = o[Mode * kBlock + t];
+      if (mode == kScalar) {
+        wall_contact_scalar(w, s);
+        continue;
+      }
+      if (mode == kApart) {
+        if (wtouch_[slot]) {
+          wtouch_[slot] = 0;
+          wt_[slot] = TangentialState{};
+        }
+        continue;
+      }
+      wtouch_[slot] = 1;
+      if (tangential) wt_[slot].f_ts = {o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]};
+      wf_[slot] = {o[Fx * kBlock + t], o[Fy * kBlock + t], o[Fz * kBlock + t]};
+      wtq_[slot] = {o[Qx * kBlock + t], o[Qy * kBlock + t], o[Qz * kBlock + t]};
+      wfn_[slot] = o[Fn * kBlock + t];
+    }
+  }
+}
+
+}  // namespace demkit::ref
