@@ -316,7 +316,9 @@ void Solver::step_team(bool fused) {
 void Solver::step() {
   const long big = static_cast<long>(std::max(nlist_.size(), sys_.bodies.size()));
   if (opt_.threads > 1 && big >= opt_.min_parallel) {
-#pragma omp parallel num_threads(opt_.threads)
+    // Threads bound to places (the cores, by default): an unbound team on this 2-vCPU VM lost
+    // a fifth of its speed in some runs when the OS moved a thread (performance-notes.md).
+#pragma omp parallel num_threads(opt_.threads) proc_bind(close)
     step_team(false);
   } else {
     step_team(true);
