@@ -32,7 +32,9 @@ def ensure_bed(build, tag):
     csv = os.path.join(beds, "rain-%s.csv" % tag)
     meta = csv[:-4] + ".fill.json"
     radius = json.load(open(scene))["walls"][1]["cylinder_inside"]["radius"]
-    if not (os.path.exists(csv) and os.path.exists(meta)):
+    # a bed from before bench_fill wrote the spheres in Morton order is filled again
+    fresh = os.path.exists(csv) and os.path.exists(meta) and json.load(open(meta)).get("order") == "morton"
+    if not fresh:
         print("  filling %s (once; cached in %s)" % (tag, beds), flush=True)
         out = subprocess.run([os.path.join(build, "bench", "bench_fill"), scene, csv], check=True,
                              capture_output=True, text=True).stdout
