@@ -274,8 +274,10 @@ def limit_section(d, peers):
             f"({c['flops_per_sphere_step'] / c['instructions_per_sphere_step']:.2f} flops per instruction) and moves "
             f"{(c['bytes_loaded_per_sphere_step'] + c['bytes_stored_per_sphere_step']) / d['compulsory_bytes_per_sphere_step']:.1f}× "
             "the compulsory bytes through L1, so its cost is instruction count, dependent indexed loads of each "
-            "pair's two spheres and branches; the headroom is in doing less per contact and in vector width "
-            "(the portable build is scalar SSE2)."
+            "pair's two spheres and branches. Caveats: the peak is that of `bench_stream`'s SSE2 loop, while "
+            "the batched pair and wall kernels pick AVX-512 at run time on this CPU (8 lanes: up to 4× that "
+            "peak), and the counts are of the AVX2 path, which callgrind runs because valgrind hides AVX-512; "
+            "so the fraction of the peak the AVX-512 step reaches is lower than the figure above."
             if a["fraction_of_peak_flops"] < 0.5 and a["fraction_of_triad_dram"] < 0.5 else
             "The step is close to a machine limit (see the fractions above)."), ""]
     return L
