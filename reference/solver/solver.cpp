@@ -99,6 +99,9 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
       body_sphere_[fill[S.body[s]]++] = static_cast<std::uint32_t>(s);
   }
 
+  // Spheres numbered body by body (always for sphere scenes): a thread's bodies own one
+  // contiguous range of spheres, which wall_share() uses.
+  spheres_in_body_order_ = std::is_sorted(S.body.begin(), S.body.end());
   moved_by_thread_.assign(static_cast<std::size_t>(opt_.threads), 0);
   refresh_positions(0, ns);
   rebuild_lists(true);

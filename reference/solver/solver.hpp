@@ -153,6 +153,10 @@ private:
   void refresh_positions(std::size_t lo, std::size_t hi);
   void wall_forces();                                      // into the per-slot buffers
   void wall_contact_scalar(std::size_t w, std::size_t s);  // one candidate, every kind and law
+  // This thread's part of a wall's candidate list: the spheres of its own bodies when spheres
+  // are numbered body by body (its slots are then written and gathered by the same thread),
+  // otherwise an even share.
+  BodyRange wall_share(const std::vector<std::uint32_t>& cand) const;
   bool wall_batch_takes(std::size_t w) const;     // plane or cylinder, linear law, no rolling
   void wall_batch(std::size_t w);                 // this thread's candidates of w (wall_batch.cpp)
   void gather_contacts(bool fused, BodyRange r);  // pair slots (unless fused), wall slots
@@ -213,6 +217,7 @@ private:
   std::vector<std::uint32_t> body_pair_start_, body_pair_;
   // Per body, its spheres in ascending order (CSR; clumps only).
   std::vector<std::uint32_t> body_sphere_start_, body_sphere_;
+  bool spheres_in_body_order_ = false;  // S.body non-decreasing
   int moved_ = 0;  // a sphere of some thread's share moved past half a skin (step_team)
   // Per thread, the same flag written by advance_spheres() every step (no reset needed, so the
   // sphere path has no barrier between the drift and the skin test).

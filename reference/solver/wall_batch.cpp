@@ -184,7 +184,7 @@ void Solver::wall_batch(std::size_t w) {
   const auto& bodies = sys_.bodies;
   const WallLaw& law = W.law[w];
   const auto& cand = wall_cand_[w];
-  const BodyRange mine = share(cand.size());
+  const BodyRange mine = wall_share(cand);
   std::vector<double>& rows = wall_scratch_[team_slot().me];
   if (rows.size() < kScratch) rows.resize(kScratch);
   double* const r = rows.data();

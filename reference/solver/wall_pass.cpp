@@ -43,10 +43,23 @@ void Solver::wall_forces() {
       continue;
     }
     const auto& cand = wall_cand_[w];
-    const BodyRange mine = share(cand.size());
+    const BodyRange mine = wall_share(cand);
     for (std::size_t cc = mine.begin; cc < mine.end; ++cc)
       wall_contact_scalar(w, cand[cc]);
   }
+}
+
+BodyRange Solver::wall_share(const std::vector<std::uint32_t>& cand) const {
+  if (team_slot().size == 1) return {0, cand.size()};
+  if (!spheres_in_body_order_) return share(cand.size());
+  const BodyRange b = share(sys_.bodies.size());
+  const auto first_sphere = [&](std::size_t body) -> std::size_t {
+    return feat_.clumps ? body_sphere_start_[body] : body;
+  };
+  // the candidates are ascending sphere numbers
+  const auto lo = std::lower_bound(cand.begin(), cand.end(), first_sphere(b.begin));
+  const auto hi = std::lower_bound(lo, cand.end(), first_sphere(b.end));
+  return {static_cast<std::size_t>(lo - cand.begin()), static_cast<std::size_t>(hi - cand.begin())};
 }
 
 void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
