@@ -144,9 +144,10 @@ def main():
     stream = json.loads(subprocess.run([os.path.join(a.build, "bench", "bench_stream")], check=True,
                                        capture_output=True, text=True).stdout)
     res["machine"] = stream
-    print("  machine: triad %.1f GB/s (1 thread) %.1f GB/s (2); FP peak of this build %.1f GFlop/s (1) %.1f (2)"
-          % (stream["triad_GBps"]["1"], stream["triad_GBps"]["2"], stream["peak_GFlops"]["1"], stream["peak_GFlops"]["2"]),
-          flush=True)
+    print("  machine: triad %.1f GB/s (1 thread) %.1f GB/s (2); FP peak of this build %.1f GFlop/s (1) %.1f (2); "
+          "cache-line round trip between two threads %.0f ns"
+          % (stream["triad_GBps"]["1"], stream["triad_GBps"]["2"], stream["peak_GFlops"]["1"], stream["peak_GFlops"]["2"],
+             stream.get("round_trip_ns", float("nan"))), flush=True)
     if not shutil.which("valgrind"):
         res["error"] = "valgrind not installed"
     else:

@@ -263,7 +263,10 @@ def limit_section(d, peers):
                f"{d['cachegrind']['d1_miss_bytes_per_sphere_step']:.0f} |"] if d.get("cachegrind") else []) + [
          "", f"Machine (`build/bench/bench_stream`, same run): triad {m['triad_GBps']['1']:.1f} GB/s on 1 thread, "
          f"{m['triad_GBps']['2']:.1f} GB/s on 2; floating-point peak of the portable (SSE2) build "
-         f"{m['peak_GFlops']['1']:.1f} GFlop/s on 1 thread, {m['peak_GFlops']['2']:.1f} on 2.", "",
+         f"{m['peak_GFlops']['1']:.1f} GFlop/s on 1 thread, {m['peak_GFlops']['2']:.1f} on 2"
+         + (f"; a cache line's round trip between the two threads {m['round_trip_ns']:.0f} ns (what a two-thread "
+            "step pays, in part overlapped, for each line the other thread wrote last)" if "round_trip_ns" in m else "")
+         + ".", "",
          f"At the measured {d['sphere_steps_per_s']:.3g} sphere-steps/s (1 thread, same run): "
          f"{a['GFlops']:.2f} GFlop/s = **{100 * a['fraction_of_peak_flops']:.0f} % of the FP peak**; DRAM traffic "
          f"{a['dram_GBps']:.3f} GB/s = **{100 * a['fraction_of_triad_dram']:.1f} % of the triad bandwidth** (the bed's working "
