@@ -30,6 +30,7 @@
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
 #include "reference/solver/share.hpp"
+#include "reference/solver/simd_dispatch.hpp"
 #include "reference/solver/solver.hpp"
 
 namespace demkit::ref {
@@ -242,30 +243,10 @@ template <bool Clumps, bool Tangential> void pack_block(const PackIn& p) {
   }
 }
 
-// One function per instruction set (chosen once by Solver::select_kernels); the body is the same.
-template <bool C, bool T, bool N> void law_sse2(const BatchIn& in) {
-  law_lanes<C, T, N>(in);
-}
-template <bool C, bool T, bool N> [[gnu::target("avx2")]] void law_avx2(const BatchIn& in) {
-  law_lanes<C, T, N>(in);
-}
-template <bool C, bool T, bool N> [[gnu::target("avx512f")]] void law_avx512(const BatchIn& in) {
-  law_lanes<C, T, N>(in);
-}
-
-template <bool C, bool T, bool N> void law_at(SimdWidth w, const BatchIn& in) {
-  switch (w) {
-  case SimdWidth::avx512:
-    law_avx512<C, T, N>(in);
-    break;
-  case SimdWidth::avx2:
-    law_avx2<C, T, N>(in);
-    break;
-  default:
-    law_sse2<C, T, N>(in);
-    break;
-  }
-}
+// The law for one combination of features, for simd::run_at (one copy per vector width).
+template <bool C, bool T, bool N> struct Law {
+  [[gnu::always_inline]] static void run(const BatchIn& in) { law_lanes<C, T, N>(in); }
+};
 
 }  // namespace
 
@@ -372,9 +353,9 @@ void Solver::pair_batch() {
          reinterpret_cast<const double*>(pt), scratch.in.data(), kBlock});
     const BatchIn in{nb, scratch.in.data(), &law.eepa, sys_.dt, scratch.out.data(), kBlock};
     if (law.eepa.friction_limit == FrictionLimit::total_normal)
-      law_at<Clumps, Tangential, true>(simd_, in);
+      simd::run_at<Law<Clumps, Tangential, true>>(simd_, in);
     else
-      law_at<Clumps, Tangential, false>(simd_, in);
+      simd::run_at<Law<Clumps, Tangential, false>>(simd_, in);
 
     // C. write back and sum, in pair order.
     for (std::size_t t = 0; t < nb; ++t) {

@@ -182,7 +182,7 @@ private:
   SimdWidth wall_simd_ = SimdWidth::scalar;        // scalar: every wall by the general path
   std::vector<std::vector<double>> wall_scratch_;  // per thread: the batched wall pass's rows
   // Per thread: the compact list of its touching pairs and the law's output rows (pair_batch).
-  struct alignas(64) PairScratch {  // one per thread, on cache lines of its own
+  struct alignas(64) PairScratch {        // one per thread, on cache lines of its own
     std::vector<std::uint32_t> list;      // compact list of touching pairs
     std::vector<std::uint8_t> sides;      // owner mode: own bodies of each (1: first, 2: second)
     std::vector<double> in;               // the batched law's input rows of a block (pack_block)

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "reference/contact/vec3.hpp"
+#include "reference/solver/simd_dispatch.hpp"
 #include "reference/solver/solver.hpp"
 
 namespace demkit::ref {
@@ -86,26 +87,9 @@ template <bool Rolling, bool Check>
   return moved != 0;
 }
 
-template <bool R, bool C> bool sphere_sse2(const SphereIn& in) {
-  return sphere_lanes<R, C>(in);
-}
-template <bool R, bool C> [[gnu::target("avx2")]] bool sphere_avx2(const SphereIn& in) {
-  return sphere_lanes<R, C>(in);
-}
-template <bool R, bool C> [[gnu::target("avx512f")]] bool sphere_avx512(const SphereIn& in) {
-  return sphere_lanes<R, C>(in);
-}
-
-template <bool R, bool C> bool sphere_at(SimdWidth w, const SphereIn& in) {
-  switch (w) {
-  case SimdWidth::avx512:
-    return sphere_avx512<R, C>(in);
-  case SimdWidth::avx2:
-    return sphere_avx2<R, C>(in);
-  default:
-    return sphere_sse2<R, C>(in);
-  }
-}
+template <bool R, bool C> struct Spheres {
+  [[gnu::always_inline]] static bool run(const SphereIn& in) { return sphere_lanes<R, C>(in); }
+};
 
 // The second half-kick, isotropic (kick() of rigid_body.cpp): v += (h / m) F, w += (h / I) T.
 [[gnu::always_inline]] inline void kick_lanes(const SphereIn& in) {
@@ -127,15 +111,9 @@ template <bool R, bool C> bool sphere_at(SimdWidth w, const SphereIn& in) {
   }
 }
 
-void kick_sse2(const SphereIn& in) {
-  kick_lanes(in);
-}
-[[gnu::target("avx2")]] void kick_avx2(const SphereIn& in) {
-  kick_lanes(in);
-}
-[[gnu::target("avx512f")]] void kick_avx512(const SphereIn& in) {
-  kick_lanes(in);
-}
+struct Kick {
+  [[gnu::always_inline]] static void run(const SphereIn& in) { kick_lanes(in); }
+};
 
 SphereIn sphere_in(BodyArrays& B, std::vector<Eigen::Vector3d>& force,
                    std::vector<Eigen::Vector3d>& torque, double dt, BodyRange r) {
@@ -159,17 +137,7 @@ SphereIn sphere_in(BodyArrays& B, std::vector<Eigen::Vector3d>& force,
 
 void Solver::kick_spheres(BodyRange r) {
   const SphereIn in = sphere_in(sys_.bodies, force_, torque_, sys_.dt, r);
-  switch (simd_) {
-  case SimdWidth::avx512:
-    kick_avx512(in);
-    break;
-  case SimdWidth::avx2:
-    kick_avx2(in);
-    break;
-  default:
-    kick_sse2(in);
-    break;
-  }
+  simd::run_at<Kick>(simd_, in);
 }
 
 bool Solver::advance_spheres(BodyRange r) {
@@ -191,9 +159,11 @@ bool Solver::advance_spheres(BodyRange r) {
   const bool rolling = !roll_stop_.empty();
   bool moved;
   if (rolling)
-    moved = built ? sphere_at<true, true>(w, in) : sphere_at<true, false>(w, in);
+    moved = built ? simd::run_at<Spheres<true, true>>(w, in)
+                  : simd::run_at<Spheres<true, false>>(w, in);
   else
-    moved = built ? sphere_at<false, true>(w, in) : sphere_at<false, false>(w, in);
+    moved = built ? simd::run_at<Spheres<false, true>>(w, in)
+                  : simd::run_at<Spheres<false, false>>(w, in);
   return moved || !built;
 }
 

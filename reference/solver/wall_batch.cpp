@@ -22,6 +22,7 @@
 #include "reference/contact/tangential.hpp"
 #include "reference/contact/vec3.hpp"
 #include "reference/solver/share.hpp"
+#include "reference/solver/simd_dispatch.hpp"
 #include "reference/solver/solver.hpp"
 
 namespace demkit::ref {
@@ -134,28 +135,11 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
   }
 }
 
-template <bool C, bool T, bool N> void wall_sse2(const WallIn& in) {
-  wall_lanes<C, T, N>(in);
-}
-template <bool C, bool T, bool N> [[gnu::target("avx2")]] void wall_avx2(const WallIn& in) {
-  wall_lanes<C, T, N>(in);
-}
-template <bool C, bool T, bool N> [[gnu::target("avx512f")]] void wall_avx512(const WallIn& in) {
-  wall_lanes<C, T, N>(in);
-}
-
+template <bool C, bool T, bool N> struct Walls {
+  [[gnu::always_inline]] static void run(const WallIn& in) { wall_lanes<C, T, N>(in); }
+};
 template <bool C, bool T, bool N> void wall_at(SimdWidth w, const WallIn& in) {
-  switch (w) {
-  case SimdWidth::avx512:
-    wall_avx512<C, T, N>(in);
-    break;
-  case SimdWidth::avx2:
-    wall_avx2<C, T, N>(in);
-    break;
-  default:
-    wall_sse2<C, T, N>(in);
-    break;
-  }
+  simd::run_at<Walls<C, T, N>>(w, in);
 }
 
 template <bool C> void wall_law_at(SimdWidth w, bool tangential, bool total, const WallIn& in) {
