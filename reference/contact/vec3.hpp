@@ -69,6 +69,18 @@ struct Vec3 {
   p[3 * i + 2] = a.z;
 }
 // Read and add in place to an Eigen vector's storage.
+// Rows of a structure-of-arrays block (the batched kernels): quantity f of lane t is
+// p[f * cap + t], and a Vec3 takes rows f, f + 1 and f + 2.
+[[gnu::always_inline]] inline Vec3 row3(const double* p, std::size_t cap, int f, std::size_t t) {
+  return {p[f * cap + t], p[(f + 1) * cap + t], p[(f + 2) * cap + t]};
+}
+[[gnu::always_inline]] inline void put_row3(double* p, std::size_t cap, int f, std::size_t t,
+                                            const Vec3& a) {
+  p[f * cap + t] = a.x;
+  p[(f + 1) * cap + t] = a.y;
+  p[(f + 2) * cap + t] = a.z;
+}
+
 [[gnu::always_inline]] inline Vec3 load(const Eigen::Vector3d& v) {
   const double* p = v.data();
   return {p[0], p[1], p[2]};

@@ -127,25 +127,22 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
   const double* const r = in.rows;
 #pragma omp simd
   for (std::size_t t = 0; t < in.count; ++t) {
-    const auto row3 = [&](int f) {
-      return Vec3{r[f * cap + t], r[(f + 1) * cap + t], r[(f + 2) * cap + t]};
-    };
-    const Vec3 d = row3(Dx);
+    const Vec3 d = row3(r, cap, Dx, t);
     const double dist2 = norm2(d);
     const double ri = r[Ri * cap + t], rj = r[Rj * cap + t], rs = ri + rj;
     const double dist = std::sqrt(dist2);
     const Vec3 n = d * (1.0 / dist);
     const double delta = rs - dist;
-    const Vec3 vi = row3(Vix);
-    const Vec3 vj = row3(Vjx);
-    const Vec3 wi = row3(Wix);
-    const Vec3 wj = row3(Wjx);
+    const Vec3 vi = row3(r, cap, Vix, t);
+    const Vec3 vj = row3(r, cap, Vjx, t);
+    const Vec3 wi = row3(r, cap, Wix, t);
+    const Vec3 wj = row3(r, cap, Wjx, t);
     // Levers: clumps from the contact point (the middle of the overlap) to each body centre;
     // spheres fold both spin terms into one cross product with -ai n and +aj n.
     const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
-    const Vec3 cp = Clumps ? row3(Pjx) + (rj - 0.5 * delta) * n : Vec3{};
-    const Vec3 li = Clumps ? cp - row3(Bix) : Vec3{};
-    const Vec3 lj = Clumps ? cp - row3(Bjx) : Vec3{};
+    const Vec3 cp = Clumps ? row3(r, cap, Pjx, t) + (rj - 0.5 * delta) * n : Vec3{};
+    const Vec3 li = Clumps ? cp - row3(r, cap, Bix, t) : Vec3{};
+    const Vec3 lj = Clumps ? cp - row3(r, cap, Bjx, t) : Vec3{};
     const Vec3 vrel = Clumps ? (vi + cross(wi, li)) - (vj + cross(wj, lj))
                              : (vi - vj) - cross(ai * wi + aj * wj, n);
     const double sqrt_m = r[SqM * cap + t];
@@ -163,29 +160,21 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     // friction_limit() and tangential_step() (tangential.hpp)
     const double fct =
         TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
-    Vec3 spring = Tangential ? row3(S0x) : Vec3{};
+    Vec3 spring = Tangential ? row3(r, cap, S0x, t) : Vec3{};
     Vec3 ft;
     tangential_step<true>(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt, ft);
     const Vec3 F = Tangential ? Fnormal + ft : Fnormal;
     const Vec3 cn = cross(n, F);
     const Vec3 ti = Clumps ? cross(li, F) : (-ai) * cn;
     const Vec3 tj = Clumps ? -cross(lj, F) : (-aj) * cn;
-    o[Fx * cap + t] = F.x;
-    o[Fy * cap + t] = F.y;
-    o[Fz * cap + t] = F.z;
-    o[Tix * cap + t] = ti.x;
-    o[Tiy * cap + t] = ti.y;
-    o[Tiz * cap + t] = ti.z;
-    o[Tjx * cap + t] = tj.x;
-    o[Tjy * cap + t] = tj.y;
-    o[Tjz * cap + t] = tj.z;
+    put_row3(o, cap, Fx, t, F);
+    put_row3(o, cap, Tix, t, ti);
+    put_row3(o, cap, Tjx, t, tj);
     o[Fn * cap + t] = f_n;
     o[Fhys * cap + t] = f_hys;
     o[Dpn * cap + t] = dpn_new;
     if constexpr (Tangential) {
-      o[Sx * cap + t] = spring.x;
-      o[Sy * cap + t] = spring.y;
-      o[Sz * cap + t] = spring.z;
+      put_row3(o, cap, Sx, t, spring);
     }
     o[ArmI * cap + t] = Clumps ? std::sqrt(norm2(li)) : ai;
     o[ArmJ * cap + t] = Clumps ? std::sqrt(norm2(lj)) : aj;
@@ -215,30 +204,25 @@ struct PackIn {
 template <bool Clumps, bool Tangential> void pack_block(const PackIn& p) {
   double* const r = p.rows;
   const std::size_t cap = p.cap;
-  const auto row3 = [&](int f, std::size_t t, const Vec3& a) {
-    r[f * cap + t] = a.x;
-    r[(f + 1) * cap + t] = a.y;
-    r[(f + 2) * cap + t] = a.z;
-  };
   for (std::size_t t = 0; t < p.count; ++t) {
     const std::uint32_t k = p.list[t];
     const std::uint32_t i = p.first[k], j = p.second[k];
     const std::uint32_t bi = Clumps ? p.body[i] : i, bj = Clumps ? p.body[j] : j;
     const Vec3 pj = at3(p.pos, j);
-    row3(Dx, t, at3(p.pos, i) - pj);
+    put_row3(r, cap, Dx, t, at3(p.pos, i) - pj);
     r[Ri * cap + t] = p.rad[i];
     r[Rj * cap + t] = p.rad[j];
-    row3(Vix, t, at3(p.vpred, bi));
-    row3(Vjx, t, at3(p.vpred, bj));
-    row3(Wix, t, at3(p.wpred, bi));
-    row3(Wjx, t, at3(p.wpred, bj));
+    put_row3(r, cap, Vix, t, at3(p.vpred, bi));
+    put_row3(r, cap, Vjx, t, at3(p.vpred, bj));
+    put_row3(r, cap, Wix, t, at3(p.wpred, bi));
+    put_row3(r, cap, Wjx, t, at3(p.wpred, bj));
     r[SqM * cap + t] = p.sqrt_mstar[k];
     r[Dp0 * cap + t] = p.pn[k];
-    if constexpr (Tangential) row3(S0x, t, at3(p.pt, k));
+    if constexpr (Tangential) put_row3(r, cap, S0x, t, at3(p.pt, k));
     if constexpr (Clumps) {
-      row3(Pjx, t, pj);
-      row3(Bix, t, at3(p.bpos, bi));
-      row3(Bjx, t, at3(p.bpos, bj));
+      put_row3(r, cap, Pjx, t, pj);
+      put_row3(r, cap, Bix, t, at3(p.bpos, bi));
+      put_row3(r, cap, Bjx, t, at3(p.bpos, bj));
     }
   }
 }

@@ -67,10 +67,7 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
   double* const o = in.out;
 #pragma omp simd
   for (std::size_t t = 0; t < in.count; ++t) {
-    const auto row3 = [&](int f) {
-      return Vec3{r[f * kBlock + t], r[(f + 1) * kBlock + t], r[(f + 2) * kBlock + t]};
-    };
-    const Vec3 x = row3(Px);
+    const Vec3 x = row3(r, kBlock, Px, t);
     const double rad = r[R * kBlock + t];
     const Vec3 rel = x - gp;
     // wall_contact(): plane_contact() or cylinder_inside_contact(), after surely_apart()
@@ -97,9 +94,9 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
       n = gn;
     }
     // wall_contact_force(): the sphere centre's velocity, the arm, the relative velocity
-    const Vec3 lever = x - row3(Bx);
-    const Vec3 wb = row3(Wx);
-    const Vec3 v_centre = row3(Vx) + cross(wb, lever);
+    const Vec3 lever = x - row3(r, kBlock, Bx, t);
+    const Vec3 wb = row3(r, kBlock, Wx, t);
+    const Vec3 v_centre = row3(r, kBlock, Vx, t) + cross(wb, lever);
     const Vec3 arm = (-(rad - delta)) * n;
     const Vec3 vrel = (v_centre + cross(wb, arm)) - vw;
     const double sqrt_m = std::sqrt(r[M * kBlock + t]);
@@ -112,7 +109,7 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
     const double f_sum = f_hys + beta_n * -vn;
     const double f_n = inside ? (f_sum < floor ? 0.0 : f_sum) : 0.0;
     Vec3 F = f_n * n;
-    Vec3 spring = Tangential ? row3(S0x) : Vec3{};
+    Vec3 spring = Tangential ? row3(r, kBlock, S0x, t) : Vec3{};
     if constexpr (Tangential) {
       const double fct =
           TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
@@ -122,16 +119,10 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
     }
     const Vec3 q = cross(arm, F) + cross(lever, F);
     o[Mode * kBlock + t] = mode;
-    o[Fx * kBlock + t] = F.x;
-    o[Fy * kBlock + t] = F.y;
-    o[Fz * kBlock + t] = F.z;
-    o[Qx * kBlock + t] = q.x;
-    o[Qy * kBlock + t] = q.y;
-    o[Qz * kBlock + t] = q.z;
+    put_row3(o, kBlock, Fx, t, F);
+    put_row3(o, kBlock, Qx, t, q);
     o[Fn * kBlock + t] = f_n;
-    o[Sx * kBlock + t] = spring.x;
-    o[Sy * kBlock + t] = spring.y;
-    o[Sz * kBlock + t] = spring.z;
+    put_row3(o, kBlock, Sx, t, spring);
   }
 }
 
@@ -183,18 +174,13 @@ void Solver::wall_batch(std::size_t w) {
     for (std::size_t t = 0; t < nb; ++t) {
       const std::size_t s = cand[b0 + t];
       const std::uint32_t b = S.body[s];
-      const auto put3 = [&](int f, const Eigen::Vector3d& v) {
-        r[f * kBlock + t] = v.x();
-        r[(f + 1) * kBlock + t] = v.y();
-        r[(f + 2) * kBlock + t] = v.z();
-      };
-      put3(Px, S.position[s]);
+      put_row3(r, kBlock, Px, t, Vec3(S.position[s]));
       r[R * kBlock + t] = S.radius[s];
-      put3(Bx, bodies.position[b]);
-      put3(Vx, vpred_[b]);
-      put3(Wx, wpred_[b]);
+      put_row3(r, kBlock, Bx, t, Vec3(bodies.position[b]));
+      put_row3(r, kBlock, Vx, t, Vec3(vpred_[b]));
+      put_row3(r, kBlock, Wx, t, Vec3(wpred_[b]));
       r[M * kBlock + t] = bodies.mass[b];
-      if (tangential) put3(S0x, wt_[s * nw + w].f_ts);
+      if (tangential) put_row3(r, kBlock, S0x, t, Vec3(wt_[s * nw + w].f_ts));
     }
     // 2. the lanes
     WallIn in = in0;
