@@ -197,10 +197,7 @@ void Solver::build_wall_candidates() {
       }
   }
   for (std::size_t slot = 0; slot < ns * nw; ++slot)
-    if (wtouch_[slot] && !cand[slot]) {  // cannot happen with a valid skin; keep the state clean
-      wtouch_[slot] = 0;
-      wt_[slot] = TangentialState{};
-    }
+    if (!cand[slot]) end_wall_contact(slot);  // cannot happen with a valid skin; keep it clean
 }
 
 bool Solver::walls_moved_past_half_skin() const {

@@ -153,6 +153,7 @@ private:
   void refresh_positions(std::size_t lo, std::size_t hi);
   void wall_forces();                                      // into the per-slot buffers
   void wall_contact_scalar(std::size_t w, std::size_t s);  // one candidate, every kind and law
+  void end_wall_contact(std::size_t slot);  // not touching: slot and its history cleared
   // This thread's part of a wall's candidate list: the spheres of its own bodies when spheres
   // are numbered body by body (its slots are then written and gathered by the same thread),
   // otherwise an even share.

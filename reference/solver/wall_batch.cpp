@@ -129,17 +129,13 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
 template <bool C, bool T, bool N> struct Walls {
   [[gnu::always_inline]] static void run(const WallIn& in) { wall_lanes<C, T, N>(in); }
 };
-template <bool C, bool T, bool N> void wall_at(SimdWidth w, const WallIn& in) {
-  simd::run_at<Walls<C, T, N>>(w, in);
-}
-
 template <bool C> void wall_law_at(SimdWidth w, bool tangential, bool total, const WallIn& in) {
   if (!tangential)
-    wall_at<C, false, false>(w, in);
+    simd::run_at<Walls<C, false, false>>(w, in);
   else if (total)
-    wall_at<C, true, true>(w, in);
+    simd::run_at<Walls<C, true, true>>(w, in);
   else
-    wall_at<C, true, false>(w, in);
+    simd::run_at<Walls<C, true, false>>(w, in);
 }
 
 }  // namespace
@@ -199,10 +195,7 @@ void Solver::wall_batch(std::size_t w) {
         continue;
       }
       if (mode == kApart) {
-        if (wtouch_[slot]) {
-          wtouch_[slot] = 0;
-          wt_[slot] = TangentialState{};
-        }
+        end_wall_contact(slot);
         continue;
       }
       wtouch_[slot] = 1;

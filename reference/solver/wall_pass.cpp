@@ -62,6 +62,14 @@ BodyRange Solver::wall_share(const std::vector<std::uint32_t>& cand) const {
   return {static_cast<std::size_t>(lo - cand.begin()), static_cast<std::size_t>(hi - cand.begin())};
 }
 
+void Solver::end_wall_contact(std::size_t slot) {
+  // A sphere that has left its wall: the contact and its history end (SPEC §1).
+  if (wtouch_[slot]) {
+    wtouch_[slot] = 0;
+    wt_[slot] = TangentialState{};
+  }
+}
+
 void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
   // The contact of sphere s with wall w into its slot (the general path: every wall kind and law).
   const auto& W = sys_.walls;
@@ -72,18 +80,12 @@ void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
   const std::uint32_t b = S.body[s];
   const std::size_t slot = s * nw + w;
   if (surely_apart(W.geometry[w], S.position[s], S.radius[s])) {
-    if (wtouch_[slot]) {
-      wtouch_[slot] = 0;
-      wt_[slot] = TangentialState{};
-    }
+    end_wall_contact(slot);
     return;
   }
   const WallContact c = W.contact(w, S.position[s], S.radius[s]);
   if (!c.touching) {
-    if (wtouch_[slot]) {
-      wtouch_[slot] = 0;
-      wt_[slot] = TangentialState{};
-    }
+    end_wall_contact(slot);
     return;
   }
   wtouch_[slot] = 1;
