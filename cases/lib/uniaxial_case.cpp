@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -129,6 +130,12 @@ const char* const kLevelFields[] = {"sigma_u",
                                     "H_sigma1"};
 // The quantities a golden holds (regression values with the seeds' scatter).
 const char* const kGoldenFields[] = {"sigma_u", "strain_at_peak", "porosity_c", "Z_peak"};
+
+// One seed: strain_at_peak is neither in the golden nor among the checked quantities (see the
+// golden's "one_seed" note); the run and the golden writer both ask here.
+bool golden_holds(const char* field, std::size_t seeds) {
+  return seeds > 1 || std::strcmp(field, "strain_at_peak") != 0;
+}
 
 }  // namespace
 
@@ -446,7 +453,9 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
     e["peak_reached"] = reached;
     e["stop_reason"] = reasons;
     for (const char* f : kGoldenFields)
-      r.quantities.push_back({std::string(f) + "@" + kpa_name(p.sigma1[i]), e[f]["mean"], nullptr});
+      if (golden_holds(f, p.seeds.size()))
+        r.quantities.push_back(
+            {std::string(f) + "@" + kpa_name(p.sigma1[i]), e[f]["mean"], nullptr});
     ffs.push_back(e);
   }
   result["flow_function"] = ffs;
@@ -506,8 +515,6 @@ json uniaxial_golden_from_result(const Case& c, const UniaxialSpec& s, const jso
                     "the physics, not of the packing)",
                     n, st["per_seed"].dump().c_str(), s.golden_k, st["sd"].get<double>());
       e["why"] = why;
-    } else if (name.rfind("strain_at_peak", 0) == 0) {
-      return;  // see the golden's "one_seed" note
     } else {
       e["rel_tol"] = 0.1;
       e["why"] = "regression value of one seed (" + st["per_seed"].dump() +
@@ -518,7 +525,8 @@ json uniaxial_golden_from_result(const Case& c, const UniaxialSpec& s, const jso
   add("fill_porosity", res["fill_porosity"]);
   for (const auto& e : res["flow_function"])
     for (const char* f : kGoldenFields)
-      add(std::string(f) + "@" + kpa_name(e["sigma1"].get<double>()), e[f]);
+      if (golden_holds(f, n))
+        add(std::string(f) + "@" + kpa_name(e["sigma1"].get<double>()), e[f]);
   json g;
   g["case"] = c.id;
   g["quantities"] = qs;
