@@ -133,8 +133,9 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     const double dist = std::sqrt(dist2);
     const Vec3 n = d * (1.0 / dist);
     const double delta = rs - dist;
+    // Spheres: the Vix rows hold vi - vj (pack_block), the Vjx rows are not written.
     const Vec3 vi = row3(r, cap, Vix, t);
-    const Vec3 vj = row3(r, cap, Vjx, t);
+    const Vec3 vj = Clumps ? row3(r, cap, Vjx, t) : Vec3{};
     const Vec3 wi = row3(r, cap, Wix, t);
     const Vec3 wj = row3(r, cap, Wjx, t);
     // Levers: clumps from the contact point (the middle of the overlap) to each body centre;
@@ -143,8 +144,8 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     const Vec3 cp = Clumps ? row3(r, cap, Pjx, t) + (rj - 0.5 * delta) * n : Vec3{};
     const Vec3 li = Clumps ? cp - row3(r, cap, Bix, t) : Vec3{};
     const Vec3 lj = Clumps ? cp - row3(r, cap, Bjx, t) : Vec3{};
-    const Vec3 vrel = Clumps ? (vi + cross(wi, li)) - (vj + cross(wj, lj))
-                             : (vi - vj) - cross(ai * wi + aj * wj, n);
+    const Vec3 vrel =
+        Clumps ? (vi + cross(wi, li)) - (vj + cross(wj, lj)) : vi - cross(ai * wi + aj * wj, n);
     const double sqrt_m = r[SqM * cap + t];
     const double vn = dot(vrel, n);
     // eepa_normal() with n = chi = 1 (eepa.hpp); delta <= 0 (a rounding case) ends the contact.
@@ -212,8 +213,12 @@ template <bool Clumps, bool Tangential> void pack_block(const PackIn& p) {
     put_row3(r, cap, Dx, t, at3(p.pos, i) - pj);
     r[Ri * cap + t] = p.rad[i];
     r[Rj * cap + t] = p.rad[j];
-    put_row3(r, cap, Vix, t, at3(p.vpred, bi));
-    put_row3(r, cap, Vjx, t, at3(p.vpred, bj));
+    if constexpr (Clumps) {
+      put_row3(r, cap, Vix, t, at3(p.vpred, bi));
+      put_row3(r, cap, Vjx, t, at3(p.vpred, bj));
+    } else {  // the law's vi - vj, formed here once
+      put_row3(r, cap, Vix, t, at3(p.vpred, bi) - at3(p.vpred, bj));
+    }
     put_row3(r, cap, Wix, t, at3(p.wpred, bi));
     put_row3(r, cap, Wjx, t, at3(p.wpred, bj));
     r[SqM * cap + t] = p.sqrt_mstar[k];
@@ -290,6 +295,7 @@ void Solver::pair_batch() {
   double* const pfhys = pfhys_.data();
   const Eigen::Vector3d* const pos = S.position.data();
   const double* const rad = S.radius.data();
+  const double* const rs2 = pair_rs2_.data();  // (ri + rj)^2 per pair
 
   const double* const o = scratch.out.data();
   Eigen::Vector3d* const force = force_.data();
@@ -308,8 +314,7 @@ void Solver::pair_batch() {
       const std::uint8_t side = Owner ? scratch.own_sides[e] : 3;
       const std::uint32_t i = first[k], j = second[k];
       const Vec3 d = load(pos[i]) - load(pos[j]);
-      const double rs = rad[i] + rad[j];
-      const bool touch = !(norm2(d) >= rs * rs);  // as pair_forces(): NaN counts as touching
+      const bool touch = !(norm2(d) >= rs2[k]);  // as pair_forces(): NaN counts as touching
       list[nb] = k;
       sides[nb] = side;
       nb += touch;

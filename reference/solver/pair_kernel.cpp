@@ -49,14 +49,19 @@ void Solver::select_kernels() {
 }
 
 void Solver::cache_pair_masses() {
-  // sqrt(m*) of every listed pair (the dashpots scale with it); body masses never change.
+  // sqrt(m*) of every listed pair (the dashpots scale with it; body masses never change) and
+  // (ri + rj)^2 (the batched kernel's touching test, no radius load per pair).
   const auto first = nlist_.first(), second = nlist_.second();
   const auto& B = sys_.spheres.body;
+  const auto& rad = sys_.spheres.radius;
   const auto& inv = sys_.bodies.inv_mass;
   pair_sqrt_mstar_.resize(nlist_.size());
+  pair_rs2_.resize(nlist_.size());
   for (std::size_t k = 0; k < nlist_.size(); ++k) {
     const double inv_sum = inv[B[first[k]]] + inv[B[second[k]]];
     pair_sqrt_mstar_[k] = inv_sum > 0 ? std::sqrt(1.0 / inv_sum) : 0.0;
+    const double rs = rad[first[k]] + rad[second[k]];
+    pair_rs2_[k] = rs * rs;
   }
 }
 

@@ -26,9 +26,11 @@ inline TeamSlot team_slot() {
 
 // [begin, end): contiguous, in thread order, the same in every phase (so a thread keeps its
 // bodies from the kick to the gather). Outside a parallel region: everything.
+inline BodyRange share(std::size_t n, TeamSlot slot) {
+  return {n * slot.me / slot.size, n * (slot.me + 1) / slot.size};
+}
 inline BodyRange share(std::size_t n) {
-  const auto [t, nt] = team_slot();
-  return {n * t / nt, n * (t + 1) / nt};
+  return share(n, team_slot());
 }
 
 }  // namespace demkit::ref

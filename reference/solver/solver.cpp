@@ -302,6 +302,10 @@ void Solver::step_team(bool fused) {
     (this->*pair_stored_)();
   }
   wall_forces();
+  // Wall loads: thread 0 adds its own contacts now (its slots are in its cache), the last thread
+  // the others' after the barrier (one thread: all at the end).
+  const auto [me, team] = team_slot();
+  if (me == 0 && team > 1) add_wall_loads(0, 1, team);
 #pragma omp barrier
   if (!fused && owner_mode_) apply_deferred_history();
   gather_contacts(fused || owner_mode_, bodies);
@@ -309,8 +313,10 @@ void Solver::step_team(bool fused) {
     kick_spheres(bodies);
   else
     verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
-#pragma omp single nowait
-  add_wall_loads();
+  if (team == 1)
+    add_wall_loads();
+  else if (me == team - 1)
+    add_wall_loads(1, team, team);
 }
 
 void Solver::step() {

@@ -39,6 +39,7 @@
 #include "reference/contact/tangential.hpp"
 #include "reference/neighbor/history.hpp"
 #include "reference/neighbor/neighbor_list.hpp"
+#include "reference/solver/share.hpp"
 #include "reference/solver/system.hpp"
 
 namespace demkit::ref {
@@ -157,12 +158,19 @@ private:
   // This thread's part of a wall's candidate list: the spheres of its own bodies when spheres
   // are numbered body by body (its slots are then written and gathered by the same thread),
   // otherwise an even share.
-  BodyRange wall_share(const std::vector<std::uint32_t>& cand) const;
+  BodyRange wall_share(const std::vector<std::uint32_t>& cand, TeamSlot slot) const;
+  BodyRange wall_share(const std::vector<std::uint32_t>& cand) const {
+    return wall_share(cand, team_slot());
+  }
   bool wall_batch_takes(std::size_t w) const;     // plane or cylinder, linear law, no rolling
   void wall_batch(std::size_t w);                 // this thread's candidates of w (wall_batch.cpp)
   void gather_contacts(bool fused, BodyRange r);  // pair slots (unless fused), wall slots
-  void add_wall_loads();                          // one thread: wall by wall, sphere order
-  void compute_forces();                          // all phases on one thread (construction)
+  // Wall loads, wall by wall in sphere order, of the candidates that threads [from, to) of a
+  // team of `team` take in the wall pass (wall_share): thread 0 adds its own at once, the last
+  // thread the rest after the barrier, so the sums keep the one-thread order.
+  void add_wall_loads(std::size_t from, std::size_t to, std::size_t team);
+  void add_wall_loads() { add_wall_loads(0, 1, 1); }  // every candidate (one thread)
+  void compute_forces();                              // all phases on one thread (construction)
   void rebuild_lists(bool neighbours);
   void after_neighbor_build();  // pair buffers, sqrt(m*), per-body pair lists
   void build_wall_candidates();
@@ -209,6 +217,7 @@ private:
   std::vector<TangentialState> pt_, pt_scratch_;
   std::vector<Eigen::Vector3d> pf_, pti_, ptj_;  // per pair: force on first, torques on both bodies
   std::vector<double> pair_sqrt_mstar_;          // per pair: sqrt(m*), cached at each build
+  std::vector<double> pair_rs2_;                 // per pair: (ri + rj)^2, cached at each build
   std::vector<double> pfn_, pfhys_, pfn_scratch_;          // per pair: f_n, f_hys (0 when apart)
   std::vector<std::uint8_t> touching_, touching_scratch_;  // per pair: in contact
   std::vector<Eigen::Vector3d> vpred_, wpred_;             // predicted body velocities and spins

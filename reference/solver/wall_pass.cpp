@@ -49,10 +49,10 @@ void Solver::wall_forces() {
   }
 }
 
-BodyRange Solver::wall_share(const std::vector<std::uint32_t>& cand) const {
-  if (team_slot().size == 1) return {0, cand.size()};
-  if (!spheres_in_body_order_) return share(cand.size());
-  const BodyRange b = share(sys_.bodies.size());
+BodyRange Solver::wall_share(const std::vector<std::uint32_t>& cand, TeamSlot slot) const {
+  if (slot.size == 1) return {0, cand.size()};
+  if (!spheres_in_body_order_) return share(cand.size(), slot);
+  const BodyRange b = share(sys_.bodies.size(), slot);
   const auto first_sphere = [&](std::size_t body) -> std::size_t {
     return feat_.clumps ? body_sphere_start_[body] : body;
   };
@@ -164,14 +164,18 @@ void Solver::gather_contacts(bool fused, BodyRange r) {
   }
 }
 
-void Solver::add_wall_loads() {
-  // Wall loads take the wall contacts wall by wall, in sphere order, on one thread.
+void Solver::add_wall_loads(std::size_t from, std::size_t to, std::size_t team) {
+  // The shares of threads from, from + 1, ... are consecutive runs of each wall's (ascending)
+  // candidate list, so adding them in thread order is adding in sphere order.
   auto& W = sys_.walls;
   const std::size_t nw = W.size();
   for (std::size_t w = 0; w < nw; ++w) {
     if (!W.active[w]) continue;
-    for (const std::uint32_t s : wall_cand_[w]) {
-      const std::size_t slot = s * nw + w;
+    const auto& cand = wall_cand_[w];
+    const std::size_t lo = wall_share(cand, {from, team}).begin;
+    const std::size_t hi = wall_share(cand, {to - 1, team}).end;
+    for (std::size_t c = lo; c < hi; ++c) {
+      const std::size_t slot = cand[c] * nw + w;
       if (!wtouch_[slot]) continue;
       W.load[w].add(-wf_[slot], wfn_[slot]);
     }

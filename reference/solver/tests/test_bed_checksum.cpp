@@ -80,6 +80,18 @@ std::uint64_t checksum(const Solver& solver) {
   return f.h;
 }
 
+// The same over every wall's load (total force, sum of f_n, contact count): the wall loads are
+// summed partly on each thread (Solver::add_wall_loads), in the one-thread order.
+std::uint64_t load_checksum(const Solver& solver) {
+  Fnv f;
+  for (const WallLoad& l : solver.system().walls.load) {
+    f.add(l.force);
+    f.add(l.normal_sum);
+    f.add(static_cast<double>(l.contacts));
+  }
+  return f.h;
+}
+
 // Value of the trajectory at commit "bed checksum test" (before the contact-law refactor).
 constexpr std::uint64_t kBedChecksum = 0x0523cd1e94ab6f37ull;
 
@@ -91,6 +103,7 @@ TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
                     "checksum is defined on the portable build";
   DemSystem s;
   if (!bed(s)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
+  std::uint64_t loads_one_thread = 0;
   for (int threads : {1, 2}) {
     SolverOptions opt;
     opt.threads = threads;
@@ -99,6 +112,11 @@ TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
     EXPECT_GT(solver.sphere_contacts(), 8000u) << "the bed must be in contact";
     EXPECT_EQ(checksum(solver), kBedChecksum)
         << std::hex << "threads " << threads << ": 0x" << checksum(solver);
+    EXPECT_GT(solver.system().walls.load[0].contacts, 100u) << "the floor must carry the bed";
+    if (threads == 1)
+      loads_one_thread = load_checksum(solver);
+    else
+      EXPECT_EQ(load_checksum(solver), loads_one_thread) << "wall loads on two threads";
   }
 }
 
@@ -294,7 +312,7 @@ TEST(BedChecksum, BatchedWallsGiveTheGeneralPathsBits) {
       }
     }
     EXPECT_GT(solver.system().walls.normal_load(1), 0.0);
-    return checksum(solver);
+    return checksum(solver) ^ load_checksum(solver);
   };
   const std::uint64_t want = run(SimdWidth::scalar, 1);
   EXPECT_GT(edge_seen, 0) << "no sphere reached the cylinder's end circle";
