@@ -525,8 +525,7 @@ json uniaxial_golden_from_result(const Case& c, const UniaxialSpec& s, const jso
   add("fill_porosity", res["fill_porosity"]);
   for (const auto& e : res["flow_function"])
     for (const char* f : kGoldenFields)
-      if (golden_holds(f, n))
-        add(std::string(f) + "@" + kpa_name(e["sigma1"].get<double>()), e[f]);
+      if (golden_holds(f, n)) add(std::string(f) + "@" + kpa_name(e["sigma1"].get<double>()), e[f]);
   json g;
   g["case"] = c.id;
   g["quantities"] = qs;
