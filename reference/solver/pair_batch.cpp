@@ -280,14 +280,10 @@ void Solver::pair_batch() {
   PairScratch& scratch = pair_scratch_[team_slot().me];
   // Owner: the pairs of this thread's bodies (build_owner_lists), with which sides are its own.
   const std::size_t items = Owner ? scratch.own.size() : mine.end - mine.begin;
-  if (scratch.list.size() < kBlock) {
-    scratch.list.resize(kBlock);
-    scratch.sides.resize(kBlock);
-  }
+  if (scratch.list.size() < kBlock) scratch.list.resize(kBlock);
   if (scratch.out.size() < kRows * kBlock) scratch.out.resize(kRows * kBlock);
   if (scratch.in.size() < kInRows * kBlock) scratch.in.resize(kInRows * kBlock);
   std::uint32_t* const list = scratch.list.data();
-  std::uint8_t* const sides = scratch.sides.data();
   std::uint8_t* const touching = touching_.data();
   NormalState* const pn = pn_.data();
   TangentialState* const pt = pt_.data();
@@ -302,6 +298,20 @@ void Solver::pair_batch() {
   Eigen::Vector3d* const torque = torque_.data();
   const std::uint32_t* const body = S.body.data();
   if constexpr (Owner) scratch.deferred.clear();
+  // A pair that has just separated (rare): the contact and its history end.
+  const auto separate = [&](std::uint32_t k) {
+    pn[k] = NormalState{};
+    if constexpr (Tangential) pt[k] = TangentialState{};
+    pfn[k] = 0;
+    pfhys[k] = 0;
+    if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
+      pf_[k].setZero();
+      pti_[k].setZero();
+      ptj_[k].setZero();
+    }
+  };
+  // Owner: the thread's bodies (as build_owner_lists cut them): which sides of a pair it sums.
+  const BodyRange own_bodies = share(bodies.size());
   // Blocks of up to kBlock touching pairs, each through A, B and C before the next: the spheres
   // the touching test has just read are still in L1 when the block's input is gathered, and the
   // law's output rows between being written and being read.
@@ -311,25 +321,13 @@ void Solver::pair_batch() {
     std::size_t nb = 0;
     for (; e < items && nb < kBlock; ++e) {
       const std::uint32_t k = Owner ? scratch.own[e] : static_cast<std::uint32_t>(mine.begin + e);
-      const std::uint8_t side = Owner ? scratch.own_sides[e] : 3;
       const std::uint32_t i = first[k], j = second[k];
       const Vec3 d = load(pos[i]) - load(pos[j]);
       const bool touch = !(norm2(d) >= rs2[k]);  // as pair_forces(): NaN counts as touching
       list[nb] = k;
-      sides[nb] = side;
       nb += touch;
-      if (side & 1) {
-        if (!touch & (touching[k] != 0)) {  // separation (rare): the contact and its history end
-          pn[k] = NormalState{};
-          if constexpr (Tangential) pt[k] = TangentialState{};
-          pfn[k] = 0;
-          pfhys[k] = 0;
-          if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
-            pf_[k].setZero();
-            pti_[k].setZero();
-            ptj_[k].setZero();
-          }
-        }
+      if (!Owner || (scratch.own_sides[e] & 1)) {
+        if (!touch & (touching[k] != 0)) separate(k);
         touching[k] = touch;
       }
     }
@@ -349,9 +347,11 @@ void Solver::pair_batch() {
     // C. write back and sum, in pair order.
     for (std::size_t t = 0; t < nb; ++t) {
       const std::uint32_t k = list[t];
-      const std::uint8_t side = sides[t];
-      const bool own_i = !Owner || (side & 1), own_j = !Owner || (side & 2);
-      if (Owner && side == 1) {
+      const std::uint32_t i = first[k], j = second[k];
+      const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
+      const bool own_i = !Owner || (bi >= own_bodies.begin && bi < own_bodies.end);
+      const bool own_j = !Owner || (bj >= own_bodies.begin && bj < own_bodies.end);
+      if (Owner && own_i && !own_j) {
         // A pair shared with the other thread: its history is written after the step's next
         // barrier (apply_deferred_history), once both have read the old one.
         scratch.deferred.push_back(
@@ -368,8 +368,6 @@ void Solver::pair_batch() {
       const Vec3 F{o[Fx * kBlock + t], o[Fy * kBlock + t], o[Fz * kBlock + t]};
       Vec3 ti{o[Tix * kBlock + t], o[Tiy * kBlock + t], o[Tiz * kBlock + t]};
       Vec3 tj{o[Tjx * kBlock + t], o[Tjy * kBlock + t], o[Tjz * kBlock + t]};
-      const std::uint32_t i = first[k], j = second[k];
-      const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
       if constexpr (Rolling) {
         if (law.mu_r > 0) {
           const double f_hys = o[Fhys * kBlock + t];

@@ -193,7 +193,6 @@ private:
   // Per thread: the compact list of its touching pairs and the law's output rows (pair_batch).
   struct alignas(64) PairScratch {        // one per thread, on cache lines of its own
     std::vector<std::uint32_t> list;      // compact list of touching pairs
-    std::vector<std::uint8_t> sides;      // owner mode: own bodies of each (1: first, 2: second)
     std::vector<double> in;               // the batched law's input rows of a block (pack_block)
     std::vector<double> out;              // and its output rows
     std::vector<std::uint32_t> own;       // owner mode: the pairs of this thread's bodies
