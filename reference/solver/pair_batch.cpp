@@ -344,7 +344,19 @@ void Solver::pair_batch() {
     else
       simd::run_at<Law<Clumps, Tangential, false>>(simd_, in);
 
-    // C. write back and sum, in pair order.
+    // C. write back and sum, in pair order. The first body's force and torque are summed in
+    // registers while consecutive pairs share it (the list is sorted by first sphere, and a
+    // pair's second body is never its first), stored when it changes or is met as a second body:
+    // the same additions in the same order as adding into memory, without a store-to-load chain
+    // per pair.
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::uint32_t cur = kNone;
+    Vec3 f_cur, t_cur;
+    const auto flush = [&] {
+      if (cur == kNone) return;
+      store(force[cur], f_cur);
+      store(torque[cur], t_cur);
+    };
     for (std::size_t t = 0; t < nb; ++t) {
       const std::uint32_t k = list[t];
       const std::uint32_t i = first[k], j = second[k];
@@ -379,17 +391,22 @@ void Solver::pair_batch() {
                                           roll_stop_[bj]));
         }
       }
-      if constexpr (Fused) {
-        add_to(force[bi], F);
-        sub_from(force[bj], F);
-        add_to(torque[bi], ti);
-        add_to(torque[bj], tj);
-      } else if constexpr (Owner) {  // each body's pairs in pair order, as fused
+      if constexpr (Fused || Owner) {  // owner: each body's pairs in pair order, as fused
         if (own_i) {
-          add_to(force[bi], F);
-          add_to(torque[bi], ti);
+          if (bi != cur) {
+            flush();
+            cur = bi;
+            f_cur = load(force[bi]);
+            t_cur = load(torque[bi]);
+          }
+          f_cur = f_cur + F;
+          t_cur = t_cur + ti;
         }
         if (own_j) {
+          if (bj == cur) {  // owner mode, spheres out of body order: a pair of another thread's
+            flush();        // first body whose second is the one in registers
+            cur = kNone;
+          }
           sub_from(force[bj], F);
           add_to(torque[bj], tj);
         }
@@ -399,6 +416,7 @@ void Solver::pair_batch() {
         store(ptj_[k], tj);
       }
     }
+    flush();
   }
 }
 

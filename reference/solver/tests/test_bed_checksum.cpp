@@ -223,6 +223,37 @@ TEST(BedChecksum, ClumpsWithAdhesionAndRollingAtEveryVectorWidth) {
     for (int threads : {1, 2})
       EXPECT_EQ(run(w, threads), want) << "width " << simd_width_name(w) << " threads " << threads;
   }
+  // The same clumps with their spheres listed out of body order (every body's first sphere,
+  // then every second one): a pair's second body can then precede its first, which pass C's
+  // running sum of the first body must notice when two threads each sum their own bodies.
+  DemSystem mixed = s;
+  const std::size_t ns = s.spheres.size();
+  SphereArrays& m = mixed.spheres;
+  for (std::size_t q = 0; q < ns; ++q) {
+    const std::size_t from = q < ns / 2 ? 2 * q : 2 * (q - ns / 2) + 1;
+    m.body[q] = s.spheres.body[from];
+    m.offset[q] = s.spheres.offset[from];
+    m.radius[q] = s.spheres.radius[from];
+    m.type[q] = s.spheres.type[from];
+  }
+  const auto run_mixed = [&](SimdWidth w, int threads) {
+    SolverOptions opt;
+    opt.simd = w;
+    opt.threads = threads;
+    opt.min_parallel = 0;
+    Solver solver(mixed, opt);
+    solver.run(1500);
+    if (threads > 1) {
+      EXPECT_TRUE(solver.owner_sums()) << "the threads must sum their own bodies";
+    }
+    return checksum(solver);
+  };
+  const std::uint64_t want_mixed = run_mixed(SimdWidth::scalar, 1);
+  for (const SimdWidth w : {SimdWidth::sse2, SimdWidth::avx2, SimdWidth::avx512}) {
+    if (simd_width_available(w) != w) continue;
+    EXPECT_EQ(run_mixed(w, 2), want_mixed)
+        << "spheres out of body order, width " << simd_width_name(w);
+  }
 }
 
 // Two threads on a bed whose spheres are numbered against space (t -> 1000003 t mod n): half of
