@@ -129,9 +129,11 @@ void add_bench_commands(CLI::App& app, Action& action) {
       double contacts = 0;
       const long long samples = 10, every = std::max(1LL, steps / samples);
       long long sampled = 0;
-      for (long long s = 0; s < steps; ++s) {
-        solver.step();
-        if ((s + 1) % every == 0) {
+      for (long long s = 0; s < steps;) {
+        const long long chunk = std::min(every - s % every, steps - s);
+        solver.run(static_cast<std::uint64_t>(chunk));  // run(): the steps' kicks fused
+        s += chunk;
+        if (s % every == 0) {
           contacts += static_cast<double>(solver.sphere_contacts());
           ++sampled;
         }

@@ -240,7 +240,7 @@ void Solver::compute_forces() {
   add_wall_loads();
 }
 
-void Solver::step_team(bool fused) {
+void Solver::step_team(bool fused, bool defer_kick) {
   // Run by every thread of the team (or by the one thread when fused). Phases and barriers:
   //   1. own bodies: first half-kick and drift, dashpot prediction, force = gravity;
   //      one thread: wall motion (stop conditions on the loads at t), wall loads cleared
@@ -255,7 +255,7 @@ void Solver::step_team(bool fused) {
   if (spheres_fast_path()) {
     // Sphere s is body s and both shares are the same: no barrier between drift and skin test.
     const auto [me, team] = team_slot();
-    moved_by_thread_[me] = advance_spheres(bodies);
+    moved_by_thread_[me] = advance_spheres(bodies, kick_pending_);
 #pragma omp single nowait
     {
       sys_.walls.step_motion(dt);
@@ -309,9 +309,9 @@ void Solver::step_team(bool fused) {
 #pragma omp barrier
   if (!fused && owner_mode_) apply_deferred_history();
   gather_contacts(fused || owner_mode_, bodies);
-  if (spheres_fast_path())
-    kick_spheres(bodies);
-  else
+  if (spheres_fast_path()) {
+    if (!defer_kick) kick_spheres(bodies);
+  } else
     verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
   if (team == 1)
     add_wall_loads();
@@ -319,20 +319,25 @@ void Solver::step_team(bool fused) {
     add_wall_loads(1, team, team);
 }
 
-void Solver::step() {
+void Solver::step(bool more) {
   const long big = static_cast<long>(std::max(nlist_.size(), sys_.bodies.size()));
+  // The second half-kick waits for the next step's sphere pass only inside run(), and not on a
+  // step whose state the finite check reads.
+  const std::uint64_t every = opt_.finite_check_every;
+  const bool defer = more && spheres_fast_path() && !(every > 0 && (steps_ + 1) % every == 0);
   if (opt_.threads > 1 && big >= opt_.min_parallel) {
     // Threads bound to places (the cores, by default): an unbound team on this 2-vCPU VM lost
     // a fifth of its speed in some runs when the OS moved a thread (performance-notes.md).
 #pragma omp parallel num_threads(opt_.threads) proc_bind(close)
-    step_team(false);
+    step_team(false, defer);
   } else {
-    step_team(true);
+    step_team(true, defer);
   }
+  // A diverged step ends before its forces (step_team): no kick is left over.
+  kick_pending_ = defer && !diverged_;
   time_ += sys_.dt;
   ++steps_;
-  if (diverged_ || (opt_.finite_check_every > 0 && steps_ % opt_.finite_check_every == 0))
-    check_finite();
+  if (diverged_ || (every > 0 && steps_ % every == 0)) check_finite();
 }
 
 std::size_t Solver::sphere_contacts() const {

@@ -85,10 +85,12 @@ class Solver {
 public:
   Solver(DemSystem sys, SolverOptions opt = {});
 
-  void step();
+  void step() { step(false); }
+  // `steps` steps. Sphere scenes: each step's second half-kick is done by the next step's
+  // sphere pass, inside this call (same operations and order, so the same bits as step()).
   void run(std::uint64_t steps) {
     for (std::uint64_t s = 0; s < steps; ++s)
-      step();
+      step(s + 1 < steps);
   }
 
   DemSystem& system() { return sys_; }
@@ -142,11 +144,14 @@ private:
   template <bool C, bool T, bool R> void pick_batch();
   bool select_batch_kernels();  // false: the scene needs the scalar kernel
   // Phases of a step, each on the calling thread's share (solver.cpp).
-  void step_team(bool fused);
+  // more: another step follows inside run(), which may then take over this one's last half-kick.
+  void step(bool more);
+  void step_team(bool fused, bool defer_kick);
   void predict(BodyRange r);  // dashpot velocities, force = gravity, torque = 0
   // Spheres with isotropic spin (no clumps): the first half-kick and drift, predict(), the sphere
   // centres and the skin test of each body of r in one pass; true if one moved past half a skin.
-  bool advance_spheres(BodyRange r);
+  // kick_first: the previous step's second half-kick first (it was deferred: kick_pending_).
+  bool advance_spheres(BodyRange r, bool kick_first);
   void kick_spheres(BodyRange r);  // the second half-kick of the same scenes (sphere_pass.cpp)
   bool spheres_fast_path() const {
     return !feat_.clumps && sys_.rotation == RotationMode::isotropic;
@@ -208,7 +213,8 @@ private:
   double time_ = 0;
   std::uint64_t steps_ = 0;
   std::uint64_t last_finite_step_ = 0;
-  bool diverged_ = false;  // step_team found a non-finite position before a list rebuild
+  bool diverged_ = false;      // step_team found a non-finite position before a list rebuild
+  bool kick_pending_ = false;  // inside run(): the last step's second half-kick is still to do
 
   NeighborList nlist_;
   HistoryMap hmap_;

@@ -7,6 +7,7 @@
 // trapping) so that every width gives the same bits.
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "reference/contact/vec3.hpp"
 #include "reference/solver/simd_dispatch.hpp"
@@ -36,7 +37,9 @@ struct SphereIn {
   std::size_t begin, end;
 };
 
-template <bool Rolling, bool Check>
+// KickFirst: the previous step's second half-kick (kick_lanes) deferred to here, done first with
+// the same operations, so that v, w, F and T are read once for both half-kicks.
+template <bool Rolling, bool Check, bool KickFirst>
 [[gnu::always_inline]] inline bool sphere_lanes(const SphereIn& in) {
   const double dt = in.dt, h = 0.5 * dt, limit2 = in.limit2;
   const Vec3 g{in.g[0], in.g[1], in.g[2]};
@@ -63,9 +66,11 @@ template <bool Rolling, bool Check>
     const double hm = h * inv_mass[b], hi = h * inv_inertia[3 * b];
     const Vec3 f = at3(F, b);
     const Vec3 t = at3(T, b);
-    const Vec3 vb = at3(v, b) + hm * f;
+    const Vec3 v0 = KickFirst ? at3(v, b) + hm * f : at3(v, b);
+    const Vec3 w0 = KickFirst ? at3(w, b) + hi * t : at3(w, b);
+    const Vec3 vb = v0 + hm * f;
     const Vec3 xb = at3(x, b) + dt * vb;
-    const Vec3 wb = at3(w, b) + hi * t;
+    const Vec3 wb = w0 + hi * t;
     const Vec3 vpb = vb + hm * f, wpb = wb + hi * t;
     const double m = mass[b];
     const bool finite = std::abs(m) < inf;  // std::isfinite(m)
@@ -87,8 +92,8 @@ template <bool Rolling, bool Check>
   return moved != 0;
 }
 
-template <bool R, bool C> struct Spheres {
-  [[gnu::always_inline]] static bool run(const SphereIn& in) { return sphere_lanes<R, C>(in); }
+template <bool R, bool C, bool K> struct Spheres {
+  [[gnu::always_inline]] static bool run(const SphereIn& in) { return sphere_lanes<R, C, K>(in); }
 };
 
 // The second half-kick, isotropic (kick() of rigid_body.cpp): v += (h / m) F, w += (h / I) T.
@@ -140,7 +145,7 @@ void Solver::kick_spheres(BodyRange r) {
   simd::run_at<Kick>(simd_, in);
 }
 
-bool Solver::advance_spheres(BodyRange r) {
+bool Solver::advance_spheres(BodyRange r, bool kick_first) {
   auto& B = sys_.bodies;
   const std::size_t ns = sys_.spheres.size();
   const bool built = nlist_.built_for(ns);
@@ -156,14 +161,15 @@ bool Solver::advance_spheres(BodyRange r) {
   in.limit2 = nlist_.move_limit2();
   // The scalar kernel's scenes take the SSE2 loop (the width only decides speed, not bits).
   const SimdWidth w = simd_ == SimdWidth::scalar ? SimdWidth::sse2 : simd_;
-  const bool rolling = !roll_stop_.empty();
-  bool moved;
-  if (rolling)
-    moved = built ? simd::run_at<Spheres<true, true>>(w, in)
-                  : simd::run_at<Spheres<true, false>>(w, in);
-  else
-    moved = built ? simd::run_at<Spheres<false, true>>(w, in)
-                  : simd::run_at<Spheres<false, false>>(w, in);
+  const int code = (roll_stop_.empty() ? 0 : 4) + (built ? 2 : 0) + (kick_first ? 1 : 0);
+  bool moved = false;
+  const auto pick = [&]<int... K>(std::integer_sequence<int, K...>) {
+    ((code == K
+          ? void(moved = simd::run_at<Spheres<(K & 4) != 0, (K & 2) != 0, (K & 1) != 0>>(w, in))
+          : void()),
+     ...);
+  };
+  pick(std::make_integer_sequence<int, 8>{});
   return moved || !built;
 }
 

@@ -120,6 +120,31 @@ TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
   }
 }
 
+// run(n) lets each step's second half-kick be done by the next step's sphere pass; n calls of
+// step() do not. Both must give the same bits, here across two finite checks (every 64 steps),
+// with rolling friction (the sphere pass's spin cap) and on one and two threads.
+TEST(BedChecksum, RunFusesTheKicksWithTheBitsOfSingleSteps) {
+  if (DEMKIT_NATIVE_BUILD != 0) GTEST_SKIP() << "defined on the portable build";
+  DemSystem s;
+  if (!bed(s)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
+  EepaParams rolling = hooke();
+  rolling.mu_r = 0.01;
+  set_uniform_law(s, rolling);
+  for (std::size_t b = 0; b < s.bodies.size(); b += 7)
+    s.bodies.omega[b] = V3(30, -20, 10);
+  for (int threads : {1, 2}) {
+    SolverOptions opt;
+    opt.threads = threads;
+    Solver stepped(s, opt), ran(s, opt);
+    for (int k = 0; k < 150; ++k)
+      stepped.step();
+    ran.run(100);
+    ran.run(50);
+    EXPECT_EQ(checksum(ran), checksum(stepped)) << "threads " << threads;
+    EXPECT_EQ(load_checksum(ran), load_checksum(stepped)) << "threads " << threads;
+  }
+}
+
 // The batched pair kernel (pair_batch.cpp) at every vector width this CPU has gives the scalar
 // kernel's trajectory bit for bit, on one and two threads (the Hooke bed: tangential springs,
 // both walls) and on the EEPA bed with adhesion (ESKAL n = 1: every branch of the law).
