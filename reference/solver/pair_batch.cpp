@@ -455,7 +455,7 @@ void Solver::build_owner_lists() {
     PairScratch& sc = pair_scratch_[t];
     sc.own.clear();
     sc.own_sides.clear();
-    const std::size_t lo = nb * t / nt, hi = nb * (t + 1) / nt;
+    const auto [lo, hi] = share(nb, {t, nt});  // the thread's bodies, as in every phase
     for (std::size_t k = 0; k < np; ++k) {
       const std::uint32_t bi = B[first[k]], bj = B[second[k]];
       const unsigned side = (bi >= lo && bi < hi ? 1u : 0u) | (bj >= lo && bj < hi ? 2u : 0u);
