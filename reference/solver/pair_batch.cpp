@@ -326,8 +326,8 @@ void Solver::pair_batch() {
       const bool touch = !(norm2(d) >= rs2[k]);  // as pair_forces(): NaN counts as touching
       list[nb] = k;
       nb += touch;
-      if (!Owner || (scratch.own_sides[e] & 1)) {
-        if (!touch & (touching[k] != 0)) separate(k);
+      if ((!Owner || (scratch.own_sides[e] & 1)) && touch != touching[k]) {  // rare: a change
+        if (!touch) separate(k);
         touching[k] = touch;
       }
     }

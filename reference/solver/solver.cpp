@@ -236,8 +236,7 @@ void Solver::compute_forces() {
   sys_.walls.begin_step();
   (this->*pair_fused_)();
   wall_forces();
-  gather_contacts(true, all);
-  add_wall_loads();
+  if (!gather_contacts(true, all)) add_wall_loads();
 }
 
 void Solver::step_team(bool fused, bool defer_kick) {
@@ -308,14 +307,14 @@ void Solver::step_team(bool fused, bool defer_kick) {
   if (me == 0 && team > 1) add_wall_loads(0, 1, team);
 #pragma omp barrier
   if (!fused && owner_mode_) apply_deferred_history();
-  gather_contacts(fused || owner_mode_, bodies);
+  const bool loads_done = gather_contacts(fused || owner_mode_, bodies);
   if (spheres_fast_path()) {
     if (!defer_kick) kick_spheres(bodies);
   } else
     verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
-  if (team == 1)
-    add_wall_loads();
-  else if (me == team - 1)
+  if (team == 1) {
+    if (!loads_done) add_wall_loads();
+  } else if (me == team - 1)
     add_wall_loads(1, team, team);
 }
 

@@ -167,9 +167,11 @@ private:
   BodyRange wall_share(const std::vector<std::uint32_t>& cand) const {
     return wall_share(cand, team_slot());
   }
-  bool wall_batch_takes(std::size_t w) const;     // plane or cylinder, linear law, no rolling
-  void wall_batch(std::size_t w);                 // this thread's candidates of w (wall_batch.cpp)
-  void gather_contacts(bool fused, BodyRange r);  // pair slots (unless fused), wall slots
+  bool wall_batch_takes(std::size_t w) const;  // plane or cylinder, linear law, no rolling
+  void wall_batch(std::size_t w);              // this thread's candidates of w (wall_batch.cpp)
+  // Pair slots (unless fused), then wall slots, into the bodies of r; true if the wall loads
+  // were summed on the way (one thread, sphere scenes), so that add_wall_loads() is not needed.
+  bool gather_contacts(bool fused, BodyRange r);
   // Wall loads, wall by wall in sphere order, of the candidates that threads [from, to) of a
   // team of `team` take in the wall pass (wall_share): thread 0 adds its own at once, the last
   // thread the rest after the barrier, so the sums keep the one-thread order.
