@@ -92,6 +92,15 @@ std::uint64_t load_checksum(const Solver& solver) {
   return f.h;
 }
 
+// A run at width w on `threads` threads that really splits even a small scene between them.
+SolverOptions split(SimdWidth w, int threads) {
+  SolverOptions opt;
+  opt.simd = w;
+  opt.threads = threads;
+  opt.min_parallel = 0;
+  return opt;
+}
+
 // Value of the trajectory at commit "bed checksum test" (before the contact-law refactor).
 constexpr std::uint64_t kBedChecksum = 0x0523cd1e94ab6f37ull;
 
@@ -228,11 +237,7 @@ TEST(BedChecksum, ClumpsWithAdhesionAndRollingAtEveryVectorWidth) {
   add_linear_wall(s, WallGeometry::plane(V3::Zero(), V3(0, 0, 1)), wall, "floor");
   s.dt = 2e-6;
   const auto run = [&](SimdWidth w, int threads) {
-    SolverOptions opt;
-    opt.simd = w;
-    opt.threads = threads;
-    opt.min_parallel = 0;  // two threads really split the pairs
-    Solver solver(s, opt);
+    Solver solver(s, split(w, threads));
     EXPECT_EQ(solver.simd_width(), w);
     solver.run(1500);
     std::size_t tensile = 0;
@@ -262,11 +267,7 @@ TEST(BedChecksum, ClumpsWithAdhesionAndRollingAtEveryVectorWidth) {
     m.type[q] = s.spheres.type[from];
   }
   const auto run_mixed = [&](SimdWidth w, int threads) {
-    SolverOptions opt;
-    opt.simd = w;
-    opt.threads = threads;
-    opt.min_parallel = 0;
-    Solver solver(mixed, opt);
+    Solver solver(mixed, split(w, threads));
     solver.run(1500);
     if (threads > 1) {
       EXPECT_TRUE(solver.owner_sums()) << "the threads must sum their own bodies";
@@ -353,11 +354,7 @@ TEST(BedChecksum, BatchedWallsGiveTheGeneralPathsBits) {
                   "side");
   int edge_seen = 0;
   const auto run = [&](SimdWidth w, int threads) {
-    SolverOptions opt;
-    opt.simd = w;
-    opt.threads = threads;
-    opt.min_parallel = 0;
-    Solver solver(s, opt);
+    Solver solver(s, split(w, threads));
     for (int step = 0; step < 3000; step += 100) {
       solver.run(100);
       if (w != SimdWidth::scalar) continue;
