@@ -245,8 +245,10 @@ void Solver::step_team(bool fused, bool defer_kick) {
   //      one thread: wall motion (stop conditions on the loads at t), wall loads cleared
   //   2. own spheres: world positions, displacement since the neighbour build
   //   3. one thread, only when needed: neighbour list + history, wall candidate lists
-  //   4. own pairs and own share of every wall's candidates: contact forces into slots
-  //   5. own bodies: gather the contacts, second half-kick; one thread: wall loads
+  //   4. own pairs and own share of every wall's candidates: contact forces into slots;
+  //      thread 0: the wall loads of its own candidates
+  //   5. own bodies: gather the contacts, second half-kick (sphere scenes inside run(): left to
+  //      the next step's phase 1, defer_kick); last thread: the other threads' wall loads
   auto& B = sys_.bodies;
   const double dt = sys_.dt;
   const BodyRange bodies = share(B.size());

@@ -8,7 +8,8 @@
 //      a sorted-key merge)
 //   4. forces at t + dt: gravity, the pair kernel, then the wall contacts (one slot per sphere
 //      and wall, added in sphere order)
-//   5. v, L += dt/2 (F, T)
+//   5. v, L += dt/2 (F, T) (sphere scenes inside run(): done by the next step's phase 1, the
+//      same operations in the same order)
 // Dashpots see the predicted velocity v(t+dt/2) + dt/2 F(t)/m (and the same for an isotropic
 // spin), which keeps the velocity-dependent forces second order.
 //
