@@ -236,7 +236,7 @@ void Solver::compute_forces() {
   sys_.walls.begin_step();
   (this->*pair_fused_)();
   wall_forces();
-  if (!gather_contacts(true, all)) add_wall_loads();
+  gather_contacts(true, all, true);
 }
 
 void Solver::step_team(bool fused, bool defer_kick) {
@@ -304,20 +304,17 @@ void Solver::step_team(bool fused, bool defer_kick) {
   }
   wall_forces();
   // Wall loads: thread 0 adds its own contacts now (its slots are in its cache), the last thread
-  // the others' after the barrier (one thread: all at the end).
+  // the others' after the barrier (one thread: all of them in the gather).
   const auto [me, team] = team_slot();
   if (me == 0 && team > 1) add_wall_loads(0, 1, team);
 #pragma omp barrier
   if (!fused && owner_mode_) apply_deferred_history();
-  const bool loads_done = gather_contacts(fused || owner_mode_, bodies);
+  gather_contacts(fused || owner_mode_, bodies, team == 1);
   if (spheres_fast_path()) {
     if (!defer_kick) kick_spheres(bodies);
   } else
     verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
-  if (team == 1) {
-    if (!loads_done) add_wall_loads();
-  } else if (me == team - 1)
-    add_wall_loads(1, team, team);
+  if (team > 1 && me == team - 1) add_wall_loads(1, team, team);
 }
 
 void Solver::step(bool more) {

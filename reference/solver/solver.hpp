@@ -170,9 +170,9 @@ private:
   }
   bool wall_batch_takes(std::size_t w) const;  // plane or cylinder, linear law, no rolling
   void wall_batch(std::size_t w);              // this thread's candidates of w (wall_batch.cpp)
-  // Pair slots (unless fused), then wall slots, into the bodies of r; true if the wall loads
-  // were summed on the way (one thread, sphere scenes), so that add_wall_loads() is not needed.
-  bool gather_contacts(bool fused, BodyRange r);
+  // Pair slots (unless fused), then wall slots, into the bodies of r. all_loads (one thread, r
+  // every body): the wall loads too, summed in the same loop for sphere scenes.
+  void gather_contacts(bool fused, BodyRange r, bool all_loads);
   // Wall loads, wall by wall in sphere order, of the candidates that threads [from, to) of a
   // team of `team` take in the wall pass (wall_share): thread 0 adds its own at once, the last
   // thread the rest after the barrier, so the sums keep the one-thread order.

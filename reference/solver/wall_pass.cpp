@@ -105,7 +105,7 @@ void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
   wfn_[slot] = f.f_n;
 }
 
-bool Solver::gather_contacts(bool fused, BodyRange r) {
+void Solver::gather_contacts(bool fused, BodyRange r, bool all_loads) {
   // Every body of r adds its pair contacts in pair order (already done by the fused kernel),
   // then its wall contacts wall by wall in sphere order: independent of the thread count.
   if (!fused) {
@@ -133,9 +133,8 @@ bool Solver::gather_contacts(bool fused, BodyRange r) {
   }
   auto& W = sys_.walls;
   const std::size_t nw = W.size();
-  if (nw == 0) return true;  // no wall, no load
+  if (nw == 0) return;
   if (!feat_.clumps) {
-    const bool with_loads = team_slot().size == 1 && r.begin == 0 && r.end == sys_.bodies.size();
     // Sphere s is body s: the bodies of r are the candidates of each wall between s = r.begin and
     // r.end (the lists are ascending), taken wall by wall.
     for (std::size_t w = 0; w < nw; ++w) {
@@ -143,17 +142,16 @@ bool Solver::gather_contacts(bool fused, BodyRange r) {
       const auto& cand = wall_cand_[w];
       const auto lo = std::lower_bound(cand.begin(), cand.end(), r.begin);
       const auto hi = std::lower_bound(lo, cand.end(), r.end);
-      // One thread (r is every body): the wall's load is summed in the same loop, in the same
-      // order as add_wall_loads() (which then has nothing left to do: loads_done).
+      // all_loads: the wall's load summed in the same loop, in add_wall_loads()' order.
       for (auto it = lo; it != hi; ++it) {
         const std::size_t slot = *it * nw + w;
         if (!wtouch_[slot]) continue;
         force_[*it] += wf_[slot];
         torque_[*it] += wtq_[slot];
-        if (with_loads) W.load[w].add(-wf_[slot], wfn_[slot]);
+        if (all_loads) W.load[w].add(-wf_[slot], wfn_[slot]);
       }
     }
-    return with_loads;
+    return;
   }
   for (std::size_t b = r.begin; b < r.end; ++b) {
     for (std::size_t w = 0; w < nw; ++w) {
@@ -166,7 +164,7 @@ bool Solver::gather_contacts(bool fused, BodyRange r) {
       }
     }
   }
-  return false;
+  if (all_loads) add_wall_loads();
 }
 
 void Solver::add_wall_loads(std::size_t from, std::size_t to, std::size_t team) {
