@@ -188,6 +188,7 @@ struct PackIn {
   const std::uint32_t* first;
   const std::uint32_t* second;
   const std::uint32_t* list;
+  const std::uint32_t* hist;  // Mirror: per pair of `list`, the index of its state in pn and pt
   std::size_t count;
   const double* pos;
   const double* rad;
@@ -202,11 +203,12 @@ struct PackIn {
   std::size_t cap;
 };
 
-template <bool Clumps, bool Tangential> void pack_block(const PackIn& p) {
+// Mirror: the pairs' state is read at p.hist[t] (shared pairs, owner mode), otherwise at the pair.
+template <bool Clumps, bool Tangential, bool Mirror> void pack_block(const PackIn& p) {
   double* const r = p.rows;
   const std::size_t cap = p.cap;
   for (std::size_t t = 0; t < p.count; ++t) {
-    const std::uint32_t k = p.list[t];
+    const std::uint32_t k = p.list[t], h = Mirror ? p.hist[t] : k;
     const std::uint32_t i = p.first[k], j = p.second[k];
     const std::uint32_t bi = Clumps ? p.body[i] : i, bj = Clumps ? p.body[j] : j;
     const Vec3 pj = at3(p.pos, j);
@@ -222,8 +224,8 @@ template <bool Clumps, bool Tangential> void pack_block(const PackIn& p) {
     put_row3(r, cap, Wix, t, at3(p.wpred, bi));
     put_row3(r, cap, Wjx, t, at3(p.wpred, bj));
     r[SqM * cap + t] = p.sqrt_mstar[k];
-    r[Dp0 * cap + t] = p.pn[k];
-    if constexpr (Tangential) put_row3(r, cap, S0x, t, at3(p.pt, k));
+    r[Dp0 * cap + t] = p.pn[h];
+    if constexpr (Tangential) put_row3(r, cap, S0x, t, at3(p.pt, h));
     if constexpr (Clumps) {
       put_row3(r, cap, Pjx, t, pj);
       put_row3(r, cap, Bix, t, at3(p.bpos, bi));
@@ -276,160 +278,161 @@ void Solver::pair_batch() {
   const auto& S = sys_.spheres;
   const auto& bodies = sys_.bodies;
   const PairLaw& law = sys_.pair_law[0];
-  const BodyRange mine = share(nlist_.size());
   PairScratch& scratch = pair_scratch_[team_slot().me];
-  // Owner: the pairs of this thread's bodies (build_owner_lists), with which sides are its own.
-  const std::size_t items = Owner ? scratch.own.size() : mine.end - mine.begin;
   if (scratch.list.size() < kBlock) scratch.list.resize(kBlock);
+  if (scratch.mirror_list.size() < kBlock) scratch.mirror_list.resize(kBlock);
   if (scratch.out.size() < kRows * kBlock) scratch.out.resize(kRows * kBlock);
   if (scratch.in.size() < kInRows * kBlock) scratch.in.resize(kInRows * kBlock);
   std::uint32_t* const list = scratch.list.data();
-  std::uint8_t* const touching = touching_.data();
-  NormalState* const pn = pn_.data();
-  TangentialState* const pt = pt_.data();
-  double* const pfn = pfn_.data();
-  double* const pfhys = pfhys_.data();
+  std::uint32_t* const mlist = scratch.mirror_list.data();
+  const std::uint32_t* const own = scratch.own.data();
   const Eigen::Vector3d* const pos = S.position.data();
   const double* const rad = S.radius.data();
   const double* const rs2 = pair_rs2_.data();  // (ri + rj)^2 per pair
-
+  double* const pfn = pfn_.data();
+  double* const pfhys = pfhys_.data();
   const double* const o = scratch.out.data();
   Eigen::Vector3d* const force = force_.data();
   Eigen::Vector3d* const torque = torque_.data();
   const std::uint32_t* const body = S.body.data();
-  if constexpr (Owner) scratch.deferred.clear();
-  // A pair that has just separated (rare): the contact and its history end.
-  const auto separate = [&](std::uint32_t k) {
-    pn[k] = NormalState{};
-    if constexpr (Tangential) pt[k] = TangentialState{};
-    pfn[k] = 0;
-    pfhys[k] = 0;
-    if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
-      pf_[k].setZero();
-      pti_[k].setZero();
-      ptj_[k].setZero();
+  if constexpr (Fused) mirrors_stale_ = true;  // the shared pairs' copies (refresh_mirrors)
+  // Owner: the thread's bodies (as build_owner_lists cut them): whether it sums a second body.
+  const BodyRange own_bodies = share(bodies.size());
+
+  // Entries [begin, end) of one run: the listed pairs mine.begin + e (fused, stored) or own[e]
+  // (owner). Shared (owner mode, a pair whose first body is another thread's): the state is
+  // this thread's copy (mirror index m0 + e - begin) and only the second body is summed.
+  const auto run = [&]<bool Shared>(std::size_t begin, std::size_t end, std::size_t base,
+                                    std::uint32_t m0) {
+    std::uint8_t* const touching = Shared ? scratch.mirror_touching.data() : touching_.data();
+    NormalState* const pn = Shared ? scratch.mirror_pn.data() : pn_.data();
+    TangentialState* const pt = Shared ? scratch.mirror_pt.data() : pt_.data();
+    // A pair that has just separated (rare): the contact and its history end.
+    const auto separate = [&](std::uint32_t k, std::uint32_t h) {
+      pn[h] = NormalState{};
+      if constexpr (Tangential) pt[h] = TangentialState{};
+      if constexpr (!Shared) {
+        pfn[k] = 0;
+        pfhys[k] = 0;
+      }
+      if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
+        pf_[k].setZero();
+        pti_[k].setZero();
+        ptj_[k].setZero();
+      }
+    };
+    // Blocks of up to kBlock touching pairs, each through A, B and C before the next: the
+    // spheres the touching test has just read are still in L1 when the block's input is
+    // gathered, and the law's output rows between being written and being read.
+    for (std::size_t e = begin; e < end;) {
+      // A. touching test and compact list (list: the pair; mirror list: its state's index).
+      std::size_t nb = 0;
+      for (; e < end && nb < kBlock; ++e) {
+        const std::uint32_t k = Owner ? own[e] : static_cast<std::uint32_t>(base + e);
+        const std::uint32_t h = Shared ? static_cast<std::uint32_t>(m0 + (e - begin)) : k;
+        const std::uint32_t i = first[k], j = second[k];
+        const Vec3 d = load(pos[i]) - load(pos[j]);
+        const bool touch = !(norm2(d) >= rs2[k]);  // as pair_forces(): NaN counts as touching
+        list[nb] = k;
+        if constexpr (Shared) mlist[nb] = h;
+        nb += touch;
+        if (touch != touching[h]) {  // rare: a change
+          if (!touch) separate(k, h);
+          touching[h] = touch;
+        }
+      }
+      if (nb == 0) continue;
+      // B. the block's input rows, then the law across lanes.
+      pack_block<Clumps, Tangential, Shared>(
+          {first.data(), second.data(), list, Shared ? mlist : list, nb, pos->data(), rad,
+           S.body.data(), bodies.position.data()->data(), vpred_.data()->data(),
+           wpred_.data()->data(), pair_sqrt_mstar_.data(), reinterpret_cast<const double*>(pn),
+           reinterpret_cast<const double*>(pt), scratch.in.data(), kBlock});
+      const BatchIn in{nb, scratch.in.data(), &law.eepa, sys_.dt, scratch.out.data(), kBlock};
+      if (law.eepa.friction_limit == FrictionLimit::total_normal)
+        simd::run_at<Law<Clumps, Tangential, true>>(simd_, in);
+      else
+        simd::run_at<Law<Clumps, Tangential, false>>(simd_, in);
+
+      // C. write back and sum, in pair order. The first body's force and torque are summed in
+      // registers while consecutive pairs share it (the list is sorted by first sphere, and a
+      // pair's second body is never its first), stored when it changes or is met as a second
+      // body: the same additions in the same order as adding into memory, without a
+      // store-to-load chain per pair.
+      constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+      std::uint32_t cur = kNone;
+      Vec3 f_cur, t_cur;
+      const auto flush = [&] {
+        if (cur == kNone) return;
+        store(force[cur], f_cur);
+        store(torque[cur], t_cur);
+      };
+      for (std::size_t t = 0; t < nb; ++t) {
+        const std::uint32_t k = list[t];
+        const std::uint32_t h = Shared ? mlist[t] : k;
+        const std::uint32_t i = first[k], j = second[k];
+        const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
+        constexpr bool own_i = !Shared;
+        const bool own_j = Shared || !Owner || (bj >= own_bodies.begin && bj < own_bodies.end);
+        pn[h].delta_p_n = o[Dpn * kBlock + t];
+        if constexpr (Tangential)
+          store(pt[h].f_ts, Vec3{o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]});
+        if constexpr (own_i) {
+          pfn[k] = o[Fn * kBlock + t];
+          pfhys[k] = o[Fhys * kBlock + t];
+        }
+        const Vec3 F{o[Fx * kBlock + t], o[Fy * kBlock + t], o[Fz * kBlock + t]};
+        Vec3 ti{o[Tix * kBlock + t], o[Tiy * kBlock + t], o[Tiz * kBlock + t]};
+        Vec3 tj{o[Tjx * kBlock + t], o[Tjy * kBlock + t], o[Tjz * kBlock + t]};
+        if constexpr (Rolling) {
+          if (law.mu_r > 0) {
+            const double f_hys = o[Fhys * kBlock + t];
+            if (own_i)
+              ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * kBlock + t], bodies.omega[bi],
+                                            roll_stop_[bi]));
+            if (own_j)
+              tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * kBlock + t], bodies.omega[bj],
+                                            roll_stop_[bj]));
+          }
+        }
+        if constexpr (Fused || Owner) {  // owner: each body's pairs in pair order, as fused
+          if constexpr (own_i) {
+            if (bi != cur) {
+              flush();
+              cur = bi;
+              f_cur = load(force[bi]);
+              t_cur = load(torque[bi]);
+            }
+            f_cur = f_cur + F;
+            t_cur = t_cur + ti;
+          }
+          if (own_j) {
+            if (bj == cur) {  // owner mode, spheres out of body order: a pair of another
+              flush();        // thread's first body whose second is the one in registers
+              cur = kNone;
+            }
+            sub_from(force[bj], F);
+            add_to(torque[bj], tj);
+          }
+        } else {
+          store(pf_[k], F);
+          store(pti_[k], ti);
+          store(ptj_[k], tj);
+        }
+      }
+      flush();
     }
   };
-  // Owner: the thread's bodies (as build_owner_lists cut them): which sides of a pair it sums.
-  const BodyRange own_bodies = share(bodies.size());
-  // Blocks of up to kBlock touching pairs, each through A, B and C before the next: the spheres
-  // the touching test has just read are still in L1 when the block's input is gathered, and the
-  // law's output rows between being written and being read.
-  for (std::size_t e = 0; e < items;) {
-    // A. touching test and compact list. Owner: the state of a pair is the first body's
-    // thread's to write (side bit 1); the other thread computes the pair only for its own body.
-    std::size_t nb = 0;
-    for (; e < items && nb < kBlock; ++e) {
-      const std::uint32_t k = Owner ? scratch.own[e] : static_cast<std::uint32_t>(mine.begin + e);
-      const std::uint32_t i = first[k], j = second[k];
-      const Vec3 d = load(pos[i]) - load(pos[j]);
-      const bool touch = !(norm2(d) >= rs2[k]);  // as pair_forces(): NaN counts as touching
-      list[nb] = k;
-      nb += touch;
-      if ((!Owner || (scratch.own_sides[e] & 1)) && touch != touching[k]) {  // rare: a change
-        if (!touch) separate(k);
-        touching[k] = touch;
-      }
+  if constexpr (Owner) {
+    for (const PairScratch::Run& r : scratch.runs) {
+      if (r.shared)
+        run.template operator()<true>(r.begin, r.end, 0, r.mirror);
+      else
+        run.template operator()<false>(r.begin, r.end, 0, 0);
     }
-    if (nb == 0) continue;
-    // B. the block's input rows, then the law across lanes.
-    pack_block<Clumps, Tangential>(
-        {first.data(), second.data(), list, nb, pos->data(), rad, S.body.data(),
-         bodies.position.data()->data(), vpred_.data()->data(), wpred_.data()->data(),
-         pair_sqrt_mstar_.data(), reinterpret_cast<const double*>(pn),
-         reinterpret_cast<const double*>(pt), scratch.in.data(), kBlock});
-    const BatchIn in{nb, scratch.in.data(), &law.eepa, sys_.dt, scratch.out.data(), kBlock};
-    if (law.eepa.friction_limit == FrictionLimit::total_normal)
-      simd::run_at<Law<Clumps, Tangential, true>>(simd_, in);
-    else
-      simd::run_at<Law<Clumps, Tangential, false>>(simd_, in);
-
-    // C. write back and sum, in pair order. The first body's force and torque are summed in
-    // registers while consecutive pairs share it (the list is sorted by first sphere, and a
-    // pair's second body is never its first), stored when it changes or is met as a second body:
-    // the same additions in the same order as adding into memory, without a store-to-load chain
-    // per pair.
-    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
-    std::uint32_t cur = kNone;
-    Vec3 f_cur, t_cur;
-    const auto flush = [&] {
-      if (cur == kNone) return;
-      store(force[cur], f_cur);
-      store(torque[cur], t_cur);
-    };
-    for (std::size_t t = 0; t < nb; ++t) {
-      const std::uint32_t k = list[t];
-      const std::uint32_t i = first[k], j = second[k];
-      const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
-      const bool own_i = !Owner || (bi >= own_bodies.begin && bi < own_bodies.end);
-      const bool own_j = !Owner || (bj >= own_bodies.begin && bj < own_bodies.end);
-      if (Owner && own_i && !own_j) {
-        // A pair shared with the other thread: its history is written after the step's next
-        // barrier (apply_deferred_history), once both have read the old one.
-        scratch.deferred.push_back(
-            {k, o[Dpn * kBlock + t], o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]});
-      } else if (own_i) {
-        pn[k].delta_p_n = o[Dpn * kBlock + t];
-        if constexpr (Tangential)
-          store(pt[k].f_ts, Vec3{o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]});
-      }
-      if (own_i) {
-        pfn[k] = o[Fn * kBlock + t];
-        pfhys[k] = o[Fhys * kBlock + t];
-      }
-      const Vec3 F{o[Fx * kBlock + t], o[Fy * kBlock + t], o[Fz * kBlock + t]};
-      Vec3 ti{o[Tix * kBlock + t], o[Tiy * kBlock + t], o[Tiz * kBlock + t]};
-      Vec3 tj{o[Tjx * kBlock + t], o[Tjy * kBlock + t], o[Tjz * kBlock + t]};
-      if constexpr (Rolling) {
-        if (law.mu_r > 0) {
-          const double f_hys = o[Fhys * kBlock + t];
-          if (own_i)
-            ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * kBlock + t], bodies.omega[bi],
-                                          roll_stop_[bi]));
-          if (own_j)
-            tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * kBlock + t], bodies.omega[bj],
-                                          roll_stop_[bj]));
-        }
-      }
-      if constexpr (Fused || Owner) {  // owner: each body's pairs in pair order, as fused
-        if (own_i) {
-          if (bi != cur) {
-            flush();
-            cur = bi;
-            f_cur = load(force[bi]);
-            t_cur = load(torque[bi]);
-          }
-          f_cur = f_cur + F;
-          t_cur = t_cur + ti;
-        }
-        if (own_j) {
-          if (bj == cur) {  // owner mode, spheres out of body order: a pair of another thread's
-            flush();        // first body whose second is the one in registers
-            cur = kNone;
-          }
-          sub_from(force[bj], F);
-          add_to(torque[bj], tj);
-        }
-      } else {
-        store(pf_[k], F);
-        store(pti_[k], ti);
-        store(ptj_[k], tj);
-      }
-    }
-    flush();
-  }
-}
-
-void Solver::apply_deferred_history() {
-  // Owner mode, after the step's barrier that follows the pair and wall passes: every thread has
-  // read the old history of the pairs it shares, so the owners write the new one now.
-  PairScratch& scratch = pair_scratch_[team_slot().me];
-  NormalState* const pn = pn_.data();
-  TangentialState* const pt = pt_.data();
-  const bool tangential = !pt_.empty();
-  for (const PairScratch::Deferred& d : scratch.deferred) {
-    pn[d.k].delta_p_n = d.dpn;
-    if (tangential) store(pt[d.k].f_ts, Vec3{d.sx, d.sy, d.sz});
+  } else {
+    const BodyRange mine = share(nlist_.size());
+    run.template operator()<false>(0, mine.end - mine.begin, mine.begin, 0);
   }
 }
 
@@ -440,10 +443,11 @@ template <bool C, bool T, bool R> void Solver::pick_batch() {
 }
 
 void Solver::build_owner_lists() {
-  // Per thread, the listed pairs that touch one of its bodies (in pair order) and which of the
-  // two bodies are its own. Taken when at most a quarter of the pairs are computed twice (the
-  // shares are contiguous body ranges: true when bodies are numbered along space, as a
-  // rainfall fill or a sorted scene is); otherwise the stored slots and the gather.
+  // Per thread, the listed pairs that touch one of its bodies (in pair order), cut into runs of
+  // pairs whose first body is its own or another thread's (shared), and its copy of the shared
+  // pairs' state. Taken when at most a quarter of the pairs are computed twice (the shares are
+  // contiguous body ranges: true when bodies are numbered along space, as a rainfall fill or a
+  // sorted scene is); otherwise the stored slots and the gather.
   owner_mode_ = false;
   if (!pair_owner_ || opt_.threads < 2) return;
   const auto first = nlist_.first(), second = nlist_.second();
@@ -454,20 +458,49 @@ void Solver::build_owner_lists() {
   for (std::size_t t = 0; t < nt; ++t) {
     PairScratch& sc = pair_scratch_[t];
     sc.own.clear();
-    sc.own_sides.clear();
+    sc.runs.clear();
+    sc.mirror_pn.clear();
+    sc.mirror_pt.clear();
+    sc.mirror_touching.clear();
     const auto [lo, hi] = share(nb, {t, nt});  // the thread's bodies, as in every phase
+    std::uint32_t shared_count = 0;
     for (std::size_t k = 0; k < np; ++k) {
       const std::uint32_t bi = B[first[k]], bj = B[second[k]];
-      const unsigned side = (bi >= lo && bi < hi ? 1u : 0u) | (bj >= lo && bj < hi ? 2u : 0u);
-      if (!side) continue;
+      const bool mine_i = bi >= lo && bi < hi, mine_j = bj >= lo && bj < hi;
+      if (!mine_i && !mine_j) continue;
+      const bool shared = !mine_i;
+      const auto e = static_cast<std::uint32_t>(sc.own.size());
+      if (sc.runs.empty() || sc.runs.back().shared != shared)
+        sc.runs.push_back({e, e, shared_count, shared});
       sc.own.push_back(static_cast<std::uint32_t>(k));
-      sc.own_sides.push_back(static_cast<std::uint8_t>(side));
+      sc.runs.back().end = e + 1;
+      shared_count += shared;
     }
+    sc.mirror_pn.resize(shared_count);
+    sc.mirror_pt.resize(pt_.empty() ? 0 : shared_count);
+    sc.mirror_touching.resize(shared_count);
     total += sc.own.size();
-    sc.deferred.reserve(static_cast<std::size_t>(
-        std::count(sc.own_sides.begin(), sc.own_sides.end(), std::uint8_t{1})));
   }
   owner_mode_ = 4 * total <= 5 * np;
+  mirrors_stale_ = true;
+  refresh_mirrors();
+}
+
+void Solver::refresh_mirrors() {
+  // The shared pairs' copies from the pairs' state, which one-thread passes (construction, a
+  // step of a scene too small for threads) update alone.
+  if (!owner_mode_ || !mirrors_stale_) return;
+  mirrors_stale_ = false;
+  for (PairScratch& sc : pair_scratch_)
+    for (const PairScratch::Run& r : sc.runs) {
+      if (!r.shared) continue;
+      for (std::uint32_t e = r.begin, m = r.mirror; e < r.end; ++e, ++m) {
+        const std::uint32_t k = sc.own[e];
+        sc.mirror_pn[m] = pn_[k];
+        if (!pt_.empty()) sc.mirror_pt[m] = pt_[k];
+        sc.mirror_touching[m] = touching_[k];
+      }
+    }
 }
 
 bool Solver::select_batch_kernels() {

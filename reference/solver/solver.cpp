@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <stdexcept>
 
@@ -103,6 +104,7 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   // contiguous range of spheres, which wall_share() uses.
   spheres_in_body_order_ = std::is_sorted(S.body.begin(), S.body.end());
   moved_by_thread_.assign(static_cast<std::size_t>(opt_.threads), 0);
+  barrier_.reset(static_cast<std::size_t>(std::max(opt_.threads, 1)));
   refresh_positions(0, ns);
   rebuild_lists(true);
   compute_forces();
@@ -239,7 +241,7 @@ void Solver::compute_forces() {
   gather_contacts(true, all, true);
 }
 
-void Solver::step_team(bool fused, bool defer_kick) {
+void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
   // Run by every thread of the team (or by the one thread when fused). Phases and barriers:
   //   1. own bodies: first half-kick and drift, dashpot prediction, force = gravity;
   //      one thread: wall motion (stop conditions on the loads at t), wall loads cleared
@@ -249,20 +251,24 @@ void Solver::step_team(bool fused, bool defer_kick) {
   //      thread 0: the wall loads of its own candidates
   //   5. own bodies: gather the contacts, second half-kick (sphere scenes inside run(): left to
   //      the next step's phase 1, defer_kick); last thread: the other threads' wall loads
+  // The barriers are TeamBarrier's (no system call); the rebuild's single keeps OpenMP's.
   auto& B = sys_.bodies;
   const double dt = sys_.dt;
   const BodyRange bodies = share(B.size());
+  const auto [me, team] = team_slot();
+  const auto sync = [this, team = team] {
+    if (team > 1) barrier_.wait();
+  };
   int moved = 0;
   if (spheres_fast_path()) {
     // Sphere s is body s and both shares are the same: no barrier between drift and skin test.
-    const auto [me, team] = team_slot();
-    moved_by_thread_[me] = advance_spheres(bodies, kick_pending_);
+    moved_by_thread_[me] = advance_spheres(bodies, kick_first);
 #pragma omp single nowait
     {
       sys_.walls.step_motion(dt);
       sys_.walls.begin_step();
     }
-#pragma omp barrier
+    sync();
     for (std::size_t t = 0; t < team; ++t)
       moved |= moved_by_thread_[t];
   } else {
@@ -274,14 +280,14 @@ void Solver::step_team(bool fused, bool defer_kick) {
       sys_.walls.begin_step();
       moved_ = 0;
     }
-#pragma omp barrier
+    sync();
     const BodyRange spheres = share(sys_.spheres.size());
     refresh_positions(spheres.begin, spheres.end);
     if (nlist_.needs_rebuild(sys_.spheres.position, spheres.begin, spheres.end)) {
 #pragma omp atomic write
       moved_ = 1;
     }
-#pragma omp barrier
+    sync();
 #pragma omp atomic read
     moved = moved_;
   }
@@ -305,10 +311,8 @@ void Solver::step_team(bool fused, bool defer_kick) {
   wall_forces();
   // Wall loads: thread 0 adds its own contacts now (its slots are in its cache), the last thread
   // the others' after the barrier (one thread: all of them in the gather).
-  const auto [me, team] = team_slot();
   if (me == 0 && team > 1) add_wall_loads(0, 1, team);
-#pragma omp barrier
-  if (!fused && owner_mode_) apply_deferred_history();
+  sync();
   gather_contacts(fused || owner_mode_, bodies, team == 1);
   if (spheres_fast_path()) {
     if (!defer_kick) kick_spheres(bodies);
@@ -317,25 +321,88 @@ void Solver::step_team(bool fused, bool defer_kick) {
   if (team > 1 && me == team - 1) add_wall_loads(1, team, team);
 }
 
-void Solver::step(bool more) {
+bool Solver::team_step() const {
   const long big = static_cast<long>(std::max(nlist_.size(), sys_.bodies.size()));
+  return opt_.threads > 1 && big >= opt_.min_parallel;
+}
+
+bool Solver::defers_kick(bool more, std::uint64_t steps_after) const {
   // The second half-kick waits for the next step's sphere pass only inside run(), and not on a
   // step whose state the finite check reads.
   const std::uint64_t every = opt_.finite_check_every;
-  const bool defer = more && spheres_fast_path() && !(every > 0 && (steps_ + 1) % every == 0);
-  if (opt_.threads > 1 && big >= opt_.min_parallel) {
-    // Threads bound to places (the cores, by default): an unbound team on this 2-vCPU VM lost
-    // a fifth of its speed in some runs when the OS moved a thread (performance-notes.md).
+  return more && spheres_fast_path() && !(every > 0 && steps_after % every == 0);
+}
+
+void Solver::step(bool more) {
+  const bool defer = defers_kick(more, steps_ + 1);
+  if (team_step()) {
+    refresh_mirrors();
 #pragma omp parallel num_threads(opt_.threads) proc_bind(close)
-    step_team(false, defer);
+    step_team(false, kick_pending_, defer);
   } else {
-    step_team(true, defer);
+    step_team(true, kick_pending_, defer);
   }
   // A diverged step ends before its forces (step_team): no kick is left over.
   kick_pending_ = defer && !diverged_;
   time_ += sys_.dt;
   ++steps_;
+  const std::uint64_t every = opt_.finite_check_every;
   if (diverged_ || (every > 0 && steps_ % every == 0)) check_finite();
+}
+
+void Solver::run(std::uint64_t steps) {
+  for (std::uint64_t done = 0; done < steps;) {
+    if (steps - done > 1 && team_step()) {
+      done += run_team(steps - done);
+    } else {
+      step(done + 1 < steps);
+      ++done;
+    }
+  }
+}
+
+std::uint64_t Solver::run_team(std::uint64_t steps) {
+  // Up to `steps` steps in one parallel region (a region's start and end are system calls, see
+  // team_barrier.hpp), each step what step() does: the same bits. Thread 0 keeps the clock and
+  // runs the finite check (the others wait at a barrier); the team leaves early when a rebuild
+  // makes the scene too small for threads (team_step) or the step diverged.
+  const std::uint64_t start = steps_, every = opt_.finite_check_every;
+  std::uint64_t done = 0;
+  std::exception_ptr error;
+  refresh_mirrors();
+#pragma omp parallel num_threads(opt_.threads) proc_bind(close)
+  {
+    const bool master = team_slot().me == 0;
+    bool kick_first = kick_pending_;  // read by all before thread 0 writes it (after a barrier)
+    for (std::uint64_t s = 0; s < steps; ++s) {
+      const std::uint64_t after = start + s + 1;
+      const bool defer = defers_kick(s + 1 < steps, after);
+      step_team(false, kick_first, defer);
+      kick_first = defer && !diverged_;
+      barrier_.wait();  // every thread's part of the step is done
+      // Read by every thread between this barrier and the next step's list rebuild, the only
+      // writer of diverged_ and of the list: the same values on all.
+      const bool check = diverged_ || (every > 0 && after % every == 0);
+      const bool leave = diverged_ || s + 1 == steps || !team_step();
+      if (master) {
+        kick_pending_ = kick_first;
+        time_ += sys_.dt;
+        ++steps_;
+        done = s + 1;
+        if (check) {
+          try {
+            check_finite();
+          } catch (...) {
+            error = std::current_exception();
+          }
+        }
+      }
+      if (check) barrier_.wait();  // the check reads every body: none moves on before it ends
+      if (leave || (check && error)) break;
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  return done;
 }
 
 std::size_t Solver::sphere_contacts() const {

@@ -42,6 +42,7 @@
 #include "reference/neighbor/neighbor_list.hpp"
 #include "reference/solver/share.hpp"
 #include "reference/solver/system.hpp"
+#include "reference/solver/team_barrier.hpp"
 
 namespace demkit::ref {
 
@@ -87,12 +88,10 @@ public:
   Solver(DemSystem sys, SolverOptions opt = {});
 
   void step() { step(false); }
-  // `steps` steps. Sphere scenes: each step's second half-kick is done by the next step's
-  // sphere pass, inside this call (same operations and order, so the same bits as step()).
-  void run(std::uint64_t steps) {
-    for (std::uint64_t s = 0; s < steps; ++s)
-      step(s + 1 < steps);
-  }
+  // `steps` steps, the same bits as calling step() as often. Sphere scenes: each step's second
+  // half-kick is done by the next step's sphere pass. Several threads: one parallel region for
+  // all the steps (run_team).
+  void run(std::uint64_t steps);
 
   DemSystem& system() { return sys_; }
   const DemSystem& system() const { return sys_; }
@@ -140,14 +139,19 @@ private:
   // pair's slots and gathered per body, or summed by the thread that owns each body.
   enum class PairSum { fused, stored, owner };
   template <bool Clumps, bool Tangential, bool Rolling, PairSum Sum> void pair_batch();
-  void build_owner_lists();       // at each neighbour build (pair_batch.cpp)
-  void apply_deferred_history();  // owner mode: shared pairs' new history, after a barrier
+  void build_owner_lists();  // at each neighbour build (pair_batch.cpp)
+  void refresh_mirrors();    // before a team's steps: the shared pairs' copies, if stale
   template <bool C, bool T, bool R> void pick_batch();
   bool select_batch_kernels();  // false: the scene needs the scalar kernel
   // Phases of a step, each on the calling thread's share (solver.cpp).
   // more: another step follows inside run(), which may then take over this one's last half-kick.
   void step(bool more);
-  void step_team(bool fused, bool defer_kick);
+  // kick_first: the previous step's second half-kick is still to do (kick_pending_ there).
+  void step_team(bool fused, bool kick_first, bool defer_kick);
+  // run() on several threads: the steps done (fewer when a rebuild leaves too few pairs).
+  std::uint64_t run_team(std::uint64_t steps);
+  bool team_step() const;  // this step runs on several threads
+  bool defers_kick(bool more, std::uint64_t steps_after) const;
   void predict(BodyRange r);  // dashpot velocities, force = gravity, torque = 0
   // Spheres with isotropic spin (no clumps): the first half-kick and drift, predict(), the sphere
   // centres and the skin test of each body of r in one pass; true if one moved past half a skin.
@@ -199,19 +203,32 @@ private:
   SimdWidth wall_simd_ = SimdWidth::scalar;        // scalar: every wall by the general path
   std::vector<std::vector<double>> wall_scratch_;  // per thread: the batched wall pass's rows
   // Per thread: the compact list of its touching pairs and the law's output rows (pair_batch).
-  struct alignas(64) PairScratch {        // one per thread, on cache lines of its own
-    std::vector<std::uint32_t> list;      // compact list of touching pairs
-    std::vector<double> in;               // the batched law's input rows of a block (pack_block)
-    std::vector<double> out;              // and its output rows
-    std::vector<std::uint32_t> own;       // owner mode: the pairs of this thread's bodies
-    std::vector<std::uint8_t> own_sides;  // and which of their bodies are this thread's
-    struct Deferred {
-      std::uint32_t k;
-      double dpn, sx, sy, sz;
+  struct alignas(64) PairScratch {    // one per thread, on cache lines of its own
+    std::vector<std::uint32_t> list;  // compact list of touching pairs
+    std::vector<double> in;           // the batched law's input rows of a block (pack_block)
+    std::vector<double> out;          // and its output rows
+    // Owner mode (build_owner_lists): the pairs of this thread's bodies in pair order, cut into
+    // runs whose first body is this thread's (it sums both of its own sides and keeps the
+    // pair's state) or another thread's (a shared pair: it sums only the second body).
+    std::vector<std::uint32_t> own;
+    struct Run {
+      std::uint32_t begin, end;  // entries of `own`
+      std::uint32_t mirror;      // shared: index in the mirror of the run's first entry
+      bool shared;
     };
-    std::vector<Deferred> deferred;  // owner mode: new history of pairs shared with a thread
+    std::vector<Run> runs;
+    // Shared pairs: this thread's own copy of their state, in run order. The owner of the first
+    // body computes the same new state from the same inputs, so the copies stay equal without
+    // either thread reading memory the other writes in the step (copied from the pair's state
+    // at each neighbour build).
+    std::vector<NormalState> mirror_pn;
+    std::vector<TangentialState> mirror_pt;
+    std::vector<std::uint8_t> mirror_touching;
+    std::vector<std::uint32_t> mirror_list;  // a shared block: mirror index per touching pair
   };
   std::vector<PairScratch> pair_scratch_;
+  bool mirrors_stale_ = false;  // a one-thread pass has run since the copies were taken
+  TeamBarrier barrier_;         // between the phases of a step on several threads
 
   double time_ = 0;
   std::uint64_t steps_ = 0;

@@ -1,0 +1,74 @@
+// The barrier between the phases of a step (solver-internal, Solver::step_team).
+//
+// An OpenMP barrier costs a system call at every use (libgomp's last thread to arrive wakes the
+// others with futex(), whether or not any of them sleeps), and so does the start of a parallel
+// region. On this project's VM a system call also empties the TLB, and the pass after it paid
+// for the refill: a step run inside a two-thread region whose second thread did nothing was
+// 12 % slower than the same step outside it, most of it in the sphere pass that follows the
+// region's start (performance-notes.md, "system calls in the step"). This barrier spins on two
+// atomics instead and enters the kernel only when a thread has waited long (sched_yield, so
+// that an oversubscribed machine still makes progress).
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <thread>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace demkit::ref {
+
+class TeamBarrier {
+public:
+  TeamBarrier() = default;
+  // A copy is a new barrier for a team of the same size (copied or moved with its Solver, never
+  // while a thread waits).
+  TeamBarrier(const TeamBarrier& o) : n_(o.n_) {}
+  TeamBarrier& operator=(const TeamBarrier& o) {
+    reset(o.n_);
+    return *this;
+  }
+
+  // For a team of n threads; not while any thread waits.
+  void reset(std::size_t n) {
+    n_ = n;
+    arrived_.store(0, std::memory_order_relaxed);
+  }
+
+  // Returns when all n threads have called it; writes made before it by any of them are seen
+  // after it by all (acquire/release through the two atomics).
+  void wait() {
+    if (n_ < 2) return;
+    // Read before arriving: the generation cannot move on until this thread has arrived.
+    const unsigned gen = generation_.load(std::memory_order_acquire);
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == n_) {
+      arrived_.store(0, std::memory_order_relaxed);
+      generation_.store(gen + 1, std::memory_order_release);
+      return;
+    }
+    for (unsigned spins = 0; generation_.load(std::memory_order_acquire) == gen; ++spins) {
+      if (spins < kSpinsBeforeYield)
+        relax();
+      else
+        std::this_thread::yield();
+    }
+  }
+
+private:
+  // About 50 microseconds of pause instructions: longer than the waits of a balanced step
+  // (tens of microseconds on the bed), short enough for an oversubscribed machine.
+  static constexpr unsigned kSpinsBeforeYield = 2000;
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    _mm_pause();
+#endif
+  }
+
+  alignas(64) std::atomic<std::size_t> arrived_{0};
+  alignas(64) std::atomic<unsigned> generation_{0};
+  std::size_t n_ = 1;
+};
+
+}  // namespace demkit::ref
