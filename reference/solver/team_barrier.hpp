@@ -57,9 +57,11 @@ public:
   }
 
 private:
-  // About 50 microseconds of pause instructions: longer than the waits of a balanced step
-  // (tens of microseconds on the bed), short enough for an oversubscribed machine.
-  static constexpr unsigned kSpinsBeforeYield = 2000;
+  // About 0.2 ms of pause instructions (19 ns each on this project's VM): longer than a thread
+  // waits in a step of the bed (up to some tens of microseconds; a wait that ends in
+  // sched_yield costs the TLB refill again), short against a scheduler's time slice when the
+  // machine is oversubscribed.
+  static constexpr unsigned kSpinsBeforeYield = 10000;
   static void relax() {
 #if defined(__x86_64__) || defined(__i386__)
     _mm_pause();
