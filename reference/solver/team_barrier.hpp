@@ -2,12 +2,13 @@
 //
 // An OpenMP barrier costs a system call at every use (libgomp's last thread to arrive wakes the
 // others with futex(), whether or not any of them sleeps), and so does the start of a parallel
-// region. On this project's VM a system call also empties the TLB, and the pass after it paid
-// for the refill: a step run inside a two-thread region whose second thread did nothing was
-// 12 % slower than the same step outside it, most of it in the sphere pass that follows the
-// region's start (performance-notes.md, "system calls in the step"). This barrier spins on two
-// atomics instead and enters the kernel only when a thread has waited long (sched_yield, so
-// that an oversubscribed machine still makes progress).
+// region. On this project's VM the pass after a system call runs slower (a TLB refill: with
+// transparent huge pages for the whole process most of the loss went): a step run inside a
+// two-thread region whose second thread did nothing was 12 % slower than the same step outside
+// it, most of it in the sphere pass that follows the region's start (performance-notes.md,
+// "Issue 9, 2026-12-23 (third session)"). This barrier spins on two atomics instead and enters
+// the kernel only when a thread has waited long (sched_yield, so that an oversubscribed machine
+// still makes progress).
 #pragma once
 
 #include <atomic>
