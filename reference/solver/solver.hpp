@@ -13,16 +13,19 @@
 // Dashpots see the predicted velocity v(t+dt/2) + dt/2 F(t)/m (and the same for an isotropic
 // spin), which keeps the velocity-dependent forces second order.
 //
-// Threads: a step is one OpenMP parallel region (solver.cpp, Solver::step_team). Every phase
-// works on a fixed static share of its items per thread (bodies, spheres, pairs, wall candidates),
-// separated by barriers; the rebuild of the neighbour and wall lists (only when the skin is
-// exhausted) runs on one thread of the team. Nothing in the step allocates once the buffers have
-// grown.
+// Threads: step() is one OpenMP parallel region, run(n) one region for all its steps
+// (solver.cpp, Solver::step_team and run_team). Every phase works on a fixed static share of its
+// items per thread (bodies, spheres, pairs, wall candidates), separated by spinning barriers
+// (team_barrier.hpp: no system call in a step); the rebuild of the neighbour and wall lists (only
+// when the skin is exhausted) runs on one thread of the team. Nothing in the step allocates once
+// the buffers have grown.
 //
 // Determinism: every body sums its contacts in pair order (pairs sorted by key), then its wall
 // contacts wall by wall in sphere order. One thread fuses computing and summing; several threads
-// compute into per-pair slots and then each gathers the contacts of its own bodies through a
-// per-body list of its pairs (in pair order, built at each rebuild). The result does not depend
+// either each sum the pairs of their own bodies in pair order (owner mode: a pair of two
+// threads' bodies is computed by both, each keeping its own copy of the pair's state), or compute
+// into per-pair slots and then each gather the contacts of its own bodies through a per-body
+// list of its pairs (in pair order, built at each rebuild). The result does not depend
 // on the number of threads or their schedule (bitwise), tested.
 //
 // Model only what the scene needs: the pair kernel is a template over <clumps, tangential,
