@@ -58,11 +58,12 @@ public:
   }
 
 private:
-  // About 0.2 ms of pause instructions (19 ns each on this project's VM): longer than a thread
-  // waits in a step of the bed (up to some tens of microseconds; a wait that ends in
-  // sched_yield costs the TLB refill again), short against a scheduler's time slice when the
-  // machine is oversubscribed.
-  static constexpr unsigned kSpinsBeforeYield = 10000;
+  // About 40 microseconds of pause instructions (19 ns each on this project's VM): longer than
+  // most of a step's waits on the bed, and short, because a machine running more threads than
+  // cores pays for every spin. Two 2-thread bed runs at once on the 2 vCPUs: 1.23e7 sphere-steps/s
+  // each with this (libgomp's barriers: 8.2e6, and 2.9e5 in one of two tries), 5.5e6 with
+  // 10 000 pauses; alone, both spin counts ran at 4.01e7.
+  static constexpr unsigned kSpinsBeforeYield = 2000;
   static void relax() {
 #if defined(__x86_64__) || defined(__i386__)
     _mm_pause();
