@@ -295,7 +295,6 @@ void Solver::pair_batch() {
   Eigen::Vector3d* const force = force_.data();
   Eigen::Vector3d* const torque = torque_.data();
   const std::uint32_t* const body = S.body.data();
-  if constexpr (Fused) mirrors_stale_ = true;  // the shared pairs' copies (refresh_mirrors)
   // Owner: the thread's bodies (as build_owner_lists cut them): whether it sums a second body.
   const BodyRange own_bodies = share(bodies.size());
 
@@ -482,15 +481,14 @@ void Solver::build_owner_lists() {
     total += sc.own.size();
   }
   owner_mode_ = 4 * total <= 5 * np;
-  mirrors_stale_ = true;
   refresh_mirrors();
 }
 
 void Solver::refresh_mirrors() {
-  // The shared pairs' copies from the pairs' state, which one-thread passes (construction, a
-  // step of a scene too small for threads) update alone.
-  if (!owner_mode_ || !mirrors_stale_) return;
-  mirrors_stale_ = false;
+  // The shared pairs' copies from the pairs' state, which is whole between steps (the owner of a
+  // pair's first body writes it at once) and which one-thread passes (construction, a step of a
+  // scene too small for threads) update alone: taken again whenever a team starts.
+  if (!owner_mode_) return;
   for (PairScratch& sc : pair_scratch_)
     for (const PairScratch::Run& r : sc.runs) {
       if (!r.shared) continue;

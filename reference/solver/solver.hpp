@@ -143,7 +143,7 @@ private:
   enum class PairSum { fused, stored, owner };
   template <bool Clumps, bool Tangential, bool Rolling, PairSum Sum> void pair_batch();
   void build_owner_lists();  // at each neighbour build (pair_batch.cpp)
-  void refresh_mirrors();    // before a team's steps: the shared pairs' copies, if stale
+  void refresh_mirrors();    // before a team's steps: the shared pairs' copies
   template <bool C, bool T, bool R> void pick_batch();
   bool select_batch_kernels();  // false: the scene needs the scalar kernel
   // Phases of a step, each on the calling thread's share (solver.cpp).
@@ -230,8 +230,7 @@ private:
     std::vector<std::uint32_t> mirror_list;  // a shared block: mirror index per touching pair
   };
   std::vector<PairScratch> pair_scratch_;
-  bool mirrors_stale_ = false;  // a one-thread pass has run since the copies were taken
-  TeamBarrier barrier_;         // between the phases of a step on several threads
+  TeamBarrier barrier_;  // between the phases of a step on several threads
 
   double time_ = 0;
   std::uint64_t steps_ = 0;
