@@ -1,13 +1,5 @@
-// Velocity Verlet + NO_SQUISH rigid-body integration; see rigid_body.hpp.
-//
-// Sub-step of the free rotor about body axis k by the angle θ = h L_k / I_k (L_k is constant
-// during it). With (i, j) = (k+1, k+2) cyclic and c = cos θ, s = sin θ:
-//   orientation   q ← q ⊗ (cos θ/2, sin θ/2 e_k)     (R(q) ← R(q) R_k(θ))
-//   body momentum L_i ← c L_i + s L_j,  L_j ← -s L_i + c L_j   (L_b ← R_k(θ)ᵀ L_b)
-// so L_world = R(q) L_b is unchanged. Written out for q = (w, v):
-//   w' = w C - v_k S,  v_k' = v_k C + w S,  v_i' = v_i C + v_j S,  v_j' = v_j C - v_i S,
-// C = cos θ/2, S = sin θ/2; cos θ and sin θ come from C and S by the double-angle formulas so
-// the quaternion and the momentum see the same rounded angle.
+// Velocity Verlet + NO_SQUISH rigid-body integration; see rigid_body.hpp (the free rotor's
+// sub-steps: free_rotor.hpp).
 #include "reference/integrate/rigid_body.hpp"
 
 #include <algorithm>
@@ -15,83 +7,19 @@
 #include <cmath>
 #include <limits>
 
+#include "reference/integrate/free_rotor.hpp"
+
 namespace demkit::ref {
 
 namespace {
 
-// sin x and the versine 1 - cos x. Working with 1 - cos (not cos) matters: for the small
-// angles of a DEM step cos x rounds to the same side of its true value step after step, and a
-// rotation by (cos, sin) then changes |q| and |L| by a biased ~1e-16 per step (measured: a
-// linear drift of |L_world| of ~2.5e-18 per step with std::cos). In the form a' = a - K a + S b
-// the rounding error is relative to the small increment instead. For |x| <= 1/4 (half a radian
-// per sub-step, far beyond a DEM step) Taylor polynomials through x^11 and x^12: the first
-// omitted terms are below 2e-17 relative, i.e. within an ulp, and much cheaper than libm.
-inline void sin_versine(double x, double& s, double& k) {
-  if (std::abs(x) > 0.25) {
-    s = std::sin(x);
-    const double h = std::sin(0.5 * x);
-    k = 2.0 * h * h;
-    return;
-  }
-  const double x2 = x * x;
-  if (std::abs(x) <= 0.01) {  // typical DEM step: omitted terms below 3e-20 relative
-    s = x * (1.0 + x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040))));
-    k = x2 * (0.5 + x2 * (-1.0 / 24 + x2 * (1.0 / 720 + x2 * (-1.0 / 40320))));
-    return;
-  }
-  s = x * (1.0 + x2 * (-1.0 / 6 +
-                       x2 * (1.0 / 120 +
-                             x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 + x2 * (-1.0 / 39916800))))));
-  k = x2 * (0.5 + x2 * (-1.0 / 24 +
-                        x2 * (1.0 / 720 + x2 * (-1.0 / 40320 +
-                                                x2 * (1.0 / 3628800 + x2 * (-1.0 / 479001600))))));
-}
-
-// Rotation about body axis k by `angle`: q ← q ⊗ (cos θ/2, sin θ/2 e_k), L_b ← R_k(θ)ᵀ L_b,
-// with C = cos θ/2 = 1 - K, S = sin θ/2, 1 - cos θ = 2 S², sin θ = 2 S C.
-inline void rotate_about(double& w, double* v, double* L, int k, double angle) {
-  const int i = (k + 1) % 3, j = (k + 2) % 3;
-  double S, K;
-  sin_versine(0.5 * angle, S, K);
-  const double w0 = w, vk = v[k], vi = v[i], vj = v[j];
-  w = w0 - K * w0 - S * vk;
-  v[k] = vk - K * vk + S * w0;
-  v[i] = vi - K * vi + S * vj;
-  v[j] = vj - K * vj - S * vi;
-  const double vc = 2.0 * S * S, sn = 2.0 * S - 2.0 * S * K;
-  const double Li = L[i], Lj = L[j];
-  L[i] = Li - vc * Li + sn * Lj;
-  L[j] = Lj - vc * Lj - sn * Li;
-}
-
-// NO_SQUISH free rotor for time dt: R3(h/2) R2(h/2) R1(h) R2(h/2) R3(h/2), substeps times.
 inline void free_rotor(Eigen::Quaterniond& q, Eigen::Vector3d& Lb, const Eigen::Vector3d& invI,
                        double dt, int substeps) {
-  double w = q.w();
-  double v[3] = {q.x(), q.y(), q.z()};
-  double L[3] = {Lb.x(), Lb.y(), Lb.z()};
-  const double h = dt / substeps, hh = 0.5 * h;
-  for (int n = 0; n < substeps; ++n) {
-    rotate_about(w, v, L, 2, hh * L[2] * invI.z());
-    rotate_about(w, v, L, 1, hh * L[1] * invI.y());
-    rotate_about(w, v, L, 0, h * L[0] * invI.x());
-    rotate_about(w, v, L, 1, hh * L[1] * invI.y());
-    rotate_about(w, v, L, 2, hh * L[2] * invI.z());
-  }
-  // Each factor is a unit quaternion, so |q| = 1 holds up to round-off, which random-walks
-  // (measured without correction: | |q| - 1 | = 2e-13 after 4e6 steps). A Newton step for 1/|q|
-  // whenever |q|² is off by more than 2 ulp keeps it at ~1e-16 indefinitely; it changes q by
-  // O(1e-16), not a projection of an O(Δt) error as in schemes that do not preserve the norm.
-  const double n2 = w * w + v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-  if (std::abs(n2 - 1.0) > 4.5e-16) {
-    const double f = 1.5 - 0.5 * n2;
-    w *= f;
-    v[0] *= f;
-    v[1] *= f;
-    v[2] *= f;
-  }
-  q = Eigen::Quaterniond(w, v[0], v[1], v[2]);
-  Lb = Eigen::Vector3d(L[0], L[1], L[2]);
+  double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+  double L0 = Lb.x(), L1 = Lb.y(), L2 = Lb.z();
+  rotor::free_rotor(w, x, y, z, L0, L1, L2, invI.x(), invI.y(), invI.z(), dt, substeps);
+  q = Eigen::Quaterniond(w, x, y, z);
+  Lb = Eigen::Vector3d(L0, L1, L2);
 }
 
 inline Eigen::Vector3d world_spin(const Eigen::Quaterniond& q, const Eigen::Vector3d& Lb,

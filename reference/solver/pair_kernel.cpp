@@ -34,6 +34,7 @@ template <bool H> void Solver::pick_for(int code) {
 
 void Solver::select_kernels() {
   wall_simd_ = opt_.generic_kernel ? SimdWidth::scalar : simd_width_available(opt_.simd);
+  rigid_simd_ = sys_.rotation == RotationMode::rigid ? wall_simd_ : SimdWidth::scalar;
   wall_scratch_.resize(static_cast<std::size_t>(std::max(opt_.threads, 1)));
   if (select_batch_kernels()) return;
   simd_ = SimdWidth::scalar;

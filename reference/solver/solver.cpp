@@ -272,8 +272,12 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
     for (std::size_t t = 0; t < team; ++t)
       moved |= moved_by_thread_[t];
   } else {
-    verlet_first_half(B, force_, torque_, dt, sys_.rotation, 1, bodies);
-    predict(bodies);
+    if (rigid_fast_path()) {
+      advance_rigid(bodies);
+    } else {
+      verlet_first_half(B, force_, torque_, dt, sys_.rotation, 1, bodies);
+      predict(bodies);
+    }
 #pragma omp single nowait
     {
       sys_.walls.step_motion(dt);
@@ -282,8 +286,12 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
     }
     sync();
     const BodyRange spheres = share(sys_.spheres.size());
-    refresh_positions(spheres.begin, spheres.end);
-    if (nlist_.needs_rebuild(sys_.spheres.position, spheres.begin, spheres.end)) {
+    const bool past =
+        rigid_fast_path()
+            ? place_clump_spheres(spheres.begin, spheres.end)
+            : (refresh_positions(spheres.begin, spheres.end),
+               nlist_.needs_rebuild(sys_.spheres.position, spheres.begin, spheres.end));
+    if (past) {
 #pragma omp atomic write
       moved_ = 1;
     }
@@ -316,8 +324,11 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
   gather_contacts(fused || owner_mode_, bodies, team == 1);
   if (spheres_fast_path()) {
     if (!defer_kick) kick_spheres(bodies);
-  } else
+  } else if (rigid_fast_path()) {
+    kick_rigid(bodies);
+  } else {
     verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
+  }
   if (team > 1 && me == team - 1) add_wall_loads(1, team, team);
 }
 

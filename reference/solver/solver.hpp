@@ -161,6 +161,13 @@ private:
   // kick_first: the previous step's second half-kick first (it was deferred: kick_pending_).
   bool advance_spheres(BodyRange r, bool kick_first);
   void kick_spheres(BodyRange r);  // the second half-kick of the same scenes (sphere_pass.cpp)
+  // Clumps (rigid rotation), rigid_pass.cpp: the first half-kick, drift and predict() of each
+  // body of r in one vectorised pass; the sphere centres and the skin test of spheres [lo, hi)
+  // (true if one moved past half a skin, or no list is built); the second half-kick.
+  void advance_rigid(BodyRange r);
+  bool place_clump_spheres(std::size_t lo, std::size_t hi);
+  void kick_rigid(BodyRange r);
+  bool rigid_fast_path() const { return rigid_simd_ != SimdWidth::scalar; }
   bool spheres_fast_path() const {
     return !feat_.clumps && sys_.rotation == RotationMode::isotropic;
   }
@@ -204,6 +211,7 @@ private:
   bool owner_mode_ = false;                  // pair_owner_ in use (build_owner_lists)
   SimdWidth simd_ = SimdWidth::scalar;
   SimdWidth wall_simd_ = SimdWidth::scalar;        // scalar: every wall by the general path
+  SimdWidth rigid_simd_ = SimdWidth::scalar;       // scalar: bodies by rigid_body.cpp's loops
   std::vector<std::vector<double>> wall_scratch_;  // per thread: the batched wall pass's rows
   // Per thread: the compact list of its touching pairs and the law's output rows (pair_batch).
   struct alignas(64) PairScratch {    // one per thread, on cache lines of its own

@@ -282,6 +282,70 @@ TEST(BedChecksum, ClumpsWithAdhesionAndRollingAtEveryVectorWidth) {
   }
 }
 
+// Clumps spun fast enough that the free rotor's half-angles (a quarter or a half of dt times a
+// body-frame spin component) fall in each of its forms: below 0.01 (the short polynomial), up to
+// 1/4 (the long one, which differs from the short one in the last bit from about 0.05 on), and
+// beyond 1/4, where the scalar rotor calls std::sin and the vectorised body
+// pass (rigid_pass.cpp) must hand the share to the scalar path: its polynomial is ~100 ulp off at
+// 0.5, so taking it there would change the bits. Half of them fall onto the floor and roll, so
+// the kicks carry torques. Every width and thread count against the scalar path, orientation and
+// body-frame momentum included.
+TEST(BedChecksum, SpinningClumpsTakeEveryRotorFormWithTheScalarBits) {
+  if (DEMKIT_NATIVE_BUILD != 0) {
+    GTEST_SKIP() << "defined on the portable build";
+  }
+  const auto state = [](const Solver& solver) {
+    Fnv f;
+    const auto& b = solver.system().bodies;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      f.add(b.position[i]);
+      f.add(b.velocity[i]);
+      f.add(b.omega[i]);
+      f.add(b.angular_momentum_body[i]);
+      f.add(V3(b.orientation[i].vec()));
+      f.add(b.orientation[i].w());
+    }
+    return f.h;
+  };
+  // dt = 2e-6 s: 5e3 rad/s gives half-angles <= 0.005, 1e5 up to 0.1 (both polynomials; the
+  // rotor's bound, 0.5 dt |L| max 1/I <= 0.16 with this clump's I_t / I_a = 1.6, keeps every body
+  // in the vectorised pass), 5e5 up to 0.5.
+  for (const double spin : {5e3, 1e5, 5e5}) {
+    DemSystem s;
+    EepaParams p = hooke();
+    p.mu_r = 0.001;
+    set_uniform_law(s, p);
+    s.gravity = V3(0, 0, -9.81);
+    std::uint64_t lcg = 777;
+    const auto u = [&] {  // uniform in [-1, 1)
+      lcg = lcg * 6364136223846793005ull + 1442695040888963407ull;
+      return static_cast<double>(lcg >> 11) * 0x1p-52 - 1.0;
+    };
+    const Clump pair = paired_particle();
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) {
+        const V3 x(a * 2.5e-3, b * 2.5e-3, (a + b) % 2 ? 0.7e-3 : 3e-3);
+        const V3 axis = V3(u(), u(), u()).normalized();
+        add_clump_body(s, pair, x, Eigen::Quaterniond(Eigen::AngleAxisd(3 * u(), axis)), 0,
+                       V3(0.05 * u(), 0.05 * u(), -0.2), spin * (0.5 + 0.5 * u()) * axis);
+      }
+    add_linear_wall(s, WallGeometry::plane(V3::Zero(), V3(0, 0, 1)), p, "floor");
+    s.dt = 2e-6;
+    const auto run = [&](SimdWidth w, int threads) {
+      Solver solver(s, split(w, threads));
+      solver.run(400);
+      return state(solver);
+    };
+    const std::uint64_t want = run(SimdWidth::scalar, 1);
+    for (const SimdWidth w : {SimdWidth::sse2, SimdWidth::avx2, SimdWidth::avx512}) {
+      if (simd_width_available(w) != w) continue;
+      for (int threads : {1, 2})
+        EXPECT_EQ(run(w, threads), want)
+            << "spin " << spin << " rad/s, width " << simd_width_name(w) << " threads " << threads;
+    }
+  }
+}
+
 // Two threads on a bed whose spheres are numbered against space (t -> 1000003 t mod n): half of
 // the pairs cross the threads' shares, so the solver gathers pair slots instead of summing per
 // owner; every width still gives the one-thread scalar bits.
