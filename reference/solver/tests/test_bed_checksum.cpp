@@ -294,16 +294,13 @@ TEST(BedChecksum, SpinningClumpsTakeEveryRotorFormWithTheScalarBits) {
   if (DEMKIT_NATIVE_BUILD != 0) {
     GTEST_SKIP() << "defined on the portable build";
   }
-  const auto state = [](const Solver& solver) {
-    Fnv f;
+  const auto state = [](const Solver& solver) {  // checksum() continued over q and L_b
+    Fnv f{checksum(solver)};
     const auto& b = solver.system().bodies;
     for (std::size_t i = 0; i < b.size(); ++i) {
-      f.add(b.position[i]);
-      f.add(b.velocity[i]);
-      f.add(b.omega[i]);
-      f.add(b.angular_momentum_body[i]);
       f.add(V3(b.orientation[i].vec()));
       f.add(b.orientation[i].w());
+      f.add(b.angular_momentum_body[i]);
     }
     return f.h;
   };
