@@ -33,8 +33,11 @@ template <bool H> void Solver::pick_for(int code) {
 }
 
 void Solver::select_kernels() {
-  wall_simd_ = opt_.generic_kernel ? SimdWidth::scalar : simd_width_available(opt_.simd);
-  rigid_simd_ = sys_.rotation == RotationMode::rigid ? wall_simd_ : SimdWidth::scalar;
+  // The batched wall pass and the clump bodies' pass: the widest width allowed (scalar: the
+  // general paths).
+  const SimdWidth lanes = opt_.generic_kernel ? SimdWidth::scalar : simd_width_available(opt_.simd);
+  wall_simd_ = lanes;
+  rigid_simd_ = sys_.rotation == RotationMode::rigid ? lanes : SimdWidth::scalar;
   wall_scratch_.resize(static_cast<std::size_t>(std::max(opt_.threads, 1)));
   if (select_batch_kernels()) return;
   simd_ = SimdWidth::scalar;

@@ -22,6 +22,7 @@
 
 #include "reference/contact/vec3.hpp"
 #include "reference/integrate/free_rotor.hpp"
+#include "reference/solver/body_rows.hpp"
 #include "reference/solver/simd_dispatch.hpp"
 #include "reference/solver/solver.hpp"
 
@@ -42,23 +43,9 @@ namespace {
   return {q[4 * b], q[4 * b + 1], q[4 * b + 2]};
 }
 
-struct RigidIn {
-  double* x;  // body centres, xyz per body
-  double* v;  // velocities
+struct RigidIn : BodyRows {
   double* q;  // orientations, xyzw per body
   double* L;  // angular momenta in the body frame
-  double* w;  // world spins
-  double* F;  // force: read, set to gravity
-  double* T;  // torque: read, set to 0
-  double* vp;
-  double* wp;
-  double* roll_stop;  // Rolling only
-  const double* inv_mass;
-  const double* mass;
-  const double* inv_inertia;  // principal 1/I, xyz per body
-  double g[3];
-  double dt;
-  std::size_t begin, end;
 };
 
 // Every body of the share within the lanes' rotor's angle bound.
@@ -209,23 +196,8 @@ struct Place {
   [[gnu::always_inline]] static bool run(const PlaceIn& in) { return place_lanes(in); }
 };
 
-RigidIn rigid_in(BodyArrays& B, std::vector<Eigen::Vector3d>& force,
-                 std::vector<Eigen::Vector3d>& torque, double dt, BodyRange r) {
-  RigidIn in{};
-  in.x = B.position.data()->data();
-  in.v = B.velocity.data()->data();
-  in.q = B.orientation.data()->coeffs().data();
-  in.L = B.angular_momentum_body.data()->data();
-  in.w = B.omega.data()->data();
-  in.F = force.data()->data();
-  in.T = torque.data()->data();
-  in.inv_mass = B.inv_mass.data();
-  in.mass = B.mass.data();
-  in.inv_inertia = B.inv_inertia.data()->data();
-  in.dt = dt;
-  in.begin = r.begin;
-  in.end = r.end;
-  return in;
+RigidIn rigid_in(const BodyRows& rows, BodyArrays& B) {
+  return {rows, B.orientation.data()->coeffs().data(), B.angular_momentum_body.data()->data()};
 }
 
 static_assert(sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
@@ -234,19 +206,12 @@ static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
 }  // namespace
 
 void Solver::advance_rigid(BodyRange r) {
-  auto& B = sys_.bodies;
-  RigidIn in = rigid_in(B, force_, torque_, sys_.dt, r);
+  const RigidIn in = rigid_in(body_rows(r), sys_.bodies);
   if (!simd::run_at<Safe>(rigid_simd_, in)) {  // rare: a body may turn half a radian in a step
-    verlet_first_half(B, force_, torque_, sys_.dt, sys_.rotation, 1, r);
+    verlet_first_half(sys_.bodies, force_, torque_, sys_.dt, sys_.rotation, 1, r);
     predict(r);
     return;
   }
-  in.vp = vpred_.data()->data();
-  in.wp = wpred_.data()->data();
-  in.roll_stop = roll_stop_.data();
-  in.g[0] = sys_.gravity.x();
-  in.g[1] = sys_.gravity.y();
-  in.g[2] = sys_.gravity.z();
   if (roll_stop_.empty())
     simd::run_at<Rigid<false>>(rigid_simd_, in);
   else
@@ -254,8 +219,7 @@ void Solver::advance_rigid(BodyRange r) {
 }
 
 void Solver::kick_rigid(BodyRange r) {
-  const RigidIn in = rigid_in(sys_.bodies, force_, torque_, sys_.dt, r);
-  simd::run_at<Kick>(rigid_simd_, in);
+  simd::run_at<Kick>(rigid_simd_, rigid_in(body_rows(r), sys_.bodies));
 }
 
 bool Solver::place_clump_spheres(std::size_t lo, std::size_t hi) {

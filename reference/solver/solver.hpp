@@ -86,6 +86,8 @@ struct Features {
   std::string name() const;  // e.g. "spheres+tangential"
 };
 
+struct BodyRows;  // body_rows.hpp
+
 class Solver {
 public:
   Solver(DemSystem sys, SolverOptions opt = {});
@@ -165,6 +167,8 @@ private:
   // body of r in one vectorised pass; the sphere centres and the skin test of spheres [lo, hi)
   // (true if one moved past half a skin, or no list is built); the second half-kick.
   void advance_rigid(BodyRange r);
+  // The body arrays, range and constants those passes read (body_rows.hpp; sphere_pass.cpp).
+  BodyRows body_rows(BodyRange r);
   bool place_clump_spheres(std::size_t lo, std::size_t hi);
   void kick_rigid(BodyRange r);
   bool rigid_fast_path() const { return rigid_simd_ != SimdWidth::scalar; }

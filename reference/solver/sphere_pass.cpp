@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "reference/contact/vec3.hpp"
+#include "reference/solver/body_rows.hpp"
 #include "reference/solver/simd_dispatch.hpp"
 #include "reference/solver/solver.hpp"
 
@@ -17,24 +18,10 @@ namespace demkit::ref {
 
 namespace {
 
-struct SphereIn {
-  double* x;          // body centres (= sphere centres' source), xyz per body
-  double* v;          // velocities
-  double* w;          // spins
-  double* F;          // force: read (t), set to gravity
-  double* T;          // torque: read (t), set to 0
-  double* vp;         // predicted velocities
-  double* wp;         // predicted spins
-  double* xs;         // sphere centres
-  double* roll_stop;  // rolling no-reversal cap (Rolling only)
-  const double* inv_mass;
-  const double* mass;
-  const double* inv_inertia;  // xyz per body; isotropic: x
-  const double* inertia;
-  const double* ref;  // sphere centres at the last neighbour build (nullptr: not built)
-  double g[3];
-  double dt, limit2;
-  std::size_t begin, end;
+struct SphereIn : BodyRows {  // x: the body centres, also the sphere centres' source
+  double* xs;                 // sphere centres
+  const double* ref;          // sphere centres at the last neighbour build (nullptr: not built)
+  double limit2;
 };
 
 // KickFirst: the previous step's second half-kick (kick_lanes) deferred to here, done first with
@@ -97,7 +84,7 @@ template <bool R, bool C, bool K> struct Spheres {
 };
 
 // The second half-kick, isotropic (kick() of rigid_body.cpp): v += (h / m) F, w += (h / I) T.
-[[gnu::always_inline]] inline void kick_lanes(const SphereIn& in) {
+[[gnu::always_inline]] inline void kick_lanes(const BodyRows& in) {
   const double h = 0.5 * in.dt;
   double* const __restrict v = in.v;
   double* const __restrict w = in.w;
@@ -117,48 +104,45 @@ template <bool R, bool C, bool K> struct Spheres {
 }
 
 struct Kick {
-  [[gnu::always_inline]] static void run(const SphereIn& in) { kick_lanes(in); }
+  [[gnu::always_inline]] static void run(const BodyRows& in) { kick_lanes(in); }
 };
 
-SphereIn sphere_in(BodyArrays& B, std::vector<Eigen::Vector3d>& force,
-                   std::vector<Eigen::Vector3d>& torque, double dt, BodyRange r) {
-  SphereIn in{};
+}  // namespace
+
+BodyRows Solver::body_rows(BodyRange r) {
+  auto& B = sys_.bodies;
+  BodyRows in{};
   in.x = B.position.data()->data();
   in.v = B.velocity.data()->data();
   in.w = B.omega.data()->data();
-  in.F = force.data()->data();
-  in.T = torque.data()->data();
+  in.F = force_.data()->data();
+  in.T = torque_.data()->data();
+  in.vp = vpred_.data()->data();
+  in.wp = wpred_.data()->data();
+  in.roll_stop = roll_stop_.data();
   in.inv_mass = B.inv_mass.data();
   in.mass = B.mass.data();
   in.inv_inertia = B.inv_inertia.data()->data();
   in.inertia = B.inertia.data()->data();
-  in.dt = dt;
+  in.g[0] = sys_.gravity.x();
+  in.g[1] = sys_.gravity.y();
+  in.g[2] = sys_.gravity.z();
+  in.dt = sys_.dt;
   in.begin = r.begin;
   in.end = r.end;
   return in;
 }
 
-}  // namespace
-
 void Solver::kick_spheres(BodyRange r) {
-  const SphereIn in = sphere_in(sys_.bodies, force_, torque_, sys_.dt, r);
-  simd::run_at<Kick>(simd_, in);
+  simd::run_at<Kick>(simd_, body_rows(r));
 }
 
 bool Solver::advance_spheres(BodyRange r, bool kick_first) {
-  auto& B = sys_.bodies;
   const std::size_t ns = sys_.spheres.size();
   const bool built = nlist_.built_for(ns);
-  SphereIn in = sphere_in(B, force_, torque_, sys_.dt, r);
-  in.vp = vpred_.data()->data();
-  in.wp = wpred_.data()->data();
-  in.xs = sys_.spheres.position.data()->data();
-  in.roll_stop = roll_stop_.data();
-  in.ref = built ? nlist_.reference_positions().data()->data() : nullptr;
-  in.g[0] = sys_.gravity.x();
-  in.g[1] = sys_.gravity.y();
-  in.g[2] = sys_.gravity.z();
-  in.limit2 = nlist_.move_limit2();
+  const SphereIn in{body_rows(r), sys_.spheres.position.data()->data(),
+                    built ? nlist_.reference_positions().data()->data() : nullptr,
+                    nlist_.move_limit2()};
   // The scalar kernel's scenes take the SSE2 loop (the width only decides speed, not bits).
   const SimdWidth w = simd_ == SimdWidth::scalar ? SimdWidth::sse2 : simd_;
   const int code = (roll_stop_.empty() ? 0 : 4) + (built ? 2 : 0) + (kick_first ? 1 : 0);
