@@ -1,11 +1,12 @@
-target_sources(demkit_reference PRIVATE solver.cpp pair_kernel.cpp pair_batch.cpp sphere_pass.cpp rigid_pass.cpp wall_pass.cpp wall_batch.cpp checkpoint.cpp finite_check.cpp builder.cpp dt_rules.cpp)
+target_sources(demkit_reference PRIVATE solver.cpp pair_kernel.cpp pair_batch.cpp sphere_pass.cpp rigid_pass.cpp wall_pass.cpp wall_batch.cpp checkpoint.cpp finite_check.cpp builder.cpp dt_rules.cpp balance.cpp)
 # The batched kernel must give the scalar kernel's bits at every vector width: no contracted
 # multiply-add (its AVX-512 clone could otherwise use FMA) and sqrt without errno (so that it
 # vectorises; the result is the same).
 set_source_files_properties(pair_batch.cpp sphere_pass.cpp rigid_pass.cpp wall_batch.cpp TARGET_DIRECTORY demkit_reference PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 
 add_executable(test_solver tests/test_solver.cpp tests/test_bed_checksum.cpp tests/test_wall_rolling.cpp
-                           tests/test_solver_faults.cpp tests/test_finite_check.cpp)
+                           tests/test_solver_faults.cpp tests/test_finite_check.cpp
+                           tests/test_balance.cpp)
 target_link_libraries(test_solver PRIVATE demkit_reference GTest::gtest_main)
 # The shared bed of `demkit bench bed`: ../shared beside the checkout (or beside the worktree
 # folder when the checkout is a git worktree one level down); the test skips when absent.

@@ -296,7 +296,7 @@ void Solver::pair_batch() {
   Eigen::Vector3d* const torque = torque_.data();
   const std::uint32_t* const body = S.body.data();
   // Owner: the thread's bodies (as build_owner_lists cut them): whether it sums a second body.
-  const BodyRange own_bodies = share(bodies.size());
+  const BodyRange own_bodies = body_share();
 
   // Entries [begin, end) of one run: the listed pairs mine.begin + e (fused, stored) or own[e]
   // (owner). Shared (owner mode, a pair whose first body is another thread's): the state is
@@ -446,13 +446,24 @@ void Solver::build_owner_lists() {
   // pairs whose first body is its own or another thread's (shared), and its copy of the shared
   // pairs' state. Taken when at most a quarter of the pairs are computed twice (the shares are
   // contiguous body ranges: true when bodies are numbered along space, as a rainfall fill or a
-  // sorted scene is); otherwise the stored slots and the gather.
+  // sorted scene is); otherwise the stored slots, the gather and the even split. Also after
+  // run_team has moved the cut (recut_bodies), between steps.
   owner_mode_ = false;
-  if (!pair_owner_ || opt_.threads < 2) return;
+  if (!pair_owner_ || opt_.threads < 2) {
+    body_cut_.clear();
+    return;
+  }
   const auto first = nlist_.first(), second = nlist_.second();
   const auto& B = sys_.spheres.body;
-  const std::size_t nt = static_cast<std::size_t>(opt_.threads), nb = sys_.bodies.size();
-  const std::size_t np = nlist_.size();
+  const std::size_t nt = static_cast<std::size_t>(opt_.threads), np = nlist_.size();
+  const std::size_t nb = sys_.bodies.size();
+  // The cut of the last build when it is one for these bodies and threads (run_team moves it by
+  // measured time, balance.hpp), otherwise the even split.
+  if (body_cut_.size() != nt + 1 || body_cut_.back() != nb) {
+    body_cut_.resize(nt + 1);
+    for (std::size_t t = 0; t <= nt; ++t)
+      body_cut_[t] = nb * t / nt;
+  }
   std::size_t total = 0;
   for (std::size_t t = 0; t < nt; ++t) {
     PairScratch& sc = pair_scratch_[t];
@@ -461,7 +472,7 @@ void Solver::build_owner_lists() {
     sc.mirror_pn.clear();
     sc.mirror_pt.clear();
     sc.mirror_touching.clear();
-    const auto [lo, hi] = share(nb, {t, nt});  // the thread's bodies, as in every phase
+    const auto [lo, hi] = body_share({t, nt});  // the thread's bodies, as in every phase
     std::uint32_t shared_count = 0;
     for (std::size_t k = 0; k < np; ++k) {
       const std::uint32_t bi = B[first[k]], bj = B[second[k]];
@@ -481,6 +492,7 @@ void Solver::build_owner_lists() {
     total += sc.own.size();
   }
   owner_mode_ = 4 * total <= 5 * np;
+  if (!owner_mode_) body_cut_.clear();  // the stored slots and the gather: the even split
   refresh_mirrors();
 }
 

@@ -9,6 +9,7 @@
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
+#include "reference/solver/balance.hpp"
 #include "reference/solver/share.hpp"
 
 namespace demkit::ref {
@@ -105,6 +106,8 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   spheres_in_body_order_ = std::is_sorted(S.body.begin(), S.body.end());
   moved_by_thread_.assign(static_cast<std::size_t>(opt_.threads), 0);
   barrier_.reset(static_cast<std::size_t>(std::max(opt_.threads, 1)));
+  load_relay_.reset(static_cast<std::size_t>(std::max(opt_.threads, 1)));
+  team_clock_.assign(static_cast<std::size_t>(std::max(opt_.threads, 1)), TeamClock{});
   refresh_positions(0, ns);
   rebuild_lists(true);
   compute_forces();
@@ -254,10 +257,10 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
   // The barriers are TeamBarrier's (no system call); the rebuild's single keeps OpenMP's.
   auto& B = sys_.bodies;
   const double dt = sys_.dt;
-  const BodyRange bodies = share(B.size());
+  BodyRange bodies = body_share();  // again after a rebuild, which may move the cut
   const auto [me, team] = team_slot();
   const auto sync = [this, team = team] {
-    if (team > 1) barrier_.wait();
+    if (team > 1) team_wait();
   };
   int moved = 0;
   if (spheres_fast_path()) {
@@ -302,12 +305,16 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
   if (moved || walls_moved_past_half_skin()) {
     // A non-finite position (a diverging run) is not handed to the list builders: the step ends
     // here and step() stops the run with a NumericalError naming step, body and contact.
+    // The rebuild is one thread's: for the cut (run_team) it is waiting time on every thread.
+    const std::uint64_t t0 = team_ticks();
 #pragma omp single
     {
       diverged_ = first_nonfinite_sphere() < sys_.spheres.size();
       if (!diverged_) rebuild_lists(moved != 0);
     }
+    team_clock_[me].waited += team_ticks() - t0;
     if (diverged_) return;
+    bodies = body_share();
   }
   if (fused) {
     (this->*pair_fused_)();
@@ -317,10 +324,18 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
     (this->*pair_stored_)();
   }
   wall_forces();
-  // Wall loads: thread 0 adds its own contacts now (its slots are in its cache), the last thread
-  // the others' after the barrier (one thread: all of them in the gather).
-  if (me == 0 && team > 1) add_wall_loads(0, 1, team);
-  sync();
+  // Wall loads, one sum per wall in sphere order: one thread, in the gather. Several: when each
+  // thread's gather reads only what it wrote itself (owner mode, and its wall slots are those of
+  // its own spheres), thread after thread along a relay, with no barrier before the gathers —
+  // thread 0 at once (its slots are in its cache), thread t after its gather once thread t - 1
+  // has passed. Otherwise thread 0 adds its own before the barrier, the last thread the rest
+  // after it.
+  const bool relay = team > 1 && owner_mode_ && spheres_in_body_order_;
+  if (me == 0 && team > 1) {
+    add_wall_loads(0, 1, team);
+    if (relay) load_relay_.pass(0);
+  }
+  if (!relay) sync();
   gather_contacts(fused || owner_mode_, bodies, team == 1);
   if (spheres_fast_path()) {
     if (!defer_kick) kick_spheres(bodies);
@@ -329,7 +344,29 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
   } else {
     verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
   }
-  if (team > 1 && me == team - 1) add_wall_loads(1, team, team);
+  if (relay && me > 0) {
+    const std::uint64_t t0 = team_ticks();
+    load_relay_.wait_turn(me);
+    team_clock_[me].waited += team_ticks() - t0;
+    add_wall_loads(me, me + 1, team);
+    load_relay_.pass(me);
+  } else if (team > 1 && me == team - 1) {
+    add_wall_loads(1, team, team);
+  }
+}
+
+void Solver::team_wait() {
+  const std::uint64_t t0 = team_ticks();
+  barrier_.wait();
+  team_clock_[team_slot().me].waited += team_ticks() - t0;
+}
+
+void Solver::recut_bodies(const std::vector<double>& busy) {
+  if (!owner_mode_) return;
+  const std::vector<std::size_t> next = recut(body_cut_, busy, 0);
+  if (next == body_cut_) return;
+  body_cut_ = next;
+  build_owner_lists();  // also the shared pairs' copies, from the state between steps
 }
 
 bool Solver::team_step() const {
@@ -376,21 +413,33 @@ std::uint64_t Solver::run_team(std::uint64_t steps) {
   // Up to `steps` steps in one parallel region (a region's start and end are system calls, see
   // team_barrier.hpp), each step what step() does: the same bits. Thread 0 keeps the clock and
   // runs the finite check (the others wait at a barrier); the team leaves early when a rebuild
-  // makes the scene too small for threads (team_step) or the step diverged.
+  // makes the scene too small for threads (team_step) or the step diverged. Owner mode: every
+  // rebalance_every steps thread 0 moves the cut of the bodies toward equal busy times (the
+  // window's time less its waits, balance.hpp) while the others wait; the same bits.
   const std::uint64_t start = steps_, every = opt_.finite_check_every;
   std::uint64_t done = 0;
   std::exception_ptr error;
   refresh_mirrors();
 #pragma omp parallel num_threads(opt_.threads) proc_bind(close)
   {
-    const bool master = team_slot().me == 0;
+    const auto [me, team] = team_slot();
+    const bool master = me == 0;
+    TeamClock& clock = team_clock_[me];
+    clock.start = team_ticks();
+    clock.waited = 0;
+    const std::uint64_t every_cut = opt_.rebalance_every;
     bool kick_first = kick_pending_;  // read by all before thread 0 writes it (after a barrier)
     for (std::uint64_t s = 0; s < steps; ++s) {
       const std::uint64_t after = start + s + 1;
       const bool defer = defers_kick(s + 1 < steps, after);
       step_team(false, kick_first, defer);
       kick_first = defer && !diverged_;
-      barrier_.wait();  // every thread's part of the step is done
+      // The window ends on the same step on every thread (s is the team's).
+      const bool cut = every_cut > 0 && (s + 1) % every_cut == 0 && owner_mode_ && !diverged_;
+      if (cut)
+        clock.busy =
+            static_cast<double>(team_ticks() - clock.start) - static_cast<double>(clock.waited);
+      team_wait();  // every thread's part of the step is done
       // Read by every thread between this barrier and the next step's list rebuild, the only
       // writer of diverged_ and of the list: the same values on all.
       const bool check = diverged_ || (every > 0 && after % every == 0);
@@ -408,8 +457,24 @@ std::uint64_t Solver::run_team(std::uint64_t steps) {
           }
         }
       }
-      if (check) barrier_.wait();  // the check reads every body: none moves on before it ends
+      if (check) team_wait();  // the check reads every body: none moves on before it ends
       if (leave || (check && error)) break;
+      if (cut) {
+        if (master) {
+          std::vector<double> busy(team);
+          for (std::size_t t = 0; t < team; ++t)
+            busy[t] = team_clock_[t].busy;
+          // A dead band of 1 / 400 of the bodies: a smaller move is within the times' noise.
+          const std::vector<std::size_t> next = recut(body_cut_, busy, sys_.bodies.size() / 400);
+          if (next != body_cut_) {
+            body_cut_ = next;
+            build_owner_lists();
+          }
+        }
+        barrier_.wait();  // the new cut and lists before anyone's next step
+        clock.start = team_ticks();
+        clock.waited = 0;
+      }
     }
   }
   if (error) std::rethrow_exception(error);

@@ -14,11 +14,13 @@
 // spin), which keeps the velocity-dependent forces second order.
 //
 // Threads: step() is one OpenMP parallel region, run(n) one region for all its steps
-// (solver.cpp, Solver::step_team and run_team). Every phase works on a fixed static share of its
-// items per thread (bodies, spheres, pairs, wall candidates), separated by spinning barriers
+// (solver.cpp, Solver::step_team and run_team). Every phase works on a static share of its items
+// per thread (bodies, spheres, pairs, wall candidates), separated by spinning barriers
 // (team_barrier.hpp: no system call in a step); the rebuild of the neighbour and wall lists (only
-// when the skin is exhausted) runs on one thread of the team. Nothing in the step allocates once
-// the buffers have grown.
+// when the skin is exhausted) runs on one thread of the team. When each thread sums its own
+// bodies, their cut follows the threads' measured busy times (every rebalance_every steps of
+// run(), balance.hpp), and the wall loads pass from thread to thread along a relay instead of a
+// barrier. Nothing in the step allocates once the buffers have grown.
 //
 // Determinism: every body sums its contacts in pair order (pairs sorted by key), then its wall
 // contacts wall by wall in sphere order. One thread fuses computing and summing; several threads
@@ -74,6 +76,10 @@ struct SolverOptions {
   // Every this many steps the bodies' state is checked for NaN/inf (one pass over the bodies);
   // a non-finite state throws NumericalError (numerical_error.hpp). 0: never.
   std::uint64_t finite_check_every = 64;
+  // Several threads summing their own bodies (owner mode): every this many steps of run() the
+  // cut of the bodies between the threads moves toward equal measured busy times (balance.hpp).
+  // 0: the even split. Results are bitwise the same either way.
+  std::uint64_t rebalance_every = 256;
 };
 
 struct Features {
@@ -109,6 +115,12 @@ public:
   // Several threads: true if each sums the pairs of its own bodies, false if pair slots are
   // gathered (decided at each neighbour build; both give the one-thread bits).
   bool owner_sums() const { return owner_mode_; }
+  // Owner mode: thread t's bodies are [body_cut()[t], body_cut()[t+1]); empty otherwise.
+  const std::vector<std::size_t>& body_cut() const { return body_cut_; }
+  // Between steps, owner mode: move the cut as run() does when thread t was busy busy[t] (any
+  // unit) in its last window (recut(), balance.hpp, with no dead band). Results do not depend on
+  // the cut; this lets a test choose one.
+  void recut_bodies(const std::vector<double>& busy);
 
   // Observation (between steps).
   std::size_t listed_pairs() const { return nlist_.size(); }
@@ -213,6 +225,21 @@ private:
   void (Solver::*pair_stored_)() = nullptr;  // threads: compute into slots
   void (Solver::*pair_owner_)() = nullptr;   // threads: each sums its own bodies (batched only)
   bool owner_mode_ = false;                  // pair_owner_ in use (build_owner_lists)
+  // Owner mode: the threads' contiguous body ranges, thread t's [body_cut_[t], body_cut_[t+1]),
+  // even at first, then moved by measured time (run_team, recut_bodies); empty: the even split
+  // share(). Every phase takes a thread's bodies from body_share().
+  std::vector<std::size_t> body_cut_;
+  BodyRange body_share(TeamSlot slot) const;
+  BodyRange body_share() const { return body_share(team_slot()); }
+  // Per thread of a team in run_team: the start of the current window of rebalance_every steps,
+  // the ticks it waited in it (barriers, the rebuild's single, the finite check) and its busy
+  // ticks at the window's end (team_ticks(), balance.hpp).
+  struct alignas(64) TeamClock {
+    std::uint64_t start = 0, waited = 0;
+    double busy = 0;
+  };
+  std::vector<TeamClock> team_clock_;
+  void team_wait();  // barrier_.wait(), its time counted as waited
   SimdWidth simd_ = SimdWidth::scalar;
   SimdWidth wall_simd_ = SimdWidth::scalar;        // scalar: every wall by the general path
   SimdWidth rigid_simd_ = SimdWidth::scalar;       // scalar: bodies by rigid_body.cpp's loops
@@ -242,7 +269,8 @@ private:
     std::vector<std::uint32_t> mirror_list;  // a shared block: mirror index per touching pair
   };
   std::vector<PairScratch> pair_scratch_;
-  TeamBarrier barrier_;  // between the phases of a step on several threads
+  TeamBarrier barrier_;   // between the phases of a step on several threads
+  TeamRelay load_relay_;  // the wall loads, thread after thread (step_team)
 
   double time_ = 0;
   std::uint64_t steps_ = 0;

@@ -13,6 +13,8 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <thread>
 
 #if defined(__x86_64__) || defined(__i386__)
@@ -72,6 +74,60 @@ private:
 
   alignas(64) std::atomic<std::size_t> arrived_{0};
   alignas(64) std::atomic<unsigned> generation_{0};
+  std::size_t n_ = 1;
+};
+
+// A relay along the team, for work that must be done thread after thread (a sum continued in
+// thread order) while the rest of the team goes on: thread t's turn comes when thread t - 1 has
+// passed; thread 0's at once. Every thread takes each turn once, in the same order of uses.
+// Only the two neighbours meet: no thread waits for the whole team.
+class TeamRelay {
+public:
+  TeamRelay() = default;
+  // A copy is a new relay for a team of the same size (as TeamBarrier's).
+  TeamRelay(const TeamRelay& o) { reset(o.n_); }
+  TeamRelay& operator=(const TeamRelay& o) {
+    reset(o.n_);
+    return *this;
+  }
+
+  // For a team of n threads; not while any thread waits.
+  void reset(std::size_t n) {
+    n_ = n;
+    slots_ = n > 1 ? std::make_unique<Slot[]>(n) : nullptr;
+  }
+
+  // Returns when thread me - 1 has passed as often as thread me has waited (this wait
+  // included); what it wrote before passing is seen after it.
+  void wait_turn(std::size_t me) {
+    if (me == 0 || n_ < 2) return;
+    const std::uint64_t turn = ++slots_[me].turns;
+    for (unsigned spins = 0; slots_[me - 1].passed.load(std::memory_order_acquire) < turn;
+         ++spins) {
+      if (spins < 2000)  // TeamBarrier's spin count
+        relax();
+      else
+        std::this_thread::yield();
+    }
+  }
+  // Thread me's part is done: the next thread's turn.
+  void pass(std::size_t me) {
+    if (n_ < 2) return;
+    Slot& s = slots_[me];
+    s.passed.store(s.passed.load(std::memory_order_relaxed) + 1, std::memory_order_release);
+  }
+
+private:
+  struct alignas(64) Slot {
+    std::atomic<std::uint64_t> passed{0};  // written by its thread, read by the next
+    std::uint64_t turns = 0;               // its thread's waits (its own)
+  };
+  static void relax() {
+#if defined(__x86_64__) || defined(__i386__)
+    _mm_pause();
+#endif
+  }
+  std::unique_ptr<Slot[]> slots_;
   std::size_t n_ = 1;
 };
 

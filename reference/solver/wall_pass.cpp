@@ -49,10 +49,15 @@ void Solver::wall_forces() {
   }
 }
 
+BodyRange Solver::body_share(TeamSlot slot) const {
+  if (body_cut_.size() == slot.size + 1) return {body_cut_[slot.me], body_cut_[slot.me + 1]};
+  return share(sys_.bodies.size(), slot);
+}
+
 BodyRange Solver::wall_share(const std::vector<std::uint32_t>& cand, TeamSlot slot) const {
   if (slot.size == 1) return {0, cand.size()};
   if (!spheres_in_body_order_) return share(cand.size(), slot);
-  const BodyRange b = share(sys_.bodies.size(), slot);
+  const BodyRange b = body_share(slot);
   const auto first_sphere = [&](std::size_t body) -> std::size_t {
     return feat_.clumps ? body_sphere_start_[body] : body;
   };
@@ -142,14 +147,17 @@ void Solver::gather_contacts(bool fused, BodyRange r, bool all_loads) {
       const auto& cand = wall_cand_[w];
       const auto lo = std::lower_bound(cand.begin(), cand.end(), r.begin);
       const auto hi = std::lower_bound(lo, cand.end(), r.end);
-      // all_loads: the wall's load summed in the same loop, in add_wall_loads()' order.
+      // all_loads: the wall's load summed in the same loop, in add_wall_loads()' order, in a
+      // local (the stores into the bodies would otherwise make it a chain through memory).
+      WallLoad load = W.load[w];
       for (auto it = lo; it != hi; ++it) {
         const std::size_t slot = *it * nw + w;
         if (!wtouch_[slot]) continue;
         force_[*it] += wf_[slot];
         torque_[*it] += wtq_[slot];
-        if (all_loads) W.load[w].add(-wf_[slot], wfn_[slot]);
+        if (all_loads) load.add(-wf_[slot], wfn_[slot]);
       }
+      if (all_loads) W.load[w] = load;  // (another thread may be adding to it otherwise)
     }
     return;
   }
@@ -177,11 +185,13 @@ void Solver::add_wall_loads(std::size_t from, std::size_t to, std::size_t team) 
     const auto& cand = wall_cand_[w];
     const std::size_t lo = wall_share(cand, {from, team}).begin;
     const std::size_t hi = wall_share(cand, {to - 1, team}).end;
+    WallLoad load = W.load[w];  // summed in a register, stored once
     for (std::size_t c = lo; c < hi; ++c) {
       const std::size_t slot = cand[c] * nw + w;
       if (!wtouch_[slot]) continue;
-      W.load[w].add(-wf_[slot], wfn_[slot]);
+      load.add(-wf_[slot], wfn_[slot]);
     }
+    W.load[w] = load;
   }
 }
 

@@ -129,6 +129,58 @@ TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
   }
 }
 
+// Two threads each summing their own bodies give the one-thread bits wherever the bodies are cut
+// between them: cuts chosen through recut_bodies() (thread 0 with a sixth of the bodies, then
+// most of them, with rolling friction so that both threads' spin caps are read), and the cuts
+// run() takes itself from measured times when it may move the cut at every step (two and three
+// threads).
+TEST(BedChecksum, AnyCutOfTheBodiesBetweenThreadsGivesTheSameBits) {
+  if (DEMKIT_NATIVE_BUILD != 0) GTEST_SKIP() << "defined on the portable build";
+  DemSystem s;
+  if (!bed(s)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
+  EepaParams rolling = hooke();
+  rolling.mu_r = 0.01;
+  set_uniform_law(s, rolling);
+  for (std::size_t b = 0; b < s.bodies.size(); b += 5)
+    s.bodies.omega[b] = V3(-20, 30, 10);
+  const std::size_t nb = s.bodies.size();
+  Solver one(s);
+  one.run(200);
+  SolverOptions chosen;
+  chosen.threads = 2;
+  chosen.rebalance_every = 0;  // only the cuts below
+  Solver two(s, chosen);
+  ASSERT_TRUE(two.owner_sums());
+  ASSERT_EQ(two.body_cut(), (std::vector<std::size_t>{0, nb / 2, nb}));
+  two.run(40);
+  two.recut_bodies({30.0, 1.0});  // thread 0 far slower: it keeps few bodies
+  const std::size_t few = two.body_cut()[1];
+  EXPECT_LT(few, nb / 3);
+  two.run(40);
+  two.step();
+  two.recut_bodies({1.0, 400.0});  // then thread 1
+  EXPECT_GT(two.body_cut()[1], nb * 3 / 5);
+  two.run(59);
+  two.recut_bodies({1.0, 1.0});  // balanced times: the cut stays
+  EXPECT_GT(two.body_cut()[1], nb * 3 / 5);
+  two.run(60);
+  EXPECT_EQ(checksum(two), checksum(one)) << "cuts chosen";
+  EXPECT_EQ(load_checksum(two), load_checksum(one)) << "cuts chosen";
+
+  // Three threads too: the wall loads then pass along the relay twice per step.
+  for (int threads : {2, 3}) {
+    SolverOptions measured;
+    measured.threads = threads;
+    measured.rebalance_every = 1;
+    Solver every(s, measured);
+    every.run(200);
+    EXPECT_EQ(every.body_cut().size(), static_cast<std::size_t>(threads) + 1);
+    EXPECT_EQ(checksum(every), checksum(one)) << threads << " threads, cuts measured every step";
+    EXPECT_EQ(load_checksum(every), load_checksum(one))
+        << threads << " threads, cuts measured every step";
+  }
+}
+
 // run(n) lets each step's second half-kick be done by the next step's sphere pass; n calls of
 // step() do not. Both must give the same bits, here across two finite checks (every 64 steps),
 // with rolling friction (the sphere pass's spin cap) and on one and two threads.
