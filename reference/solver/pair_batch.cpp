@@ -2,8 +2,9 @@
 // the paper's cases). Three passes over the calling thread's share of the listed pairs:
 //
 //   A. touching test on every listed pair (one compare, no root): the touching ones are written
-//      to a compact list without a data-dependent jump; a pair that has just separated gets its
-//      history reset (rare, predictable);
+//      to a compact list without a data-dependent jump, and for spheres their centre offset to
+//      the law's input rows, which pass B's gather then skips; a pair that has just separated
+//      gets its history reset (rare, predictable);
 //   B. the contact law on the compact list, one loop that the compiler vectorises across pairs
 //      (`omp simd`: 2 pairs per SSE2 instruction, 4 with AVX2, 8 with AVX-512, chosen once at
 //      run time from the CPU). The EEPA branches, the spring projection and the Coulomb cap are
@@ -211,8 +212,11 @@ template <bool Clumps, bool Tangential, bool Mirror> void pack_block(const PackI
     const std::uint32_t k = p.list[t], h = Mirror ? p.hist[t] : k;
     const std::uint32_t i = p.first[k], j = p.second[k];
     const std::uint32_t bi = Clumps ? p.body[i] : i, bj = Clumps ? p.body[j] : j;
-    const Vec3 pj = at3(p.pos, j);
-    put_row3(r, cap, Dx, t, at3(p.pos, i) - pj);
+    if constexpr (Clumps) {  // spheres: pass A wrote the Dx rows
+      const Vec3 pj = at3(p.pos, j);
+      put_row3(r, cap, Dx, t, at3(p.pos, i) - pj);
+      put_row3(r, cap, Pjx, t, pj);
+    }
     r[Ri * cap + t] = p.rad[i];
     r[Rj * cap + t] = p.rad[j];
     if constexpr (Clumps) {
@@ -227,7 +231,6 @@ template <bool Clumps, bool Tangential, bool Mirror> void pack_block(const PackI
     r[Dp0 * cap + t] = p.pn[h];
     if constexpr (Tangential) put_row3(r, cap, S0x, t, at3(p.pt, h));
     if constexpr (Clumps) {
-      put_row3(r, cap, Pjx, t, pj);
       put_row3(r, cap, Bix, t, at3(p.bpos, bi));
       put_row3(r, cap, Bjx, t, at3(p.bpos, bj));
     }
@@ -285,6 +288,7 @@ void Solver::pair_batch() {
   if (scratch.in.size() < kInRows * kBlock) scratch.in.resize(kInRows * kBlock);
   std::uint32_t* const list = scratch.list.data();
   std::uint32_t* const mlist = scratch.mirror_list.data();
+  double* const in_rows = scratch.in.data();
   const std::uint32_t* const own = scratch.own.data();
   const Eigen::Vector3d* const pos = S.position.data();
   const double* const rad = S.radius.data();
@@ -333,6 +337,7 @@ void Solver::pair_batch() {
         const Vec3 d = load(pos[i]) - load(pos[j]);
         const bool touch = !(norm2(d) >= rs2[k]);  // as pair_forces(): NaN counts as touching
         list[nb] = k;
+        if constexpr (!Clumps) put_row3(in_rows, kBlock, Dx, nb, d);  // the law's centre offset
         if constexpr (Shared) mlist[nb] = h;
         nb += touch;
         if (touch != touching[h]) {  // rare: a change
