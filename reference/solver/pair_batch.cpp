@@ -464,11 +464,10 @@ void Solver::build_owner_lists() {
   const std::size_t nb = sys_.bodies.size();
   // The cut of the last build when it is one for these bodies and threads (run_team moves it by
   // measured time, balance.hpp), otherwise the even split.
-  if (body_cut_.size() != nt + 1 || body_cut_.back() != nb) {
-    body_cut_.resize(nt + 1);
-    for (std::size_t t = 0; t <= nt; ++t)
-      body_cut_[t] = nb * t / nt;
-  }
+  std::vector<std::size_t> even(nt + 1);
+  for (std::size_t t = 0; t <= nt; ++t)
+    even[t] = nb * t / nt;
+  if (body_cut_.size() != nt + 1 || body_cut_.back() != nb) body_cut_ = even;
   std::size_t total = 0;
   for (std::size_t t = 0; t < nt; ++t) {
     PairScratch& sc = pair_scratch_[t];
@@ -497,6 +496,11 @@ void Solver::build_owner_lists() {
     total += sc.own.size();
   }
   owner_mode_ = 4 * total <= 5 * np;
+  if (!owner_mode_ && body_cut_ != even) {  // a moved cut shares too many pairs: the even one
+    body_cut_ = even;
+    build_owner_lists();
+    return;
+  }
   if (!owner_mode_) body_cut_.clear();  // the stored slots and the gather: the even split
   refresh_mirrors();
 }

@@ -362,11 +362,21 @@ void Solver::team_wait() {
 }
 
 void Solver::recut_bodies(const std::vector<double>& busy) {
-  if (!owner_mode_) return;
-  const std::vector<std::size_t> next = recut(body_cut_, busy, 0);
+  if (owner_mode_) move_cut(recut(body_cut_, busy, 0));
+}
+
+void Solver::move_cut(const std::vector<std::size_t>& next) {
+  // Between steps, owner mode. The owner lists again (and the shared pairs' copies, from the
+  // state between steps); a cut that would share more than a quarter of the pairs is not taken:
+  // the stored slots it would fall back to need the per-body pair lists, which only a neighbour
+  // build makes.
   if (next == body_cut_) return;
+  const std::vector<std::size_t> old = body_cut_;
   body_cut_ = next;
-  build_owner_lists();  // also the shared pairs' copies, from the state between steps
+  build_owner_lists();
+  if (owner_mode_) return;
+  body_cut_ = old;
+  build_owner_lists();
 }
 
 bool Solver::team_step() const {
@@ -465,11 +475,7 @@ std::uint64_t Solver::run_team(std::uint64_t steps) {
           for (std::size_t t = 0; t < team; ++t)
             busy[t] = team_clock_[t].busy;
           // A dead band of 1 / 400 of the bodies: a smaller move is within the times' noise.
-          const std::vector<std::size_t> next = recut(body_cut_, busy, sys_.bodies.size() / 400);
-          if (next != body_cut_) {
-            body_cut_ = next;
-            build_owner_lists();
-          }
+          move_cut(recut(body_cut_, busy, sys_.bodies.size() / 400));
         }
         barrier_.wait();  // the new cut and lists before anyone's next step
         clock.start = team_ticks();

@@ -240,6 +240,7 @@ private:
   };
   std::vector<TeamClock> team_clock_;
   void team_wait();  // barrier_.wait(), its time counted as waited
+  void move_cut(const std::vector<std::size_t>& next);  // body_cut_ = next, if owner mode stays
   SimdWidth simd_ = SimdWidth::scalar;
   SimdWidth wall_simd_ = SimdWidth::scalar;        // scalar: every wall by the general path
   SimdWidth rigid_simd_ = SimdWidth::scalar;       // scalar: bodies by rigid_body.cpp's loops

@@ -124,6 +124,30 @@ TEST(Solver, BitwiseIdenticalForOneAndTwoThreads) {
   }
 }
 
+// A small bed, where moving the cut of the bodies between two threads can make a quarter of the
+// pairs shared: such a cut is not taken (the slots the solver would fall back to need lists only a
+// neighbour build makes), and the bits stay the one-thread ones whatever was asked for.
+TEST(Solver, ACutThatSharesTooManyPairsIsNotTaken) {
+  for (bool clumps : {false, true}) {
+    Solver one(falling_bed(120, clumps, 3), SolverOptions{1, -1, 0});
+    SolverOptions opt{2, -1, 0};
+    opt.rebalance_every = 0;
+    Solver two(falling_bed(120, clumps, 3), opt);
+    one.run(1500);
+    for (int k = 0; k < 15; ++k) {
+      two.run(100);
+      if (!two.owner_sums()) continue;
+      const std::vector<std::size_t> before = two.body_cut();
+      // thread 0 a hundred times slower, then thread 1: cuts near either end
+      two.recut_bodies(k % 2 ? std::vector<double>{1.0, 100.0} : std::vector<double>{100.0, 1.0});
+      EXPECT_TRUE(two.owner_sums()) << "step " << two.steps();
+      if (two.body_cut() == before) continue;
+      EXPECT_EQ(two.body_cut().size(), 3u);
+    }
+    EXPECT_TRUE(same_bits(one, two)) << (clumps ? "clumps" : "spheres");
+  }
+}
+
 TEST(Solver, CheckpointRestartReproducesBitwise) {
   for (bool clumps : {false, true}) {
     Solver straight(falling_bed(100, clumps, 5));
