@@ -38,6 +38,17 @@ def cache_value(build, key):
     return None
 
 
+def round_trip_ns(build):
+    """The cross-core cache-line round trip now (bench_stream), or None: on this project's VM it
+    says where the host has placed the two vCPUs, which the two-thread rows depend on."""
+    try:
+        out = subprocess.run([os.path.join(build, "bench", "bench_stream")], capture_output=True,
+                             text=True, check=True).stdout.strip().splitlines()
+        return json.loads(out[-1]).get("round_trip_ns")
+    except (OSError, subprocess.CalledProcessError, ValueError, IndexError):
+        return None
+
+
 def machine():
     cpu = "?"
     for line in open("/proc/cpuinfo"):
@@ -91,6 +102,7 @@ def main():
                 "scaling_sphere_steps": a.scaling_sphere_steps}
     for sec in todo:
         l0 = os.getloadavg()
+        rt0 = round_trip_ns(build) if sec == "peers" and not a.quick else None
         t0 = time.time()
         try:
             if sec == "peers":
@@ -120,6 +132,8 @@ def main():
             status[sec] = "failed: %s" % e
             print("performance: section %s failed: %s" % (sec, e), file=sys.stderr)
         load[sec] = {"load_before": l0, "load_after": os.getloadavg(), "seconds": time.time() - t0}
+        if rt0 is not None:
+            load[sec].update(round_trip_ns_before=rt0, round_trip_ns_after=round_trip_ns(build))
     if a.only and os.path.exists(os.path.join(data, "run.json")):
         # a partial rerun: keep the other sections' record, say which sections were rerun when
         old = json.load(open(os.path.join(data, "run.json")))

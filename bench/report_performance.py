@@ -46,11 +46,21 @@ def verdict(v, target, higher=True):
 
 
 @section
-def peers_section(d, rel, out):
+def peers_section(d, rel, out, load=None):
     L = []
     L.append(f"Shared settled bed ({d['spheres']} spheres, `{os.path.basename(d['scene'])}`), {d['steps']} steps, "
              f"Δt = {d['dt']} s, median of {d['repeat']} interleaved runs per row ({d['when']}).")
     L.append("")
+    if load and "round_trip_ns_before" in load:
+        after = load.get("round_trip_ns_after")
+        L.append(f"Cross-core cache-line round trip (`bench_stream`) just before these runs "
+                 f"{load['round_trip_ns_before']:.0f} ns, just after "
+                 + (f"{after:.0f} ns" if after is not None else "not measured")
+                 + ". On this project's VM it tells where the host has put the two vCPUs, which the two-thread "
+                 "rows depend on: below about 200 ns (near) demkit's two threads have given 1.8–1.9× one thread, "
+                 "at 300–470 ns (far) 1.4–1.7×, while one thread and two independent processes run at the same "
+                 "speed in both (reports/performance-notes.md).")
+        L.append("")
     L.append("| code | law | cores | sphere-steps/s | per core | time (s) |")
     L.append("|---|---|---|---|---|---|")
     names = {"demkit": "demkit", "lammps": "LAMMPS gran/hooke/history", "liggghts": "LIGGGHTS 3.8"}
@@ -317,7 +327,7 @@ def main():
               "machine's contention, not of the codes: they are recorded, not evidence for or against the targets. The "
               "instruction counts (peers_ir, perf, limit) are exact and load-independent. Rerun `./kit bench` on an "
               "idle machine for wall-clock conclusions.", ""]
-    L += ["## 1. Peers side by side (item 3)", ""] + peers_section(peers, rel, data) + \
+    L += ["## 1. Peers side by side (item 3)", ""] + peers_section(peers, rel, data, run.get("load", {}).get("peers")) + \
         peers_ir_section(load(data, "peers_callgrind.json"), peers)
     L += ["## 2. Scaling (item 4)", ""] + scaling_section(scal, rel, data)
     L += ["## 3. Speed against error (item 5)", ""] + fronts_section(fronts, rel, data)
