@@ -57,9 +57,10 @@ def peers_section(d, rel, out, load=None):
                  f"{load['round_trip_ns_before']:.0f} ns, just after "
                  + (f"{after:.0f} ns" if after is not None else "not measured")
                  + ". On this project's VM it tells where the host has put the two vCPUs, which the two-thread "
-                 "rows depend on: below about 200 ns (near) demkit's two threads have given 1.8–1.9× one thread, "
-                 "at 300–470 ns (far) 1.4–1.7×, while one thread and two independent processes run at the same "
-                 "speed in both (reports/performance-notes.md).")
+                 "rows depend on: below about 200 ns (near) demkit's two threads have mostly given 1.8–1.9× one "
+                 "thread, at 300–470 ns (far) 1.4–1.7×, while one thread and two independent processes run at the "
+                 "same speed in both. Two samples do not show the whole run: two-thread runs minutes apart have "
+                 "also scattered by ±7 % with the round trip near (reports/performance-notes.md).")
         L.append("")
     L.append("| code | law | cores | sphere-steps/s | per core | time (s) |")
     L.append("|---|---|---|---|---|---|")
