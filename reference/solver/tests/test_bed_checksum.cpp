@@ -82,6 +82,17 @@ std::uint64_t checksum(const Solver& solver) {
 
 // The same over every wall's load (total force, sum of f_n, contact count): the wall loads are
 // summed partly on each thread (Solver::add_wall_loads), in the one-thread order.
+// The bed with rolling friction (mu_r = 0.01) and every `every`-th body spinning at omega.
+bool rolling_bed(DemSystem& s, std::size_t every, const V3& omega) {
+  if (!bed(s)) return false;
+  EepaParams rolling = hooke();
+  rolling.mu_r = 0.01;
+  set_uniform_law(s, rolling);
+  for (std::size_t b = 0; b < s.bodies.size(); b += every)
+    s.bodies.omega[b] = omega;
+  return true;
+}
+
 std::uint64_t load_checksum(const Solver& solver) {
   Fnv f;
   for (const WallLoad& l : solver.system().walls.load) {
@@ -137,12 +148,8 @@ TEST(BedChecksum, TwoHundredHookeStepsOnOneAndTwoThreads) {
 TEST(BedChecksum, AnyCutOfTheBodiesBetweenThreadsGivesTheSameBits) {
   if (DEMKIT_NATIVE_BUILD != 0) GTEST_SKIP() << "defined on the portable build";
   DemSystem s;
-  if (!bed(s)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
-  EepaParams rolling = hooke();
-  rolling.mu_r = 0.01;
-  set_uniform_law(s, rolling);
-  for (std::size_t b = 0; b < s.bodies.size(); b += 5)
-    s.bodies.omega[b] = V3(-20, 30, 10);
+  if (!rolling_bed(s, 5, V3(-20, 30, 10)))
+    GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
   const std::size_t nb = s.bodies.size();
   Solver one(s);
   one.run(200);
@@ -187,12 +194,8 @@ TEST(BedChecksum, AnyCutOfTheBodiesBetweenThreadsGivesTheSameBits) {
 TEST(BedChecksum, RunFusesTheKicksWithTheBitsOfSingleSteps) {
   if (DEMKIT_NATIVE_BUILD != 0) GTEST_SKIP() << "defined on the portable build";
   DemSystem s;
-  if (!bed(s)) GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
-  EepaParams rolling = hooke();
-  rolling.mu_r = 0.01;
-  set_uniform_law(s, rolling);
-  for (std::size_t b = 0; b < s.bodies.size(); b += 7)
-    s.bodies.omega[b] = V3(30, -20, 10);
+  if (!rolling_bed(s, 7, V3(30, -20, 10)))
+    GTEST_SKIP() << "shared scene not found: " << DEMKIT_BED_CSV;
   for (int threads : {1, 2}) {
     SolverOptions opt;
     opt.threads = threads;
