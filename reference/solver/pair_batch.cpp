@@ -212,28 +212,24 @@ template <bool Clumps, bool Tangential, bool Mirror> void pack_block(const PackI
     const std::uint32_t k = p.list[t], h = Mirror ? p.hist[t] : k;
     const std::uint32_t i = p.first[k], j = p.second[k];
     const std::uint32_t bi = Clumps ? p.body[i] : i, bj = Clumps ? p.body[j] : j;
-    if constexpr (Clumps) {  // spheres: pass A wrote the Dx rows
+    if constexpr (Clumps) {
       const Vec3 pj = at3(p.pos, j);
       put_row3(r, cap, Dx, t, at3(p.pos, i) - pj);
       put_row3(r, cap, Pjx, t, pj);
+      put_row3(r, cap, Bix, t, at3(p.bpos, bi));
+      put_row3(r, cap, Bjx, t, at3(p.bpos, bj));
+      put_row3(r, cap, Vix, t, at3(p.vpred, bi));
+      put_row3(r, cap, Vjx, t, at3(p.vpred, bj));
+    } else {  // pass A wrote the Dx rows; the law's vi - vj, formed here once
+      put_row3(r, cap, Vix, t, at3(p.vpred, bi) - at3(p.vpred, bj));
     }
     r[Ri * cap + t] = p.rad[i];
     r[Rj * cap + t] = p.rad[j];
-    if constexpr (Clumps) {
-      put_row3(r, cap, Vix, t, at3(p.vpred, bi));
-      put_row3(r, cap, Vjx, t, at3(p.vpred, bj));
-    } else {  // the law's vi - vj, formed here once
-      put_row3(r, cap, Vix, t, at3(p.vpred, bi) - at3(p.vpred, bj));
-    }
     put_row3(r, cap, Wix, t, at3(p.wpred, bi));
     put_row3(r, cap, Wjx, t, at3(p.wpred, bj));
     r[SqM * cap + t] = p.sqrt_mstar[k];
     r[Dp0 * cap + t] = p.pn[h];
     if constexpr (Tangential) put_row3(r, cap, S0x, t, at3(p.pt, h));
-    if constexpr (Clumps) {
-      put_row3(r, cap, Bix, t, at3(p.bpos, bi));
-      put_row3(r, cap, Bjx, t, at3(p.bpos, bj));
-    }
   }
 }
 

@@ -244,6 +244,12 @@ void Solver::compute_forces() {
   gather_contacts(true, all, true);
 }
 
+template <class Wait> void Solver::count_wait(Wait&& wait) {
+  const std::uint64_t t0 = team_ticks();
+  wait();
+  team_clock_[team_slot().me].waited += team_ticks() - t0;
+}
+
 void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
   // Run by every thread of the team (or by the one thread when fused). Phases and barriers:
   //   1. own bodies: first half-kick and drift, dashpot prediction, force = gravity;
@@ -306,13 +312,13 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
     // A non-finite position (a diverging run) is not handed to the list builders: the step ends
     // here and step() stops the run with a NumericalError naming step, body and contact.
     // The rebuild is one thread's: for the cut (run_team) it is waiting time on every thread.
-    const std::uint64_t t0 = team_ticks();
+    count_wait([&] {
 #pragma omp single
-    {
-      diverged_ = first_nonfinite_sphere() < sys_.spheres.size();
-      if (!diverged_) rebuild_lists(moved != 0);
-    }
-    team_clock_[me].waited += team_ticks() - t0;
+      {
+        diverged_ = first_nonfinite_sphere() < sys_.spheres.size();
+        if (!diverged_) rebuild_lists(moved != 0);
+      }
+    });
     if (diverged_) return;
     bodies = body_share();
   }
@@ -345,9 +351,7 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
     verlet_second_half(B, force_, torque_, dt, sys_.rotation, bodies);
   }
   if (relay && me > 0) {
-    const std::uint64_t t0 = team_ticks();
-    load_relay_.wait_turn(me);
-    team_clock_[me].waited += team_ticks() - t0;
+    count_wait([this, me = me] { load_relay_.wait_turn(me); });
     add_wall_loads(me, me + 1, team);
     load_relay_.pass(me);
   } else if (team > 1 && me == team - 1) {
@@ -356,9 +360,7 @@ void Solver::step_team(bool fused, bool kick_first, bool defer_kick) {
 }
 
 void Solver::team_wait() {
-  const std::uint64_t t0 = team_ticks();
-  barrier_.wait();
-  team_clock_[team_slot().me].waited += team_ticks() - t0;
+  count_wait([this] { barrier_.wait(); });
 }
 
 void Solver::recut_bodies(const std::vector<double>& busy) {

@@ -239,6 +239,9 @@ private:
     double busy = 0;
   };
   std::vector<TeamClock> team_clock_;
+  // Runs wait() (a barrier, the relay, another thread's single) and counts its ticks as the
+  // calling thread's waiting time (solver.cpp only).
+  template <class Wait> void count_wait(Wait&& wait);
   void team_wait();  // barrier_.wait(), its time counted as waited
   void move_cut(const std::vector<std::size_t>& next);  // body_cut_ = next, if owner mode stays
   SimdWidth simd_ = SimdWidth::scalar;

@@ -148,8 +148,9 @@ void Solver::gather_contacts(bool fused, BodyRange r, bool all_loads) {
       const auto lo = std::lower_bound(cand.begin(), cand.end(), r.begin);
       const auto hi = std::lower_bound(lo, cand.end(), r.end);
       // all_loads: the wall's load summed in the same loop, in add_wall_loads()' order, in a
-      // local (the stores into the bodies would otherwise make it a chain through memory).
-      WallLoad load = W.load[w];
+      // local (the stores into the bodies would otherwise make it a chain through memory). Not
+      // read otherwise: with the relay another thread may be adding to it now.
+      WallLoad load = all_loads ? W.load[w] : WallLoad{};
       for (auto it = lo; it != hi; ++it) {
         const std::size_t slot = *it * nw + w;
         if (!wtouch_[slot]) continue;
@@ -157,7 +158,7 @@ void Solver::gather_contacts(bool fused, BodyRange r, bool all_loads) {
         torque_[*it] += wtq_[slot];
         if (all_loads) load.add(-wf_[slot], wfn_[slot]);
       }
-      if (all_loads) W.load[w] = load;  // (another thread may be adding to it otherwise)
+      if (all_loads) W.load[w] = load;
     }
     return;
   }
