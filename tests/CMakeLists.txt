@@ -2,11 +2,12 @@
 #
 # Every cases/<group>/<name>.json (not *.golden.json) becomes the ctest test `case:<group>/<name>`
 # running `demkit check`, with the labels listed in the case file. Adding a case is adding two
-# files (the case and its golden). JSON under a `report/` folder is a case's generated output
-# (verdicts, race timings), not a case.
-file(GLOB_RECURSE demkit_case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.json)
+# files (the case and its golden). The rule is cases::is_case_file's (cases/lib/report.hpp), which
+# `demkit report` and `goldens --all` use: exactly one folder below cases/; JSON deeper below
+# (a peer code's report/ with its verdicts and timings) is data, never a case.
+file(GLOB demkit_case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*/*.json)
 foreach(f IN LISTS demkit_case_files)
-  if(f MATCHES "\\.golden\\.json$" OR f MATCHES "/cases/.+/report/")
+  if(f MATCHES "\\.golden\\.json$")
     continue()
   endif()
   file(READ ${f} doc)
@@ -115,3 +116,10 @@ else()
 endif()
 set_tests_properties(unit:format PROPERTIES LABELS "unit")
 add_subdirectory(mutation)
+
+# The README's main command on a scratch copy of the tracked tree (tests/kit_run.sh): `./kit run`
+# must exit 0 and write its report. It reuses this build (nothing is rebuilt) and runs every
+# single and scene case once, so it takes about a minute.
+add_test(NAME kit:run COMMAND ${PROJECT_SOURCE_DIR}/tests/kit_run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                              ${CMAKE_CURRENT_BINARY_DIR}/kit_run)
+set_tests_properties(kit:run PROPERTIES LABELS "unit" PROCESSORS 2)

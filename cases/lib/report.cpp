@@ -17,15 +17,28 @@ namespace demkit::cases {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+bool is_case_file(const fs::path& root, const fs::path& file) {
+  const auto name = file.filename().string();
+  const auto rel = fs::absolute(file).lexically_normal().lexically_relative(
+      fs::absolute(root).lexically_normal());
+  // exactly <group>/<name>.json: two components, neither "..", not a golden
+  std::size_t parts = 0;
+  for (const auto& c : rel) {
+    if (c == "..") return false;
+    ++parts;
+  }
+  return parts == 2 && file.extension() == ".json" && name.find(".golden.") == std::string::npos;
+}
+
 std::vector<std::string> find_cases(const fs::path& root, const std::string& group) {
   std::vector<std::string> files;
   if (!fs::is_directory(root)) throw input::InputError(root.string() + ": not a directory");
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    const auto name = e.path().filename().string();
-    if (e.is_regular_file() && e.path().extension() == ".json" &&
-        name.find(".golden.") == std::string::npos &&
-        (group.empty() || e.path().parent_path().filename() == group))
-      files.push_back(e.path().string());
+  // Only root/<group>/<name>.json: JSON deeper below (a peer code's report/, its verdicts and
+  // timings) is data beside the cases, never a case. tests/CMakeLists.txt registers the same set.
+  for (const auto& g : fs::directory_iterator(root)) {
+    if (!g.is_directory() || (!group.empty() && g.path().filename() != group)) continue;
+    for (const auto& e : fs::directory_iterator(g.path()))
+      if (e.is_regular_file() && is_case_file(root, e.path())) files.push_back(e.path().string());
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -111,7 +124,7 @@ int write_report(const std::string& root, const std::string& out_dir) {
   const std::vector<double> factors = {0.3, 0.1, 0.03, 0.01};
   summary["dt_factors"] = factors;
   int failed = 0;
-  const auto files = find_cases(fs::path(root) / "single");
+  const auto files = find_cases(fs::path(root), "single");
   for (const auto& f : files) {
     const auto c = load_case(f);
     RunOptions o;

@@ -13,8 +13,13 @@
 
 namespace demkit::cases {
 
-// Case files below root (not goldens), sorted. group: only files directly in a directory of that
-// name ("single" for the report); empty: every group (single, assembly, ...).
+// What a case file is, one rule for every reader (demkit report, goldens --all, ctest's
+// registration in tests/CMakeLists.txt): root/<group>/<name>.json, exactly one folder below root,
+// not *.golden.json. A JSON file deeper below (cases/peers/<code>/report/...) is never a case.
+bool is_case_file(const std::filesystem::path& root, const std::filesystem::path& file);
+
+// Case files below root, sorted. group: only the folder of that name ("single" for the
+// report); empty: every group (single, assembly, hard, uniaxial, ...).
 std::vector<std::string> find_cases(const std::filesystem::path& root,
                                     const std::string& group = "single");
 

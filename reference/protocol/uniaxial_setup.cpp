@@ -165,7 +165,8 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
       << " sqrt(m/k_wall) for the Hertz–Mindlin walls (k_wall = " << D.k_wall
       << " N/m at the rain's impact speed " << D.v_impact
       << " m/s); a largest-stiffness rule would take " << D.wall_rule_dt
-      << " s. Kept (SPEC §5: 0.1 sqrt(m/k2))"
+      << " s. Kept: " << D.dt / D.pair_scale << " sqrt(m/k2) from the pairs' k2 alone"
+      << (p.dt ? " (the case's dt)" : " (the case's dt_factor; SPEC §5's default is 0.1)")
       << (D.dt > 0.3 * D.wall_scale ? ", ABOVE 0.3 sqrt(m/k_wall)" : ", below 0.3 sqrt(m/k_wall)");
     D.warnings.push_back(w.str());
   }
