@@ -185,53 +185,109 @@ def plot_flow_functions(runs, outdir):
     return savefig(fig, "flow-functions.png", outdir)
 
 
+def unloading_strain(conf, unl):
+    """εa of the unloading rows, on the loading's reference height H0. unloading.csv has its own
+    eps_a column (the same H0); older outputs without it get H0 from the first loading row whose
+    εa is finite (the first rows, before the platen touches, have εa = nan)."""
+    if "eps_a" in unl and np.isfinite(unl["eps_a"]).any():
+        return unl["eps_a"]
+    ok = np.nonzero(np.isfinite(conf["eps_a"]))[0]
+    if not len(ok):
+        return np.full(len(unl["H"]), float("nan"))
+    i = ok[0]
+    h0 = conf["H"][i] / (1 - conf["eps_a"][i])
+    return (h0 - unl["H"]) / h0
+
+
+def curves_legend(ax, levels, colours, styles, where="best"):
+    """One legend per panel: a colour per σ1 level and a key of the line styles drawn there.
+    where="above": the two side by side in head room added above the curves (covering none)."""
+    from matplotlib.lines import Line2D
+    h = [Line2D([], [], color=c, lw=2, label=f"σ1 = {kpa(s1)} kPa") for s1, c in zip(levels, colours)]
+    k = [Line2D([], [], color=c, ls=ls, marker=mk, lw=lw, label=lab)
+         for ls, mk, lw, c, lab in styles]
+    if where != "above":
+        ax.legend(handles=h + k, fontsize=6, loc=where)
+        return
+    lo, hi = ax.get_ylim()
+    ax.set_ylim(lo, hi + 0.07 * (max(len(h), len(k)) + 1) * (hi - lo))
+    ax.add_artist(ax.legend(handles=h, fontsize=6, loc="upper left"))
+    ax.legend(handles=k, fontsize=6, loc="upper right")
+
+
 def plot_curves(name, r, outdir):
-    """σa–εa confined and unconfined, η–σa, Z and f_at against εa for every level of seed 1."""
+    """σa–εa confined and unconfined, η–σa, Z and f_at against εa for every level of seed 1.
+
+    With branching (every run here) the levels share one loading path: each level's confined.csv
+    is that path up to its σ1. It is drawn once (black), each level's branch point marked and its
+    unloading drawn over it in the level's colour (dashed), so no level hides another."""
     seed = r["seeds"][0]["seed"]
     levels = [e["sigma1"] for e in r["flow_function"]]
-    fig, axs = plt.subplots(2, 3, figsize=(15, 8))
+    branching = bool(r.get("parameters", {}).get("branching", r.get("branching")))
+    fig, axs = plt.subplots(2, 3, figsize=(15, 8.5))
     cmap = plt.get_cmap("viridis")
-    any_curve = False
-    for i, s1 in enumerate(levels):
-        c = cmap(i / max(1, len(levels) - 1))
+    colours = [cmap(0.85 * i / max(1, len(levels) - 1)) for i in range(len(levels))]
+    data = []
+    for s1 in levels:
         d = level_dir(r, seed, s1)
-        conf, unl, unc = (read_csv(os.path.join(d, f)) for f in
-                          ("confined.csv", "unloading.csv", "unconfined.csv"))
-        lab = f"σ1 = {kpa(s1)} kPa"
-        if conf is not None:
-            any_curve = True
-            axs[0, 0].plot(conf["eps_a"], conf["sigma_a"] / 1e3, color=c, label=lab)
-            axs[0, 2].plot(conf["sigma_a"] / 1e3, conf["eta"], color=c, label=lab)
-            axs[1, 0].plot(conf["eps_a"], conf["Z"], color=c, ls="-")
-            axs[1, 1].plot(conf["eps_a"], conf["f_at"] * 1e3, color=c, ls="-")
-        if unl is not None and conf is not None:
-            # unloading strain continues the loading's (same reference height H0)
-            h0 = conf["H"][0] / (1 - conf["eps_a"][0]) if len(conf["H"]) else float("nan")
-            e_unl = (h0 - unl["H"]) / h0
-            axs[0, 0].plot(e_unl, unl["sigma_a"] / 1e3, color=c, ls="--")
-            axs[0, 2].plot(unl["sigma_a"] / 1e3, unl["eta"], color=c, ls="--")
-        if unc is not None:
-            m = unc["stage"] == 4
-            axs[0, 1].plot(unc["eps_a"][m], unc["sigma_a"][m] / 1e3, color=c, label=lab)
-            axs[1, 0].plot(unc["eps_a"][m], unc["Z"][m], color=c, ls=":")
-            axs[1, 1].plot(unc["eps_a"][m], unc["f_at"][m] * 1e3, color=c, ls=":")
-            f0 = abs(r["parameters"]["material"]["f0"]) or float("nan")
-            axs[1, 2].plot(unc["Z"][m], unc["sigma_a"][m] * 1e-6 / f0, color=c, label=lab)
-    if not any_curve:
+        data.append(tuple(read_csv(os.path.join(d, f)) for f in
+                          ("confined.csv", "unloading.csv", "unconfined.csv")))
+    if not any(x is not None for t in data for x in t):
         plt.close(fig)
         return None
-    axs[0, 0].set(xlabel="εa", ylabel="σa (kPa)", title="confined: loading (—), unloading (--)")
-    axs[0, 1].set(xlabel="εa (unconfined)", ylabel="σa (kPa)", title="unconfined compression")
-    axs[0, 2].set(xlabel="σa (kPa)", ylabel="porosity η", title="η against σa (confined)")
-    axs[1, 0].set(xlabel="εa", ylabel="Z", title="Z: confined (—), unconfined (···)")
-    axs[1, 1].set(xlabel="εa", ylabel="f_at (mN)",
-                  title="mean tensile contact force: confined (—), unconfined (···)")
-    axs[1, 2].set(xlabel="Z (unconfined)", ylabel="σa d² / |f0|  (d = 1 mm)",
-                  title="unconfined σa against Z (paper Fig. 15)")
-    axs[0, 1].set_ylim(bottom=0)
-    for ax in (axs[0, 0], axs[0, 1], axs[0, 2]):
-        ax.legend(fontsize=7)
-    fig.suptitle(f"{label(name, r)}, seed {seed}")
+    a_se, a_unc, a_eta, a_z, a_fat, a_fig15 = axs.flat
+    # loading: with branching the path of the highest level holds every lower level's
+    loads = [(c, conf) for c, (conf, _, _) in zip(colours, data) if conf is not None]
+    if branching and loads:
+        # the one path, from every level's rows (each file is thinned on its own; together they
+        # resolve the path at every branch point)
+        rows = {}
+        for _, conf in loads:
+            for i, st in enumerate(conf["step"]):
+                rows.setdefault(st, (conf, i))
+        order = sorted(rows)
+        loads = [("k", {q: np.array([rows[st][0][q][rows[st][1]] for st in order])
+                        for q in ("eps_a", "sigma_a", "eta", "Z", "f_at")})]
+    for c, conf in loads:
+        a_se.plot(conf["eps_a"], conf["sigma_a"] / 1e3, color=c, lw=1.2, zorder=2)
+        a_eta.plot(conf["sigma_a"] / 1e3, conf["eta"], color=c, lw=1.2, zorder=2)
+        a_z.plot(conf["eps_a"], conf["Z"], color=c, lw=1.2, zorder=2)
+        a_fat.plot(conf["eps_a"], conf["f_at"] * 1e3, color=c, lw=1.2, zorder=2)
+    f0 = abs(r["parameters"]["material"]["f0"]) or float("nan")
+    for c, (conf, unl, unc) in zip(colours, data):
+        if unl is not None and conf is not None:
+            e_unl = unloading_strain(conf, unl)
+            for ax, x, y in ((a_se, e_unl, unl["sigma_a"] / 1e3),
+                             (a_eta, unl["sigma_a"] / 1e3, unl["eta"]),
+                             (a_z, e_unl, unl["Z"]), (a_fat, e_unl, unl["f_at"] * 1e3)):
+                ax.plot(x, y, color=c, ls="--", lw=1.8, zorder=4)
+                ax.plot(x[:1], y[:1], "o", color=c, ms=5, mec="k", mew=0.5, zorder=5)
+        if unc is not None:
+            m = unc["stage"] == 4
+            a_unc.plot(unc["eps_a"][m], unc["sigma_a"][m] / 1e3, color=c)
+            a_z.plot(unc["eps_a"][m], unc["Z"][m], color=c, ls=":", lw=1.5, zorder=3)
+            a_fat.plot(unc["eps_a"][m], unc["f_at"][m] * 1e3, color=c, ls=":", lw=1.5, zorder=3)
+            a_fig15.plot(unc["Z"][m], unc["sigma_a"][m] * 1e-6 / f0, color=c)
+    load_key = ("-", None, 1.2, "k" if branching else "0.4",
+                "confined loading (one path; the levels branch off it)" if branching
+                else "confined loading")
+    unl_key = ("--", "o", 1.8, "0.4", "unloading from σ1 (● its start)")
+    unc_key = (":", None, 1.5, "0.4", "unconfined (its own εa, from 0)")
+    a_se.set(xlabel="εa (confined)", ylabel="σa (kPa)", title="confined: loading and unloading")
+    a_unc.set(xlabel="εa (unconfined)", ylabel="σa (kPa)", title="unconfined compression")
+    a_eta.set(xlabel="σa (kPa)", ylabel="porosity η", title="η against σa (confined)")
+    a_z.set(xlabel="εa", ylabel="Z", title="coordination number Z")
+    a_fat.set(xlabel="εa", ylabel="f_at (mN)", title="mean tensile contact force f_at")
+    a_fig15.set(xlabel="Z (unconfined)", ylabel="σa d² / |f0|  (d = 1 mm)",
+                title="unconfined σa against Z (paper Fig. 15)")
+    a_unc.set_ylim(bottom=0)
+    curves_legend(a_se, levels, colours, [load_key, unl_key], "upper left")
+    curves_legend(a_unc, levels, colours, [], "lower right")
+    curves_legend(a_eta, levels, colours, [load_key, unl_key], "upper right")
+    curves_legend(a_z, levels, colours, [load_key, unl_key, unc_key], "above")
+    curves_legend(a_fat, levels, colours, [load_key, unl_key, unc_key], "above")
+    curves_legend(a_fig15, levels, colours, [], "upper left")
+    fig.suptitle(f"{label(name, r)}, seed {seed}: every σ1 level")
     return savefig(fig, f"curves-{name}.png", outdir)
 
 
@@ -348,6 +404,17 @@ def dt_study(runs, partial=None):
     return rows
 
 
+def log_ticks(ax, lo, hi):
+    """Labelled x ticks at 1, 2 and 5 per decade between lo and hi (a log axis spanning about one
+    decade otherwise shows one or two labels)."""
+    from matplotlib.ticker import FixedLocator, NullLocator
+    t = [m * 10.0 ** e for e in range(int(math.floor(math.log10(lo))), int(math.ceil(math.log10(hi))) + 1)
+         for m in (1, 2, 5) if lo <= m * 10.0 ** e <= hi]
+    ax.xaxis.set_major_locator(FixedLocator(t))
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.set_xticklabels([f"{x:.0e}".replace("e+0", "e") for x in t])
+
+
 def plot_dt_front(rows, outdir):
     ref = [r for r in rows if r["name"] == "dt-2e-6s"] or \
         [min(rows, key=lambda r: r["dt"])] if rows else []
@@ -374,9 +441,11 @@ def plot_dt_front(rows, outdir):
                 n = len(v.get("per_seed", [])) if "seeds" in r["levels"][s1] else None
                 ax.errorbar(r["sphere_steps_per_seed"], err, yerr=sd, marker=mk, capsize=3, ls="none",
                             label=f"{r['name']} (Δt = {r['dt_units']:.3g} √(m/k2))"
-                            + (f", {n} seed(s)" if n else ""))
+                            + (f", {n} seed(s)" if n else "")
+                            + (": the reference" if r is ref else ""))
             ax.set_xscale("log")
             ax.set_xlim(min(xs) / 1.5, max(xs) * 1.5)
+            log_ticks(ax, min(xs) / 1.5, max(xs) * 1.5)
             ax.set_ylim(bottom=0)
             ax.set(xlabel="cost: sphere-steps per seed (fill + path + both levels)",
                    ylabel=f"|{qname} − {qname}(ref)| / {qname}(ref) (%)",
@@ -463,7 +532,9 @@ def comparisons(runs, partial, causes):
                      + f": {'rises' if rising else 'does NOT rise monotonically'} | rises "
                      f"(41 % → plateau) | – | {', '.join(p[4] for p in scan)} "
                      f"[{'reduced' if red else 'paper'} size]"
-                     f"{'; ' + causes['scan'] if causes.get('scan') else ''} |")
+                     + (f"; {cause}" if (cause := causes.get(
+                         f"scan-{'reduced' if red else 'paper'}-k2-{k2 / 1e3:g}")) else "")
+                     + " |")
     n, r = pick(runs, "elastic", "elastic-reduced")
     if r and len(r["flow_function"]) > 1:
         lines.append(cmp_row("elastic k2 = k1: σu(96)/σu(16)", r["sigma_u_ratio_last_first"],
@@ -503,22 +574,27 @@ def fill_scan(runs, partial=None):
 
 
 def plot_fill_scan(runs, partial, outdir):
+    """ηf(0.3 kPa) against |f0|: one series per (k2, size), each with a legend entry naming its
+    k2, its size and its runs (a line joins a series' points where it has two |f0| or more)."""
     pts = fill_scan(runs, partial)
     if not pts:
         return None
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    for red, mk in ((True, "o"), (False, "s")):
-        q = [p for p in pts if p[5] == red]
-        if q:
-            ax.plot([p[0] * 1e3 for p in q], [p[1] * 100 for p in q], mk, ms=7,
-                    label="reduced size (300)" if red else "paper size (2 200)")
-            for p in q:
-                ax.annotate(f"{p[4]} (k2 {p[3] / 1e3:g} kN/m)", (p[0] * 1e3, p[1] * 100),
-                            fontsize=6, xytext=(3, 3), textcoords="offset points")
+    fig, ax = plt.subplots(figsize=(8, 5))
+    groups = sorted({(p[3], p[5]) for p in pts}, key=lambda g: (g[1], g[0]))
+    colours = {k2: f"C{i}" for i, k2 in enumerate(sorted({g[0] for g in groups}))}
+    for k2, red in groups:
+        q = sorted((p for p in pts if p[3] == k2 and p[5] == red), key=lambda p: (p[0], p[4]))
+        names = ", ".join(p[4] + (" (stopped early)" if p[4] in (partial or {}) else "") for p in q)
+        ax.plot([p[0] * 1e3 for p in q], [p[1] * 100 for p in q],
+                ("o" if red else "s") + ("-" if len({p[0] for p in q}) > 1 else ""),
+                color=colours[k2], ms=10 if red else 6, mfc="none" if red else colours[k2],
+                mew=1.5, zorder=3 if red else 2, label=f"{'reduced (300)' if red else 'paper size (2 200)'}, "
+                f"k2 = {k2 / 1e3:g} kN/m: {names}")
     ax.axhline(41, color="r", ls=":", label="paper, no adhesion: 41 %")
     ax.set(xlabel="|f0| (mN), kadh = 0", ylabel="fill porosity ηf at 0.3 kPa (%)",
-           title="fill porosity against |f0| (paper Fig. 16: k2 = 10 kN/m)")
-    ax.legend(fontsize=7)
+           title=f"fill porosity against |f0|: {len(colours)} values of k2, "
+                 f"{len({g[1] for g in groups})} sample size(s)\n(the paper's Fig. 16 is at k2 = 10 kN/m)")
+    ax.legend(fontsize=6.5, loc="center right")
     return savefig(fig, "fill-porosity.png", outdir)
 
 
@@ -606,7 +682,14 @@ def main():
         L += [f"![flow functions](flow-function/{p})", ""]
     for name, r in runs.items():
         L += level_table(name, r) + [""]
-    L += ["## Curves (seed 1 of each run, every level)", ""]
+    L += ["## Curves (seed 1 of each run, every level)", "",
+          "Every run here branches its levels from one loading path (`branching`), so each "
+          "level's confined.csv is that path up to its σ1: the path is drawn once (black), each "
+          "level's unloading from its σ1 dashed in the level's colour from the dot where it leaves "
+          "the path, and its unconfined compression dotted (Z and f_at panels) against the "
+          "unconfined stage's own εa, which starts from 0 at the relaxed sample (so on those two "
+          "panels the dotted curves share the εa axis with the confined ones only for "
+          "compactness).", ""]
     for name in ["eskal-flow-function", "elastic", "no-adhesion", "repeatability", "dt-0.1",
                  "dt-0.2", "elastic-reduced", "repeatability-reduced", "fill-f0-0"]:
         if name in runs:
@@ -627,7 +710,12 @@ def main():
     L += ["## Fill porosity against adhesion", ""]
     p = plot_fill_scan(runs, partial, outdir)
     if p:
-        L += [f"![fill porosity](flow-function/{p})", ""]
+        L += [f"![fill porosity](flow-function/{p})", "",
+              "One series per (k2, sample size), the runs of each named in its legend entry; "
+              "filled squares: paper size (2 200 particles), open circles: the reduced stand-in "
+              "(300); a line joins a series' points where it has more than one |f0|. Only the "
+              "reduced k2 = 10 kN/m series has the k2 of the paper's Fig. 16; the others are "
+              "runs of other studies (every point here has kadh = 0), shown for their fill.", ""]
     L += ["## σu against Δt and consolidation speed", ""]
     rows = dt_study(runs, partial)
     if rows:
