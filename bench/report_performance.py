@@ -2,8 +2,13 @@
 """Writes reports/performance.md and its plots from the JSON that bench/performance.py's sections
 left in DATA (peers.json, scaling.json, fronts.json, callgrind_counts.json, limit.json, run.json).
 
-usage: report_performance.py DATA OUT.md"""
+usage: report_performance.py DATA OUT.md
+
+It runs nothing: every number comes from DATA's JSON. To re-render the committed report and its
+plots (after a change to this script) from the committed data:
+    /usr/bin/python3 bench/report_performance.py reports/performance reports/performance.md"""
 import json
+import math
 import os
 import sys
 
@@ -30,9 +35,11 @@ def section(lines):
     return with_data
 
 
-def figure(fig, out, rel, name, alt):
-    """Writes the plot to OUT/NAME.png (closing it) and returns the report's lines that show it."""
-    fig.tight_layout()
+def figure(fig, out, rel, name, alt, layout=True):
+    """Writes the plot to OUT/NAME.png (closing it) and returns the report's lines that show it.
+    layout=False: the figure has laid itself out (e.g. kept room for a footnote)."""
+    if layout:
+        fig.tight_layout()
     fig.savefig(os.path.join(out, name + ".png"), dpi=110)
     plt.close(fig)
     return [f"![{alt}]({rel}/{name}.png)", ""]
@@ -96,7 +103,11 @@ def peers_section(d, rel, out, load=None):
     ax.bar(range(len(labels)), [r["per_core"] for r in d["rows"]], color=colors)
     ax.set_xticks(range(len(labels)), labels, fontsize=7)
     ax.set_ylabel("sphere-steps / s per core")
-    ax.set_title("shared bed, same run: demkit (blue), LAMMPS (orange), LIGGGHTS (green)", fontsize=9)
+    ax.set_title("shared bed, same run (c: cores; demkit threads, the peers MPI ranks)", fontsize=9)
+    from matplotlib.patches import Patch
+    ax.legend(handles=[Patch(color=c, label=n) for c, n in (("tab:blue", "demkit"), ("tab:orange", "LAMMPS"),
+                                                            ("tab:green", "LIGGGHTS 3.8"))
+                       if any(x == c for x in colors)], fontsize=7)
     L += figure(fig, out, rel, "peers", "peers")
     L.append("Set-up (bench/peers.py): every code reads the same CSV positions at rest and runs the same law on "
              "the pairs, the floor and the cylinder, Δt = 1e-6 s; the times are the stepping loop only (LAMMPS' and "
@@ -148,22 +159,132 @@ def scaling_section(d, rel, out):
                  f"{n}: {f['steps']} steps of Δt = {f['dt']:.3g} s, {f['seconds']:.0f} s wall, top at z = {1e3 * f['max_z']:.1f} mm, "
                  f"KE left {f['kinetic_energy']:.2g} J" for n, f in sorted(fills.items())) + ".")
     L.append("")
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9.5, 3.6))
+    rss = []
     for t, m in ((1, "o-"), (2, "s--")):
         rs = sorted((r for r in d["rows"] if r["threads"] == t), key=lambda r: r["spheres"])
-        a1.plot([r["spheres"] for r in rs], [r["ns_per_sphere_step"] for r in rs], m, label=f"{t} thread(s)")
-        a2.plot([r["spheres"] for r in rs], [r["rss_per_sphere"] for r in rs], m, label=f"{t} thread(s)")
+        a1.plot([r["spheres"] for r in rs], [r["ns_per_sphere_step"] for r in rs], m,
+                label=f"{t} thread{'s' if t > 1 else ''}")
+        a2.plot([r["spheres"] for r in rs], [r["rss_per_sphere"] for r in rs], m,
+                label=f"{t} thread{'s' if t > 1 else ''}")
+        rss += [r["rss_per_sphere"] for r in rs]
+    if "rss_slope_bytes_per_sphere" in d:
+        a2.axhline(d["rss_slope_bytes_per_sphere"], color="0.5", ls=":", lw=1,
+                   label=f"slope between the two largest beds: {d['rss_slope_bytes_per_sphere']:.0f} B")
+        rss.append(d["rss_slope_bytes_per_sphere"])
+    spheres = sorted({r["spheres"] for r in d["rows"]})
     for ax in (a1, a2):
         ax.set_xscale("log")
+        ax.set_xticks(spheres, ["%g" % n for n in spheres])
+        ax.xaxis.set_minor_locator(plt.NullLocator())
         ax.set_xlabel("spheres N")
         ax.legend(fontsize=8)
     a1.set_ylabel("ns per sphere-step")
     a1.set_ylim(bottom=0)
     a2.set_ylabel("peak RSS / N (bytes)")
     a2.set_yscale("log")
+    if rss:
+        lo, hi = min(rss) / 1.3, max(rss) * 1.3
+        a2.set_ylim(lo, hi)
+        log_ticks(a2.yaxis, lo, hi)
     a1.set_title("time per sphere-step (flat = O(N))", fontsize=9)
-    a2.set_title("memory per sphere", fontsize=9)
+    a2.set_title("memory per sphere: peak RSS / N (fixed costs weigh on small N)", fontsize=9)
     return L + figure(fig, out, rel, "scaling", "scaling")
+
+
+def pareto(pts):
+    """The points no other point beats on both cost and error (sorted by cost): the front."""
+    front, best = [], float("inf")
+    for p in sorted(pts, key=lambda p: (p[0], p[1])):
+        if p[1] < best:
+            front.append(p)
+            best = p[1]
+    return front
+
+
+def log_ticks(axis, lo, hi):
+    """Labelled ticks at 1, 2 and 5 per decade between lo and hi on a log axis."""
+    from matplotlib.ticker import FixedLocator, NullLocator
+    t = [m * 10.0 ** e for e in range(int(math.floor(math.log10(lo))), int(math.ceil(math.log10(hi))) + 1)
+         for m in (1, 2, 5) if lo <= m * 10.0 ** e <= hi]
+    axis.set_major_locator(FixedLocator(t))
+    axis.set_minor_locator(NullLocator())
+    axis.set_ticklabels(["%g" % x for x in t])
+
+
+FRONT_CODES = (("demkit", "tab:blue", "demkit's cost: ns per collision of its reference/single two-body driver"),
+               ("liggghts", "tab:green", "LIGGGHTS' cost: whole code, loop time of 1000 pairs / 1000 (ns)"))
+QUANTITIES = (("err_restitution", "restitution", "o", "-"), ("err_max_force", "peak force", "^", "--"))
+
+
+def fronts_figure(d):
+    """Per law: errors of both codes at the same dt (left), then each code's error against its own
+    cost with its Pareto front (non-dominated points joined, the others as open markers), each run's
+    dt factor on the top axis. The two codes' costs measure different things (a two-body driver, a
+    whole code), so they get separate panels and are not drawn on one axis."""
+    f0 = d["default_dt_factor"]
+    laws = list(d["collisions"])
+    fig, axes = plt.subplots(len(laws), 3, figsize=(15, 4.2 * len(laws)), squeeze=False)
+    for i, law in enumerate(laws):
+        rows = d["collisions"][law]["rows"]
+        ax = axes[i][0]
+        fs = sorted({r["dt_factor"] for r in rows})
+        for code, color, _ in FRONT_CODES:
+            for key, name, mk, ls in QUANTITIES:
+                pts = sorted((r["dt_factor"], r[code][key]) for r in rows
+                             if code in r and r[code].get(key) is not None)
+                if pts:
+                    ax.plot([p[0] for p in pts], [max(p[1], 1e-12) for p in pts], marker=mk, ls=ls,
+                            color=color, ms=5, label=f"{code}, {name}")
+        ax.axvline(f0, color="0.6", lw=0.8, ls=":", label=f"default f = {f0:g}")
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xticks(fs, ["%g" % f for f in fs])
+        ax.xaxis.set_minor_locator(plt.NullLocator())
+        ax.set_xlabel("dt factor f (dt = f √(m/k2)), the same for both codes", fontsize=8)
+        ax.set_ylabel("relative error against the oracle")
+        ax.set_title(f"{law}: both codes' errors at the same dt", fontsize=9)
+        ax.legend(fontsize=6.5)
+        for j, (code, color, what) in enumerate(FRONT_CODES):
+            ax = axes[i][1 + j]
+            runs = {}
+            for key, name, mk, ls in QUANTITIES:
+                pts = [(r[code]["ns_per_collision"], max(r[code][key], 1e-12), r["dt_factor"]) for r in rows
+                       if code in r and r[code].get(key) is not None and r[code].get("ns_per_collision")]
+                if not pts:
+                    continue
+                runs.update({p[0]: p[2] for p in pts})
+                front = pareto(pts)
+                ax.plot([p[0] for p in front], [p[1] for p in front], marker=mk, ls=ls, color=color,
+                        ms=6, label=f"{name}: front")
+                rest = [p for p in pts if p not in front]
+                if rest:
+                    ax.plot([p[0] for p in rest], [p[1] for p in rest], marker=mk, color=color, mfc="none",
+                            ms=6, ls="none", label=f"{name}: beaten")
+                for x, y, f in pts:
+                    if abs(f - f0) < 1e-12:
+                        ax.plot([x], [y], "*", color=color if (x, y, f) in front else "white", ms=14,
+                                mec="k", zorder=5)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            if runs:
+                lo, hi = min(runs) / 1.25, max(runs) * 1.25
+                ax.set_xlim(lo, hi)
+                log_ticks(ax.xaxis, lo, hi)
+                top = ax.secondary_xaxis("top")
+                top.set_xticks(sorted(runs), ["%g" % runs[x] for x in sorted(runs)], fontsize=7)
+                top.xaxis.set_minor_locator(plt.NullLocator())
+                top.set_xlabel("dt factor f of each run", fontsize=7)
+            ax.set_xlabel(what, fontsize=8)
+            ax.set_ylabel("relative error against the oracle")
+            ax.set_title(f"{law}: {code} error against its own cost (★ default f)", fontsize=9)
+            ax.legend(fontsize=6.5)
+    fig.text(0.5, 0.003, "front: the runs no other run of the same code beats on both cost and error, "
+             "joined; beaten runs are open markers (filled ★: the default on the front, white ★: "
+             "beaten). The two codes' costs are of different things and are not compared.",
+             ha="center", va="bottom", fontsize=8)
+    fig.tight_layout(rect=(0, 0.03, 1, 1))
+    return fig
 
 
 @section
@@ -174,7 +295,12 @@ def fronts_section(d, rel, out):
              f"f = {f0} marked (★); truth: `demkit oracle collision`. demkit: the reference two-body driver "
              "(reference/single, event-corrected velocity Verlet), cost = ns per collision of that driver. "
              f"LIGGGHTS ({d['liggghts']}): edinburgh/stiffness at the same dt, errors from a traced two-sphere run, cost = "
-             "loop time of 1000 separated pairs colliding at once (no dumps) / 1000.")
+             "loop time of 1000 separated pairs colliding at once (no dumps) / 1000. The two costs are of "
+             "different things — a driver that integrates one pair and nothing else, against a whole code "
+             "stepping 1000 pairs through its neighbour lists, fixes and bookkeeping — so the plot does not put "
+             "them on one axis: its left panels compare the two codes' errors at the same dt, the other two show "
+             "each code's error against its own cost, with its front (the runs no cheaper run of the same code "
+             "beats in error, joined; the others as open markers).")
     L.append("")
     for law, c in d["collisions"].items():
         t = c["truth"]
@@ -189,29 +315,8 @@ def fronts_section(d, rel, out):
                      f"{fx(dk['err_max_force'], '%.2e')} | {dk['ns_per_collision']:.0f} | {fx(lg.get('err_restitution'), '%.2e')} | "
                      f"{fx(lg.get('err_max_force'), '%.2e')} | {fx(lg.get('ns_per_collision'), '%.0f')} |")
         L.append("")
-    laws = list(d["collisions"])
-    fig, axes = plt.subplots(len(laws), 2, figsize=(9, 3.3 * len(laws)), squeeze=False)
-    for i, law in enumerate(laws):
-        rows = d["collisions"][law]["rows"]
-        for j, (key, name) in enumerate((("err_restitution", "restitution"), ("err_max_force", "peak force"))):
-            ax = axes[i][j]
-            for code, color in (("demkit", "tab:blue"), ("liggghts", "tab:green")):
-                pts = [(r[code]["ns_per_collision"], r[code][key], r["dt_factor"]) for r in rows
-                       if code in r and r[code].get(key) is not None and r[code].get("ns_per_collision")]
-                if not pts:
-                    continue
-                ax.plot([p[0] for p in pts], [max(p[1], 1e-12) for p in pts], "o-", color=color, label=code)
-                for x, y, f in pts:
-                    ax.annotate("%g" % f, (x, max(y, 1e-12)), fontsize=6, xytext=(3, 3), textcoords="offset points")
-                    if abs(f - f0) < 1e-12:
-                        ax.plot([x], [max(y, 1e-12)], "*", color=color, ms=14, mec="k")
-            ax.set_xscale("log")
-            ax.set_yscale("log")
-            ax.set_xlabel("ns per collision")
-            ax.set_ylabel("relative %s error" % name)
-            ax.set_title("%s: %s error vs cost (labels: dt factor, ★ default)" % (law, name), fontsize=8)
-            ax.legend(fontsize=7)
-    L += figure(fig, out, rel, "fronts_collision", "collision fronts")
+    fig = fronts_figure(d)
+    L += figure(fig, out, rel, "fronts_collision", "collision fronts", layout=False)
     if d.get("bed_features"):
         L.append("Cost of each law feature on the bed (`build/bench/bench_solver`, Google Benchmark; the shared bed for the "
                  "sphere variants, 1 000 paired-particle clumps for the clump variant; default = the throughput scene, "
@@ -225,12 +330,16 @@ def fronts_section(d, rel, out):
         L.append("")
         fig, ax = plt.subplots(figsize=(8, 3.2))
         rs = d["bed_features"]
+        other = [r["variant"].startswith("clumps") for r in rs]
         ax.barh(range(len(rs)), [r["ns_per_sphere_step"] for r in rs],
-                color=["tab:red" if r["default"] else "tab:blue" for r in rs])
-        ax.set_yticks(range(len(rs)), [r["variant"] for r in rs], fontsize=7)
+                color=["tab:red" if r["default"] else "white" if o else "tab:blue" for r, o in zip(rs, other)],
+                edgecolor=["tab:blue" if o else "none" for o in other], hatch=["//" if o else "" for o in other])
+        ax.set_yticks(range(len(rs)), [r["variant"] + (" (other scene)" if o else "") for r, o in zip(rs, other)],
+                      fontsize=7)
         ax.invert_yaxis()
         ax.set_xlabel("ns per sphere-step (1 thread)")
-        ax.set_title("cost of each law feature on the bed (red: default)", fontsize=9)
+        ax.set_title("cost of each law feature on the bed (red: the default; hatched: another scene)",
+                     fontsize=9)
         L += figure(fig, out, rel, "fronts_bed", "bed features")
         L.append("The clump variant is a different scene (bench_solver's 1 000 paired particles after 3 000 steps, "
                  "contacts as listed), so its cost per sphere-step is not a feature cost on the same packing.")
