@@ -76,6 +76,7 @@ def plot_restitution(out, rows):
             ax.plot(es, [r["oracle"] for r in sel], style, color=color,
                     label=f"oracle k2/k1 = {k2 / 1000:g}, limit_force = {str(lf).lower()}")
             ax.plot(es, [r["reference"] for r in sel], "o", color=color, ms=3)
+    ax.plot([], [], "o", color="0.3", ms=3, label="reference solver (dots, in each line's colour)")
     ax.plot([0, 1], [0, 1], ":", color="0.5", lw=0.8, label="restitution = e")
     ax.set_xlabel("restitution parameter e")
     ax.set_ylabel("achieved restitution")
@@ -87,7 +88,10 @@ def plot_restitution(out, rows):
 
 
 def plot_convergence(out, cases, quantity):
-    fig, ax = plt.subplots(figsize=(6, 4.2))
+    """|reference - oracle| of one quantity against the dt factor, one line per case, each named in
+    the legend (beside the axes: 10 colours x 3 line styles tell up to 30 cases apart)."""
+    fig, ax = plt.subplots(figsize=(10, 5))
+    styles = ["-", "--", ":"]
     n = 0
     for c in cases:
         conv = c.get("convergence")
@@ -97,13 +101,19 @@ def plot_convergence(out, cases, quantity):
         pts = [(f, e) for f, e in pts if e is not None and e > 0]
         if len(pts) < 2:
             continue
-        ax.loglog([p[0] for p in pts], [p[1] for p in pts], "-o", ms=3, lw=0.8)
+        ax.loglog([p[0] for p in pts], [p[1] for p in pts], marker="o", ms=3, lw=0.9,
+                  color=f"C{n % 10}", ls=styles[(n // 10) % 3], label=c["id"].split("/")[-1])
         n += 1
-    ax.loglog([0.01, 0.3], [1e-5, 1e-5 * 900], "k--", lw=1, label="order 2")
+    ax.loglog([0.01, 0.3], [1e-5, 1e-5 * 900], "k--", lw=2, zorder=5, label="slope of order 2")
+    facs = sorted({p["dt_factor"] for c in cases for p in c.get("convergence") or []})
+    if facs:
+        ax.set_xticks(facs, [f"{f:g}" for f in facs])
+        ax.xaxis.set_minor_locator(plt.NullLocator())
     ax.set_xlabel("dt / sqrt(m*/k2_eff)")
     ax.set_ylabel(f"|reference - oracle| of {quantity}")
-    ax.set_title(f"{quantity}: {n} time-stepped cases", fontsize=9)
-    ax.legend(fontsize=8)
+    ax.set_title(f"{quantity}: {n} time-stepped cases, one line each", fontsize=9)
+    ax.legend(fontsize=5.5, loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=1 + (n + 1) // 36,
+              borderaxespad=0)
     fig.tight_layout()
     name = f"convergence-{quantity}.png"
     fig.savefig(os.path.join(out, name), dpi=90)
