@@ -27,6 +27,8 @@ PAPER_SIZE = ["eskal-flow-function", "repeatability", "no-adhesion", "elastic",
               "fig22-case1-eq13", "fig22-case1-total-normal", "fig22-case2-eq13",
               "fig22-case2-total-normal", "k2-scan-1.25kN", "k2-scan-2kN", "k2-scan-5kN",
               "k2-scan-10kN", "k2-scan-100kN"]
+CURVE_RUNS = ["eskal-flow-function", "elastic", "no-adhesion", "repeatability", "dt-0.1", "dt-0.2",
+              "elastic-reduced", "repeatability-reduced", "fill-f0-0"]
 DT_POINTS = ["dt-0.3", "dt-0.2", "dt-0.1", "dt-0.05", "dt-2e-6s", "half-speed"]
 TOL = 0.15  # a paper comparison differing by more than this needs its cause (issue 8 item 8)
 
@@ -269,7 +271,7 @@ def plot_curves(name, r, outdir):
             a_fat.plot(unc["eps_a"][m], unc["f_at"][m] * 1e3, color=c, ls=":", lw=1.5, zorder=3)
             a_fig15.plot(unc["Z"][m], unc["sigma_a"][m] * 1e-6 / f0, color=c)
     load_key = ("-", None, 1.2, "k" if branching else "0.4",
-                "confined loading (one path; the levels branch off it)" if branching
+                "confined loading (one path; the levels branch off it)" if branching and len(levels) > 1
                 else "confined loading")
     unl_key = ("--", "o", 1.8, "0.4", "unloading from σ1 (● its start)")
     unc_key = (":", None, 1.5, "0.4", "unconfined (its own εa, from 0)")
@@ -682,20 +684,20 @@ def main():
         L += [f"![flow functions](flow-function/{p})", ""]
     for name, r in runs.items():
         L += level_table(name, r) + [""]
-    L += ["## Curves (seed 1 of each run, every level)", "",
-          "Every run here branches its levels from one loading path (`branching`), so each "
-          "level's confined.csv is that path up to its σ1: the path is drawn once (black), each "
-          "level's unloading from its σ1 dashed in the level's colour from the dot where it leaves "
-          "the path, and its unconfined compression dotted (Z and f_at panels) against the "
-          "unconfined stage's own εa, which starts from 0 at the relaxed sample (so on those two "
-          "panels the dotted curves share the εa axis with the confined ones only for "
-          "compactness).", ""]
-    for name in ["eskal-flow-function", "elastic", "no-adhesion", "repeatability", "dt-0.1",
-                 "dt-0.2", "elastic-reduced", "repeatability-reduced", "fill-f0-0"]:
-        if name in runs:
-            p = plot_curves(name, runs[name], outdir)
-            if p:
-                L += [f"![curves {name}](flow-function/{p})", ""]
+    shown = [n for n in CURVE_RUNS if n in runs]
+    L += ["## Curves (seed 1 of each run, every level)", ""]
+    if shown and all(runs[n]["parameters"].get("branching") for n in shown):
+        L += ["Every run here branches its levels from one loading path (`branching`), so each "
+              "level's confined.csv is that path up to its σ1: the path is drawn once (black), each "
+              "level's unloading from its σ1 dashed in the level's colour from the dot where it leaves "
+              "the path, and its unconfined compression dotted (Z and f_at panels) against the "
+              "unconfined stage's own εa, which starts from 0 at the relaxed sample (so on those two "
+              "panels the dotted curves share the εa axis with the confined ones only for "
+              "compactness).", ""]
+    for name in shown:
+        p = plot_curves(name, runs[name], outdir)
+        if p:
+            L += [f"![curves {name}](flow-function/{p})", ""]
     L += ["## Rumpf plot", ""]
     p, fit = plot_rumpf({k: v for k, v in runs.items() if not v["_reduced"]} or runs, outdir)
     if p:
