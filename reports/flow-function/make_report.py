@@ -228,7 +228,8 @@ def plot_curves(name, r, outdir):
     branching = bool(r.get("parameters", {}).get("branching", r.get("branching")))
     fig, axs = plt.subplots(2, 3, figsize=(15, 8.5))
     cmap = plt.get_cmap("viridis")
-    colours = [cmap(0.85 * i / max(1, len(levels) - 1)) for i in range(len(levels))]
+    # from blue to yellow-green: no level as dark as the black loading path it branches from
+    colours = [cmap(0.25 + 0.65 * i / max(1, len(levels) - 1)) for i in range(len(levels))]
     data = []
     for s1 in levels:
         d = level_dir(r, seed, s1)
@@ -263,7 +264,7 @@ def plot_curves(name, r, outdir):
                              (a_eta, unl["sigma_a"] / 1e3, unl["eta"]),
                              (a_z, e_unl, unl["Z"]), (a_fat, e_unl, unl["f_at"] * 1e3)):
                 ax.plot(x, y, color=c, ls="--", lw=1.8, zorder=4)
-                ax.plot(x[:1], y[:1], "o", color=c, ms=5, mec="k", mew=0.5, zorder=5)
+                ax.plot(x[:1], y[:1], "o", color=c, ms=6, mec="k", mew=0.6, zorder=5)
         if unc is not None:
             m = unc["stage"] == 4
             a_unc.plot(unc["eps_a"][m], unc["sigma_a"][m] / 1e3, color=c)
