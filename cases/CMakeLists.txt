@@ -4,7 +4,16 @@ add_library(demkit_cases STATIC
   lib/case_file.cpp lib/runner.cpp lib/golden.cpp lib/report.cpp
   lib/scene_case.cpp lib/scene_view.cpp lib/probes.cpp lib/truths.cpp lib/truth_collision.cpp
   lib/oblique_truth.cpp lib/scene_golden.cpp
-  lib/uniaxial_case.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp)
+  lib/uniaxial_case.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp)
+# build_id.cpp: the commit of the build (cases/lib/build_id.hpp), rewritten at every build only
+# when it changes.
+add_custom_target(demkit_build_id
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_id.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp
+  COMMENT "demkit build id (git describe)")
+add_dependencies(demkit_cases demkit_build_id)
 target_include_directories(demkit_cases PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(demkit_cases PUBLIC demkit_scene demkit_reference demkit_oracles demkit_input
                                            demkit_input_oracles)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cases/lib/build_id.hpp"
 #include "input/input_error.hpp"
 
 namespace demkit::cases {
@@ -236,6 +237,7 @@ json make_golden(const Case& c) {
   g["quantities"] = qs;
   g["oracle_rel_tol"] = kOracleRelTol;
   g["produced_by"] = "./kit goldens --regenerate " + c.id;
+  g["binary"] = std::string("demkit ") + build_id();
   return g;
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cases/lib/build_id.hpp"
 #include "cases/lib/case_file.hpp"
 #include "cases/lib/golden.hpp"
 #include "cases/lib/scene_runs.hpp"
@@ -157,6 +158,7 @@ json make_scene_golden(const Case& c, const SceneSpec& s) {
   g["quantities"] = qs;
   g["oracle_rel_tol"] = kOracleRelTol;
   g["produced_by"] = "./kit goldens --regenerate " + c.id;
+  g["binary"] = std::string("demkit ") + build_id();
   return g;
 }
 

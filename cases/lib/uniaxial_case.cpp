@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cases/lib/build_id.hpp"
 #include "cases/lib/case_file.hpp"
 #include "cases/lib/runner.hpp"
 #include "cases/lib/uniaxial_jobs.hpp"
@@ -495,29 +496,73 @@ json make_uniaxial_golden(const Case& c, const UniaxialSpec& s) {
 json uniaxial_golden_from_result(const Case& c, const UniaxialSpec& s, const json& res) {
   if (!res.is_object() || res.value("case", std::string()) != c.id || !res.contains("parameters"))
     throw input::InputError("--from-result: case: the result is not one of " + c.id);
-  if (res["parameters"] != s.resolved)
+  // The result may hold more seeds than the case (a scatter run): every other parameter must be
+  // the case's, and the case's seeds must be among the result's. Each seed is its own task
+  // sharing nothing with the others, so a seed's values do not depend on which seeds ran beside it.
+  json want = s.resolved, got = res["parameters"];
+  const json run_seeds = got.value("seeds", json::array());
+  want.erase("seeds");
+  got.erase("seeds");
+  if (got != want)
     throw input::InputError("--from-result: parameters: the result was run with other "
                             "parameters than " +
                             c.file + " has now");
-  const std::size_t n = s.params.seeds.size();
+  std::vector<std::size_t> pick;  // index in the result's per_seed lists of each case seed
+  for (auto seed : s.params.seeds) {
+    std::size_t i = 0;
+    while (i < run_seeds.size() && run_seeds[i] != seed)
+      ++i;
+    if (i == run_seeds.size())
+      throw input::InputError("--from-result: seeds: the result has no seed " +
+                              std::to_string(seed) + " of " + c.file);
+    pick.push_back(i);
+  }
+  const std::size_t n = s.params.seeds.size(), m = run_seeds.size();
   json qs = json::object();
   auto add = [&](const std::string& name, const json& st) {
+    // value: the mean over the case's seeds (what `check` recomputes); scatter: the sample sd
+    // over every seed of the result (the more seeds, the surer the sd)
+    std::vector<double> mine, all;
+    for (const auto& x : st["per_seed"])
+      if (x.is_number()) all.push_back(x.get<double>());
+    for (auto i : pick)
+      if (st["per_seed"][i].is_number()) mine.push_back(st["per_seed"][i].get<double>());
     json e;
-    e["value"] = st["mean"];
-    if (n > 1 && st["sd"].is_number()) {
-      e["abs_tol"] = s.golden_k * st["sd"].get<double>();
-      char why[400];
+    if (mine.size() != n) {
+      e["value"] = nullptr;  // a seed without the quantity (no peak): nothing to regress
+    } else {
+      double mean = 0;
+      for (double x : mine)
+        mean += x / static_cast<double>(n);
+      e["value"] = mean;
+    }
+    json case_values = json::array();
+    for (auto i : pick)
+      case_values.push_back(st["per_seed"][i]);
+    if (n > 1 && all.size() > 1 && !e["value"].is_null()) {
+      double mu = 0, ss = 0;
+      for (double x : all)
+        mu += x / static_cast<double>(all.size());
+      for (double x : all)
+        ss += (x - mu) * (x - mu);
+      const double sd = std::sqrt(ss / static_cast<double>(all.size() - 1));
+      // A code change that reshuffles the packings moves an n-seed mean by N(0, 2 sd^2 / n):
+      // golden_k of those standard deviations.
+      const double sd_diff = sd * std::sqrt(2.0 / static_cast<double>(n));
+      e["abs_tol"] = s.golden_k * sd_diff;
+      char why[600];
       std::snprintf(why, sizeof why,
-                    "regression value: mean over %zu seeds (per seed %s); tolerance %g x their "
-                    "sample standard "
-                    "deviation %.4g (a change of the code that moves the mean by more than that is "
-                    "a change of "
-                    "the physics, not of the packing)",
-                    n, st["per_seed"].dump().c_str(), s.golden_k, st["sd"].get<double>());
+                    "regression value: mean over the case's %zu seeds (per seed %s); tolerance "
+                    "%g x sd sqrt(2/%zu) = %g x %.4g, sd = %.4g the sample standard deviation "
+                    "over %zu seeds of the source run: the scatter of the difference of two "
+                    "%zu-seed means when a change of the code reshuffles the packings (a move "
+                    "larger than that is a change of the physics, not of the packing)",
+                    n, case_values.dump().c_str(), s.golden_k, n, s.golden_k, sd_diff, sd,
+                    all.size(), n);
       e["why"] = why;
     } else {
       e["rel_tol"] = 0.1;
-      e["why"] = "regression value of one seed (" + st["per_seed"].dump() +
+      e["why"] = "regression value of one seed (" + case_values.dump() +
                  "): no scatter measured; 10 % relative, 3x the paper's repeatability COV of 3.4 %";
     }
     qs[name] = e;
@@ -531,6 +576,8 @@ json uniaxial_golden_from_result(const Case& c, const UniaxialSpec& s, const jso
   g["quantities"] = qs;
   g["oracle_rel_tol"] = 1e-9;
   g["produced_by"] = "./kit goldens --regenerate " + c.id;
+  g["binary"] = std::string("demkit ") + build_id();
+  g["scatter_seeds"] = m;
   if (n == 1)
     g["one_seed"] =
         "one seed: no scatter measured, so every quantity gets 10 % relative (3x the paper's "
