@@ -59,6 +59,21 @@ std::optional<double> positive(double x, const char* name) {
   return x;
 }
 
+// An output file's folder must exist (it is not created: a mistyped path would make folders
+// anywhere) and the file must not be a folder; checked before any work, so that nothing is written.
+void check_output_file(const std::string& path, const char* option) {
+  if (path.empty()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir = fs::path(path).has_parent_path() ? fs::path(path).parent_path() : ".";
+  const std::string cannot = std::string(option) + ": cannot write " + path + ": ";
+  if (fs::is_directory(path, ec)) throw input::InputError(cannot + "it is a folder");
+  if (!fs::is_directory(dir, ec))
+    throw input::InputError(
+        cannot + "the folder " + dir.string() +
+        (fs::exists(dir, ec) ? " is not a folder" : " does not exist (create it first)"));
+}
+
 // Writes `text` to `path` atomically (reference/io); a failure is bad input naming the option.
 void write_file(const std::string& path, const std::string& text, const char* option) {
   try {
@@ -123,6 +138,8 @@ int run_plugin() {
   require(args().replay.empty() || args().counterexample.empty(),
           "--counterexample: not with --replay (a replay has nothing to shrink)");
   require(!args().replay.empty() || args().trace_out.empty(), "--trace-out: needs --replay");
+  check_output_file(args().counterexample, "--counterexample");
+  check_output_file(args().trace_out, "--trace-out");
   const auto in = verify::load_law(args().params);
   const verify::Plugin plugin(args().lib, in.block);
   if (!args().replay.empty()) {

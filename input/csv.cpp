@@ -8,6 +8,9 @@
 #include <istream>
 #include <sstream>
 
+#include "input/near_name.hpp"
+#include "input/text_encoding.hpp"
+
 namespace demkit::input {
 namespace {
 
@@ -69,6 +72,51 @@ Printed printed(const std::string& s) {
 std::string at(const std::string& where, int line) {
   return where + ":" + std::to_string(line);
 }
+std::string at(const std::string& where, int line, std::size_t column) {
+  return at(where, line) + ":" + std::to_string(column + 1);
+}
+
+// "header read as 't;delta;f_n' (one column)": what the reader took for the header.
+std::string read_as(const std::string& raw, std::size_t columns) {
+  constexpr std::size_t kShown = 80;
+  std::string shown = trim(raw);
+  if (shown.size() > kShown) shown = shown.substr(0, kShown) + "...";
+  return "header read as '" + shown + "' (" +
+         (columns == 1 ? std::string("one column") : std::to_string(columns) + " columns") + ")";
+}
+
+// The likely cause of a header that no numeric CSV has, with the column (0-based) where it is
+// seen, or an empty cause.
+struct HeaderCause {
+  std::string why;
+  std::size_t column = 0;
+};
+HeaderCause header_cause(const std::string& raw) {
+  const auto first = raw.find_first_not_of(" \t\r");
+  if (first != std::string::npos && raw[first] == '#')
+    return {"comment lines are not allowed ('#' starts the line; the first line is the header)",
+            first};
+  if (const auto q = raw.find_first_of("\"'"); q != std::string::npos)
+    return {"quoted column names are not allowed (write t,delta, not \"t\",\"delta\")", q};
+  if (const auto c = raw.find(';'); c != std::string::npos)
+    return {"separators must be ',', not ';'", c};
+  if (const auto c = raw.find('\t', first);
+      c != std::string::npos && c < raw.find_last_not_of(" \t\r"))
+    return {"separators must be ',', not tabs", c};
+  return {};
+}
+
+// "t, delta and optionally delta_dot"
+std::string column_list(const std::vector<std::string>& required,
+                        const std::vector<std::string>& optional) {
+  const auto join = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v)
+      s += (s.empty() ? "" : ", ") + x;
+    return s;
+  };
+  return join(required) + (optional.empty() ? "" : " and optionally " + join(optional));
+}
 
 }  // namespace
 
@@ -97,6 +145,7 @@ CsvTable read_csv(std::istream& in, const std::string& path,
   const auto next = [&] {
     if (!std::getline(in, line)) return false;
     ++lineno;
+    if (lineno == 1) line.erase(0, line.size() - skip_utf8_bom(line, path).size());
     if (line.size() > kMaxLine)
       throw InputError(at(path, lineno) + ": line longer than " + std::to_string(kMaxLine) +
                        " bytes");
@@ -107,23 +156,40 @@ CsvTable read_csv(std::istream& in, const std::string& path,
   while (next())
     if (!trim(line).empty()) break;
   if (trim(line).empty()) throw InputError(path + ": empty file (expected a header row)");
+  const std::string raw = line;
   t.header = split(line);
+  const auto header_error = [&](const std::string& what) {
+    return InputError(at(path, lineno) + ": " + what + ": " + read_as(raw, t.header.size()));
+  };
+  if (const auto cause = header_cause(raw); !cause.why.empty())
+    throw InputError(at(path, lineno, cause.column) + ": " + read_as(raw, t.header.size()) + ": " +
+                     cause.why);
+  std::vector<std::string> known = required, absent;
+  known.insert(known.end(), optional.begin(), optional.end());
+  for (const auto& k : known)
+    if (std::find(t.header.begin(), t.header.end(), k) == t.header.end()) absent.push_back(k);
   for (const auto& h : t.header) {
-    if (h.empty()) throw InputError(at(path, lineno) + ": empty column name in the header");
-    bool known = allow_extra;
-    for (const auto& r : required)
-      known = known || r == h;
-    for (const auto& o : optional)
-      known = known || o == h;
-    if (!known) throw InputError(at(path, lineno) + ": unknown column '" + h + "'");
+    if (h.empty()) throw header_error("empty column name in the header");
+    if (std::find(known.begin(), known.end(), h) == known.end()) {
+      // an extra column named like an absent known one is a misspelling, not an extra quantity
+      const auto near = nearest_name(h, absent, /*form_only=*/allow_extra);
+      if (!near.empty())
+        throw InputError(at(path, lineno) + ": unknown column '" + h + "' (did you mean '" + near +
+                         "'?)" +
+                         (allow_extra ? ": extra columns are ignored, but not one named like a "
+                                        "known column"
+                                      : ""));
+      if (!allow_extra)
+        throw InputError(at(path, lineno) + ": unknown column '" + h + "' (the columns are " +
+                         column_list(required, optional) + ")");
+    }
     int count = 0;
     for (const auto& h2 : t.header)
       count += h2 == h;
     if (count > 1) throw InputError(at(path, lineno) + ": duplicate column '" + h + "'");
   }
   for (const auto& r : required)
-    if (t.column(r) < 0)
-      throw InputError(at(path, lineno) + ": missing required column '" + r + "'");
+    if (t.column(r) < 0) throw header_error("missing required column '" + r + "'");
   const std::size_t nc = t.header.size();
   t.columns.assign(nc, {});
   t.half_unit.assign(nc, {});
@@ -132,10 +198,16 @@ CsvTable read_csv(std::istream& in, const std::string& path,
   std::vector<bool> fixed(nc, true);
   while (next()) {
     if (trim(line).empty()) continue;
+    if (trim(line)[0] == '#')
+      throw InputError(at(path, lineno, line.find('#')) +
+                       ": comment lines are not allowed ('#' starts the line)");
     const auto cells = split(line);
     if (cells.size() != nc)
       throw InputError(at(path, lineno) + ": expected " + std::to_string(nc) + " fields, got " +
-                       std::to_string(cells.size()));
+                       std::to_string(cells.size()) +
+                       (line.find_first_of(";\t") != std::string::npos
+                            ? " (separators must be ',', not ';' or tabs)"
+                            : ""));
     for (std::size_t c = 0; c < nc; ++c) {
       double x = 0;
       const auto& s = cells[c];
@@ -186,6 +258,8 @@ PathCsv to_path(const CsvTable& t, const std::string& path) {
   } else {
     p.delta_dot.assign(p.t.size(), 0.0);
   }
+  p.has_v_t = t.column("v_t") >= 0;
+  p.v_t = p.has_v_t ? t.columns[t.column("v_t")] : std::vector<double>(p.t.size(), 0.0);
   for (std::size_t i = 1; i < p.t.size(); ++i)
     if (p.t[i] < p.t[i - 1])
       throw InputError(at(path, t.line[i]) + ": column 't': must not decrease");
@@ -194,11 +268,11 @@ PathCsv to_path(const CsvTable& t, const std::string& path) {
 }  // namespace
 
 PathCsv read_path_csv(const std::string& path) {
-  return to_path(read_csv(path, {"t", "delta"}, {"delta_dot"}), path);
+  return to_path(read_csv(path, {"t", "delta"}, {"delta_dot", "v_t"}), path);
 }
 
 PathCsv read_path_csv(std::istream& in, const std::string& where) {
-  return to_path(read_csv(in, where, {"t", "delta"}, {"delta_dot"}), where);
+  return to_path(read_csv(in, where, {"t", "delta"}, {"delta_dot", "v_t"}), where);
 }
 
 }  // namespace demkit::input

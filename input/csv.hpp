@@ -44,11 +44,13 @@ CsvTable read_csv(std::istream& in, const std::string& where,
 // short (e.g. a prescribed overlap of 1.23e-6 m): its readers may know P better than the column.
 std::vector<double> half_units(const CsvTable& t, std::size_t c, int digits);
 
-// The prescribed path of `demkit contact path` (columns t, delta[, delta_dot]); t must not
-// decrease.
+// The prescribed path of `demkit contact path` (columns t, delta[, delta_dot][, v_t]); t must
+// not decrease. v_t is the tangential speed of the files `verify plugin` writes (a
+// counterexample's trailing tangential ramp): read so that such a file can be shown, 0 without it.
 struct PathCsv {
-  std::vector<double> t, delta, delta_dot;
+  std::vector<double> t, delta, delta_dot, v_t;
   bool has_delta_dot = false;
+  bool has_v_t = false;
 };
 PathCsv read_path_csv(const std::string& path);
 PathCsv read_path_csv(std::istream& in, const std::string& where);

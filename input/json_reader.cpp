@@ -6,6 +6,9 @@
 #include <sstream>
 #include <vector>
 
+#include "input/near_name.hpp"
+#include "input/text_encoding.hpp"
+
 namespace demkit::input {
 namespace {
 
@@ -138,6 +141,7 @@ private:
 }  // namespace
 
 nlohmann::json parse_json(std::string_view text, const std::string& where) {
+  text = skip_utf8_bom(text, where);  // positions count from after it, as editors show them
   json root;
   StrictSax sax(root, where, text);
   // strict: trailing content after the value is an error; no comments
@@ -163,6 +167,7 @@ ObjectReader::ObjectReader(const nlohmann::json& j, std::string where)
   if (!j_.is_object()) throw InputError(where_ + ": must be a JSON object");
 }
 bool ObjectReader::has(std::string_view key) const {
+  asked_.emplace(key);
   return j_.contains(std::string(key));
 }
 
@@ -171,6 +176,7 @@ void ObjectReader::fail(std::string_view key, std::string_view rule) const {
 }
 
 const nlohmann::json* ObjectReader::find(std::string_view key) {
+  asked_.emplace(key);
   auto it = j_.find(std::string(key));
   if (it == j_.end()) return nullptr;
   read_.emplace(key);
@@ -179,8 +185,63 @@ const nlohmann::json* ObjectReader::find(std::string_view key) {
 
 const nlohmann::json& ObjectReader::value(std::string_view key) {
   const auto* v = find(key);
-  if (!v) fail(key, "missing (required)");
+  if (!v) missing(key);
   return *v;
+}
+
+ObjectReader ObjectReader::object(std::string_view key) {
+  const auto& v = value(key);
+  if (!v.is_object()) fail(key, "must be a JSON object" + hint(key));
+  return ObjectReader(v, field(key));
+}
+
+std::string ObjectReader::hint(std::string_view key) const {
+  std::vector<std::string> known;
+  for (const auto& k : asked_)
+    if (k != key) known.push_back(k);
+  const auto near = nearest_name(key, known);
+  return near.empty() ? "" : " (did you mean '" + near + "'?)";
+}
+
+std::string ObjectReader::unasked_near(std::string_view key) const {
+  std::vector<std::string> unasked;
+  for (auto it = j_.begin(); it != j_.end(); ++it)
+    if (!asked_.contains(it.key())) unasked.push_back(it.key());
+  return nearest_name(key, unasked);
+}
+
+std::string ObjectReader::wrapper(std::string_view key) const {
+  const auto looks = [&](const json& o) {
+    std::size_t n = 0;
+    for (const auto& k : asked_)
+      n += o.contains(k);
+    return n;
+  };
+  const std::size_t mine = looks(j_);
+  for (auto it = j_.begin(); it != j_.end(); ++it) {
+    if (asked_.contains(it.key()) || !it->is_object()) continue;
+    if (!key.empty() && !it->contains(std::string(key))) continue;
+    if (looks(*it) > mine) return it.key();
+  }
+  return "";
+}
+
+namespace {
+std::string wrapped(const std::string& where, const std::string& w) {
+  // a block read from a whole file is named by the file alone
+  const bool file = where.ends_with(".json");
+  return "unknown key: the block is wrapped in '" + w + "': give its keys " +
+         (file ? "at the top level of " + where : "directly in " + where) + ", not inside '" + w +
+         "'";
+}
+}  // namespace
+
+void ObjectReader::missing(std::string_view key) const {
+  if (const auto near = unasked_near(key); !near.empty())
+    fail(near, "unknown key (did you mean '" + std::string(key) + "'? '" + std::string(key) +
+                   "' is required and missing)");
+  if (const auto w = wrapper(key); !w.empty()) fail(w, wrapped(where_, w));
+  fail(key, "missing (required)");
 }
 
 double ObjectReader::number(std::string_view key) {
@@ -213,8 +274,12 @@ std::string ObjectReader::string_or(std::string_view key, std::string fallback) 
 }
 
 void ObjectReader::finish() const {
-  for (auto it = j_.begin(); it != j_.end(); ++it)
-    if (!read_.contains(it.key())) fail(it.key(), "unknown key");
+  for (auto it = j_.begin(); it != j_.end(); ++it) {
+    if (read_.contains(it.key())) continue;
+    if (const auto h = hint(it.key()); !h.empty()) fail(it.key(), "unknown key" + h);
+    if (it->is_object() && wrapper("") == it.key()) fail(it.key(), wrapped(where_, it.key()));
+    fail(it.key(), "unknown key");
+  }
 }
 
 }  // namespace demkit::input

@@ -52,6 +52,30 @@ else()
   message(STATUS "ok  contact path header and branches")
 endif()
 
+# --- contact path shows a counterexample of `verify plugin` (columns t,delta,delta_dot,v_t, as
+# verify/drive_path's path_csv writes it: normal rows, then a tangential ramp holding delta): every
+# row with its branch, the ramp rows with the force of the held delta, and a note on stderr that
+# v_t is not evaluated (issue 21 item 5).
+file(WRITE ${WORK}/cex.csv "t,delta,delta_dot,v_t\n1e-06,0,0,0\n2e-06,1e-05,0,0\n3e-06,5e-06,0,0\n4e-06,5e-06,0,0.01\n5e-06,5e-06,0,0.01\n")
+execute_process(COMMAND ${DEMKIT} contact path --params ${WORK}/p2.json --path ${WORK}/cex.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REPLACE "\n" ";" rows "${out}")
+list(LENGTH rows nrows)
+list(GET rows 0 header)
+list(GET rows 3 r3)
+list(GET rows 4 r4)
+list(GET rows 5 r5)
+string(REGEX REPLACE "^[^,]*," "" r3f "${r3}")
+string(REGEX REPLACE "^[^,]*," "" r4f "${r4}")
+string(REGEX REPLACE "^[^,]*," "" r5f "${r5}")
+if(NOT rc EQUAL 0 OR NOT nrows EQUAL 7 OR NOT header STREQUAL "t,delta,delta_dot,f_hys,f_nd,f_n,branch,delta_p"
+   OR NOT r3 MATCHES ",adhesive," OR NOT r4f STREQUAL r3f OR NOT r5f STREQUAL r3f
+   OR NOT err MATCHES "^demkit contact path: note: column 'v_t' is not evaluated .* its 2 rows with v_t != 0")
+  message(SEND_ERROR "contact path of a counterexample unexpected (rc ${rc}):\n${out}\nstderr: ${err}")
+else()
+  message(STATUS "ok  contact path shows a counterexample's rows (${err})")
+endif()
+
 # --- bad input
 file(WRITE ${WORK}/k2.json [=[{"k1": 1000, "k2": 500, "f0": 0, "kadh": 0, "e": 0.4, "mass_star": 1e-6}]=])
 expect_fail("k2<k1" "k2: must be >= k1" oracle collision --params ${WORK}/k2.json --v0 0.1)

@@ -120,7 +120,8 @@ Case load_case(const std::string& file) {
   c.file = file;
   c.id = r.string("case");
   if (c.id != case_id(file))
-    r.fail("case", "must equal the file's place below cases/ (\"" + case_id(file) + "\")");
+    r.fail("case", "\"" + c.id + "\" is not the file's place below cases/: set \"case\" to \"" +
+                       case_id(file) + "\", the file's folder and name");
   c.description = r.string_or("description", "");
   if (const auto* l = r.find("labels")) {
     if (!l->is_array()) r.fail("labels", "must be an array of strings");

@@ -37,7 +37,7 @@ struct Fields {
 ObjectReader sub(ObjectReader& top, const char* key) {
   static const json empty = json::object();
   const json* j = top.find(key);
-  if (j && !j->is_object()) top.fail(key, "must be an object");
+  if (j && !j->is_object()) top.fail(key, "must be an object" + top.hint(key));
   return ObjectReader(j ? *j : empty, top.field(key));
 }
 
@@ -135,6 +135,34 @@ const char* const kGoldenFields[] = {"sigma_u", "strain_at_peak", "porosity_c", 
 // golden's "one_seed" note); the run and the golden writer both ask here.
 bool golden_holds(const char* field, std::size_t seeds) {
   return seeds > 1 || std::strcmp(field, "strain_at_peak") != 0;
+}
+
+// A level sigma1 at or below the stress of the sample's own weight on the mould's cross-section,
+// N m g / (pi R^2) (= rho_bulk g H of the filled sample, whatever its porosity), is no
+// consolidation: the platen would barely touch a sample that its weight already compresses more.
+// Such a level is a unit slip (kPa for Pa) or a mistake; refused with the rule.
+std::string g4(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", x);
+  return b;
+}
+
+void check_sigma1_levels(ObjectReader& top, const ref::protocol::UniaxialParams& p,
+                         double body_mass, double area) {
+  const double weight_stress = p.particles * body_mass * p.gravity / area;
+  for (const double s1 : p.sigma1) {
+    if (s1 > weight_stress) continue;
+    std::string msg =
+        "the level " + g4(s1) +
+        " Pa is not above the sample's own weight stress N m g / (pi R^2) = " + g4(weight_stress) +
+        " Pa (N = " + std::to_string(p.particles) + " particles of m = " + g4(body_mass) +
+        " kg, g = " + g4(p.gravity) + " m/s^2, mould radius R = " + g4(p.geometry.mould_radius) +
+        " m): sigma1 is in Pa";
+    if (1e3 * s1 > weight_stress)
+      msg += "; " + g4(s1) + " looks like kPa (" + g4(s1) +
+             " kPa = " + std::to_string(std::lround(1e3 * s1)) + " Pa)";
+    top.fail("sigma1", msg);
+  }
 }
 
 }  // namespace
@@ -275,14 +303,15 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
   if (!(s.golden_k > 0)) top.fail("golden_k", "must be > 0");
   echo["branching"] = s.branching;
   // Geometry and dt rules are checked now (bad input: exit 2 before any work).
+  ref::protocol::UniaxialLayout L;
   try {
-    ref::protocol::UniaxialLayout L;
     ref::protocol::UniaxialParams probe = p;
     probe.particles = 1;
     (void)ref::protocol::build_uniaxial_system(probe, 0, L);
   } catch (const std::invalid_argument& e) {
     throw input::InputError(top.where() + ": " + e.what());
   }
+  check_sigma1_levels(top, p, L.body_mass, L.area);
   return s;
 }
 

@@ -49,13 +49,13 @@ struct Region {
 };
 
 Region read_region(ObjectReader& g, double rb) {
-  ObjectReader reg(g.value("region"), g.field("region"));
+  ObjectReader reg = g.object("region");
   Region R;
   const bool box = reg.has("box"), cyl = reg.has("cylinder");
   if (box == cyl) reg.fail("box", "give exactly one of box and cylinder");
   R.box = box;
   if (box) {
-    ObjectReader q(reg.value("box"), reg.field("box"));
+    ObjectReader q = reg.object("box");
     R.lo = vec3(q, "min");
     R.hi = vec3(q, "max");
     q.finish();
@@ -63,7 +63,7 @@ Region read_region(ObjectReader& g, double rb) {
       reg.fail("box",
                "every side must exceed the bounding diameter " + num(2 * rb) + " m of the shape");
   } else {
-    ObjectReader q(reg.value("cylinder"), reg.field("cylinder"));
+    ObjectReader q = reg.object("cylinder");
     R.base = vec3(q, "base");
     R.axis = unit3(q, "axis");
     R.R = positive(q, "radius");

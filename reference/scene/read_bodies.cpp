@@ -20,7 +20,7 @@ Shape read_clump_object(const json& j, const std::string& where) {
   if (r.has("spheres") == r.has("paired_particle"))
     r.fail("spheres", "give exactly one of \"spheres\" and \"paired_particle\"");
   if (r.has("paired_particle")) {
-    ObjectReader p(r.value("paired_particle"), r.field("paired_particle"));
+    ObjectReader p = r.object("paired_particle");
     s.paired = true;
     s.d = positive(p, "diameter");
     s.c = nonnegative(p, "centre_distance");
@@ -91,7 +91,7 @@ Shape read_shape(ObjectReader& r, const Templates& templates) {
   if (r.has("sphere") == r.has("clump"))
     r.fail("sphere", "give exactly one of \"sphere\" and \"clump\"");
   if (r.has("sphere")) {
-    ObjectReader q(r.value("sphere"), r.field("sphere"));
+    ObjectReader q = r.object("sphere");
     Shape s;
     s.sphere = true;
     s.radii = {positive(q, "radius")};
@@ -115,7 +115,7 @@ Shape read_shape(ObjectReader& r, const Templates& templates) {
 
 Eigen::Quaterniond read_orientation(ObjectReader& r) {
   if (!r.has("orientation")) return Eigen::Quaterniond::Identity();
-  ObjectReader o(r.value("orientation"), r.field("orientation"));
+  ObjectReader o = r.object("orientation");
   Eigen::Quaterniond q;
   if (o.has("quaternion") == (o.has("axis") || o.has("angle")))
     o.fail("quaternion", "give either \"quaternion\" [w, x, y, z] or \"axis\" and \"angle\"");

@@ -47,7 +47,7 @@ void read_pairs(ObjectReader& mr, int T, std::vector<PairLawBlock>& blocks,
       blocks[ab].eepa = blocks[ba].eepa = read_law_object(p.value("law"), p.field("law"));
       names[ab] = names[ba] = name + ".law";
     } else {
-      ObjectReader h(p.value("hertz_mindlin"), p.field("hertz_mindlin"));
+      ObjectReader h = p.object("hertz_mindlin");
       blocks[ab].hertz_mindlin = blocks[ba].hertz_mindlin = input::read_hertz_mindlin_pair(h);
       h.finish();
       names[ab] = names[ba] = name + ".hertz_mindlin";

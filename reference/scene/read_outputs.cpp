@@ -81,9 +81,9 @@ std::string relative_path(ObjectReader& r, const char* key) {
 
 void read_outputs(ObjectReader& top, Scene& s) {
   if (!top.has("outputs")) return;
-  ObjectReader o(top.value("outputs"), top.field("outputs"));
+  ObjectReader o = top.object("outputs");
   if (o.has("csv")) {
-    ObjectReader c(o.value("csv"), o.field("csv"));
+    ObjectReader c = o.object("csv");
     s.outputs.csv_file = relative_path(c, "file");
     s.outputs.csv_every = positive_int(c, "every");
     const auto& cols = c.value("columns");
@@ -97,7 +97,7 @@ void read_outputs(ObjectReader& top, Scene& s) {
     c.finish();
   }
   if (o.has("vtk")) {
-    ObjectReader v(o.value("vtk"), o.field("vtk"));
+    ObjectReader v = o.object("vtk");
     s.outputs.vtk_prefix = relative_path(v, "prefix");
     s.outputs.vtk_every = positive_int(v, "every");
     v.finish();

@@ -69,17 +69,17 @@ WallGeometry read_geometry(ObjectReader& q) {
   if (kinds != 1) q.fail("plane", "give exactly one of plane, disk, cylinder_inside");
   WallGeometry g;
   if (q.has("plane")) {
-    ObjectReader p(q.value("plane"), q.field("plane"));
+    ObjectReader p = q.object("plane");
     g = WallGeometry::plane(vec3(p, "point"), unit3(p, "normal"));
     p.finish();
   } else if (q.has("disk")) {
-    ObjectReader p(q.value("disk"), q.field("disk"));
+    ObjectReader p = q.object("disk");
     const V3 c = vec3(p, "centre");
     const V3 n = unit3(p, "normal");
     g = WallGeometry::disk(c, n, positive(p, "radius"));
     p.finish();
   } else {
-    ObjectReader p(q.value("cylinder_inside"), q.field("cylinder_inside"));
+    ObjectReader p = q.object("cylinder_inside");
     const V3 a = vec3(p, "point");
     const V3 k = unit3(p, "axis");
     const double R = positive(p, "radius");
@@ -95,13 +95,13 @@ WallGeometry read_geometry(ObjectReader& q) {
 std::size_t add_wall_with_law(ObjectReader& q, const WallGeometry& g, const std::string& name,
                               Scene& s, std::string& label) {
   DemSystem& S = s.system;
-  ObjectReader law(q.value("law"), q.field("law"));
+  ObjectReader law = q.object("law");
   const bool hm = law.has("hertz_mindlin"), lin = law.has("linear");
   if (hm == lin) law.fail("hertz_mindlin", "give exactly one of hertz_mindlin and linear");
   WallLawBlock block;
   std::size_t idx;
   if (hm) {
-    ObjectReader h(law.value("hertz_mindlin"), law.field("hertz_mindlin"));
+    ObjectReader h = law.object("hertz_mindlin");
     block.hertz_mindlin = input::read_hertz_mindlin(h);
     h.finish();
     block.mu_r = q.has("mu_r") ? nonnegative(q, "mu_r") : 0.0;
@@ -111,7 +111,7 @@ std::size_t add_wall_with_law(ObjectReader& q, const WallGeometry& g, const std:
                    name);
     label += " hertz_mindlin";
   } else {
-    ObjectReader l(law.value("linear"), law.field("linear"));
+    ObjectReader l = law.object("linear");
     block.linear = input::read_law(l);
     l.finish();
     const EepaParams p = eepa_params(*block.linear);

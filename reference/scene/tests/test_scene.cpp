@@ -70,7 +70,8 @@ TEST(SceneLoader, LoadsAValidScene) {
 TEST(SceneLoader, UnknownKeysAreErrorsNamingTheField) {
   json j = two_spheres();
   j["gravty"] = {0, 0, -9.81};
-  EXPECT_EQ(error_of(j), "t.json: scene.gravty: unknown key");
+  // named with the nearest key the reader knows (input/near_name)
+  EXPECT_EQ(error_of(j), "t.json: scene.gravty: unknown key (did you mean 'gravity'?)");
   j = two_spheres();
   j["bodies"][1]["colour"] = "red";
   EXPECT_EQ(error_of(j), "t.json: scene.bodies[1].colour: unknown key");
