@@ -4,7 +4,8 @@
 //   { "case": "uniaxial/<name>", "description": "...", "labels": ["full"], "kind": "uniaxial",
 //     "material": { SPEC §9 law block; missing keys take SPEC §6's values: k1 1000, k2 3500,
 //                   f0 -0.003, kadh 0, e 0.4, mu 0.5, mu_r 0.001, kt 2/7 k1 },
-//     "particles": 2200, "sigma1": [16e3, ...] (Pa, ascending), "seeds": [1, ...],
+//     "particles": 2200, "sigma1": [16e3, ...] (Pa, ascending, each above the sample's own
+//                   weight stress N m g / (pi R^2): a lower level is refused), "seeds": [1, ...],
 //     "particle": { "diameter": 1e-3, "centre_distance": 5e-4, "density": 1e4 },
 //     "geometry": { "mould_radius", "rain_margin", "rain_solid_fraction", "mould_above_rain",
 //                   "platen_radius", "platen_gap" },
