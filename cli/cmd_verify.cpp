@@ -1,9 +1,12 @@
-// demkit verify trace     --params P.json --trace T.csv [--rtol R] [--atol A] [--format text|json]
+// demkit verify trace     --params P.json --trace T.csv [--rtol R] [--atol A] [--require-branches]
+//                         [--format text|json]
 // demkit verify collision --params P.json --v0 V --restitution E [--contact-time T]
 //                         [--max-overlap D] [--dt DT] [--rtol R] [--format text|json]
 // demkit verify plugin    LIB.so --params P.json [--paths N] [--seed S] [--rtol R] [--atol A]
 //                         [--delta-scale D] [--counterexample FILE] [--format text|json]
 // demkit verify plugin    LIB.so --params P.json --replay PATH.csv [--trace-out FILE] ...
+//                         (both plugin forms also take --require-branches)
+// demkit verify path      --print [--params P.json] [--delta-scale D]   (the standard path CSV)
 // Judge another implementation against the oracles (docs/validating-your-code.md).
 // Exit 0 pass, 1 fail, 2 bad input (one stderr line, nothing on stdout, no file written).
 #include <cmath>
@@ -36,6 +39,7 @@ struct VerifyArgs {
   double delta_scale = NAN;
   std::size_t paths = 2000;
   std::uint64_t seed = 1;
+  bool require_branches = false, print = false;
 };
 
 VerifyArgs& args() {
@@ -98,12 +102,13 @@ int run_trace() {
   const auto tol = tolerance();
   const auto in = verify::load_law(args().params);
   const auto tr = verify::load_trace(args().trace);
-  const auto v = verify::judge_trace(in.law, tr, tol);
+  auto v = verify::judge_trace(in.law, tr, tol);
+  v.require_branches = args().require_branches;
   if (args().format == "json")
     std::cout << verify::trace_verdict_json(tr.source, in.law, v).dump(1) << "\n";
   else
     std::cout << verify::trace_verdict_text("demkit verify trace", tr.source, in.law, v);
-  return v.pass ? 0 : 1;
+  return v.verdict() ? 0 : 1;
 }
 
 int run_collision() {
@@ -145,43 +150,75 @@ int run_plugin() {
   if (!args().replay.empty()) {
     const auto path = verify::read_path_file(args().replay);
     const auto tr = verify::plugin_trace(plugin, path, args().replay);
-    auto v = verify::judge_trace(in.law, tr, opt.tol);
-    // the tangential ramp, if the file has one, is checked against the stick-slip closed form
+    auto v = verify::judge_trace(in.law, tr, opt.tol, true, opt.delta_scale);
+    v.require_branches = args().require_branches;
+    // the whole path once more, ramp included (f_n on every ramp step, then f_t against the
+    // stick-slip closed form); the normal rows are the trace judge's, reported there
     std::optional<verify::Mismatch> ramp_fail;
-    if (path.ramp_steps > 0) {
-      if (auto m = verify::check_path(plugin, in, path, opt.tol); m && m->tangential) ramp_fail = m;
-    }
-    const bool pass = v.pass && !ramp_fail;
+    const bool ramps = path.ramp_steps > 0 && verify::drives_ramps(plugin, in);
+    if (auto m = verify::check_path(plugin, in, path, opt.tol); m && (m->on_ramp || v.pass))
+      ramp_fail = m;
+    const bool pass = v.verdict() && !ramp_fail;
     if (!args().trace_out.empty()) write_file(args().trace_out, trace_csv(tr), "--trace-out");
     const std::string src = args().replay + " through " + plugin.path();
+    auto fail_json = [](const verify::Mismatch& m) {
+      return nlohmann::json({{"step", m.step + 1},
+                             {"force", m.tangential ? "f_t" : "f_n"},
+                             {"branch", oracles::branch_name(m.oracle.branch)},
+                             {"delta_p_plugin", m.delta_p_plugin},
+                             {"f_plugin", m.f_plugin},
+                             {"f_oracle", m.f_oracle},
+                             {"bound", m.bound}});
+    };
     if (args().format == "json") {
       auto j = verify::trace_verdict_json(src, in.law, v);
       j["verdict"] = pass ? "pass" : "fail";
-      j["tangential_ramp"] = !ramp_fail ? nlohmann::json(path.ramp_steps > 0 ? "pass" : "none")
-                                        : nlohmann::json({{"step", ramp_fail->step + 1},
-                                                          {"f_plugin", ramp_fail->f_plugin},
-                                                          {"f_oracle", ramp_fail->f_oracle}});
+      j["tangential_ramp"] =
+          ramp_fail              ? fail_json(*ramp_fail)
+          : path.ramp_steps == 0 ? nlohmann::json("none")
+          : ramps                ? nlohmann::json("pass")
+                                 : nlohmann::json(plugin.has_tangential() ? "skipped: kt = 0"
+                                                                          : "skipped: not declared");
       std::cout << j.dump(1) << "\n";
     } else {
       std::string s = verify::trace_verdict_text("demkit verify plugin --replay", src, in.law, v);
-      if (pass != v.pass) s.replace(s.find("PASS"), 4, "FAIL");
-      if (path.ramp_steps > 0)
-        s += ramp_fail ? "  tangential ramp: FAIL at step " + std::to_string(ramp_fail->step + 1) +
-                             ": f_t plug-in " + verify::fmt(ramp_fail->f_plugin, 9) +
-                             " N, oracle " + verify::fmt(ramp_fail->f_oracle, 9) + " N\n"
-                       : "  tangential ramp: " + std::to_string(path.ramp_steps) + " steps ok\n";
+      if (pass != v.verdict()) s.replace(s.find("PASS"), 4, "FAIL");
+      if (ramp_fail) {
+        const auto& m = *ramp_fail;
+        s += std::string("  ") + (m.on_ramp ? "tangential ramp" : "path") + ": FAIL at step " +
+             std::to_string(m.step + 1) + ": " + (m.tangential ? "tangential f_t" : "normal f_n") +
+             " plug-in " + verify::fmt(m.f_plugin, 9) + " N, oracle " + verify::fmt(m.f_oracle, 9) +
+             " N (bound " + verify::fmt(m.bound, 3) + " N), oracle branch " +
+             oracles::branch_name(m.oracle.branch) + " (plug-in's delta_p " +
+             verify::fmt(m.delta_p_plugin) + " m)\n";
+      } else if (path.ramp_steps > 0) {
+        s += ramps ? "  tangential ramp: " + std::to_string(path.ramp_steps) +
+                         " steps ok (f_n and f_t)\n"
+                   : std::string("  tangential ramp: skipped (") +
+                         (plugin.has_tangential() ? "kt = 0" : "tangential: not declared") + ")\n";
+      }
       std::cout << s;
     }
     return pass ? 0 : 1;
   }
-  const auto r = verify::fuzz_plugin(plugin, in, opt);
+  auto r = verify::fuzz_plugin(plugin, in, opt);
+  r.require_branches = args().require_branches;
   if (r.minimal && !args().counterexample.empty())
     write_file(args().counterexample, verify::path_csv(r.minimal->path), "--counterexample");
   if (args().format == "json")
     std::cout << verify::plugin_verdict_json(plugin, in, opt, r).dump(1) << "\n";
   else
     std::cout << verify::plugin_verdict_text(plugin, in, opt, r);
-  return r.pass() ? 0 : 1;
+  return r.verdict() ? 0 : 1;
+}
+
+int run_path() {
+  require(args().print, "verify path: --print: required (writes the standard path CSV to stdout)");
+  const auto ds = positive(args().delta_scale, "--delta-scale");
+  const oracles::Law law =
+      args().params.empty() ? oracles::Law{} : verify::load_law(args().params).law;
+  std::cout << verify::path_csv(verify::standard_path(verify::path_scale(law, ds)));
+  return 0;
 }
 
 void add_common(CLI::App* c, bool tolerances) {
@@ -206,6 +243,8 @@ void add_verify_commands(CLI::App& app, Action& action) {
 
   auto* trace = verify->add_subcommand("trace", "Judge a force trace t,delta,delta_dot,f_n");
   add_common(trace, true);
+  trace->add_flag("--require-branches", a.require_branches,
+                  "fail when the rows miss a branch of the standard path");
   trace
       ->add_option("--trace", a.trace, "CSV with columns t,delta,delta_dot,f_n[,f_hys,delta_p,...]")
       ->required();
@@ -235,7 +274,15 @@ void add_verify_commands(CLI::App& app, Action& action) {
                    "instead: drive the plug-in along this path CSV (t,delta[,delta_dot][,v_t])");
   plug->add_option("--trace-out", a.trace_out,
                    "with --replay: write the plug-in's trace here (CSV)");
+  plug->add_flag("--require-branches", a.require_branches,
+                 "fail when the paths miss a branch of the standard path");
   plug->callback([&action] { action = run_plugin; });
+
+  auto* path = verify->add_subcommand("path", "The standard path (t,delta,delta_dot,v_t)");
+  path->add_flag("--print", a.print, "write the standard path CSV to stdout");
+  path->add_option("--params", a.params, "contact-law block: the path's scale delta_c and dt");
+  path->add_option("--delta-scale", a.delta_scale, "overlap scale delta_c, m");
+  path->callback([&action] { action = run_path; });
 }
 
 }  // namespace demkit::cli

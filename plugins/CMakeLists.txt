@@ -3,6 +3,7 @@
 #   demkit_plugin_eepa_faulty   the LAMMPS-epa mistake (reload from the adhesive branch on the
 #                               old k2 line), eepa_correct.c with DEMKIT_MUTANT=1
 #   demkit_mutant_<id>          the mutation self-test catalogue (plugins/README.md)
+#   demkit_variant_<id>         correct-but-different forms of the law (must pass, ditto)
 enable_language(C)
 
 # The ABI header as a target, exported for plug-in authors (find_package(demkit) ->
@@ -50,7 +51,8 @@ set(DEMKIT_MUTANTS
   "14:k2-as-ratio"
   "15:damping-missing"
   "16:friction-total-normal"
-  "17:dashpot-while-sliding")
+  "17:dashpot-while-sliding"
+  "18:adhesive-update-sign")
 set(DEMKIT_MUTANT_TARGETS "")
 foreach(m IN LISTS DEMKIT_MUTANTS)
   string(REPLACE ":" ";" m "${m}")
@@ -63,3 +65,31 @@ foreach(m IN LISTS DEMKIT_MUTANTS)
 endforeach()
 set(DEMKIT_MUTANTS ${DEMKIT_MUTANTS} PARENT_SCOPE)
 set(DEMKIT_MUTANT_TARGETS ${DEMKIT_MUTANT_TARGETS} PARENT_SCOPE)
+
+# The false-alarm catalogue: number:id of plugins/variants/eepa_variants.h, every one the
+# correct law written another way (verify/tests/test_variants.cpp: each must pass).
+set(DEMKIT_VARIANTS
+  "0:plain"
+  "1:adhesive-sum-bracketed"
+  "2:limit-zero-on-adhesive"
+  "3:store-delta-p"
+  "4:branch-by-force"
+  "5:update-via-force"
+  "6:pow-via-exp"
+  "7:spring-as-displacement"
+  "8:damping-form"
+  "9:limit-per-branch"
+  "10:sum-order"
+  "11:normal-only")
+set(DEMKIT_VARIANT_TARGETS "")
+foreach(v IN LISTS DEMKIT_VARIANTS)
+  string(REPLACE ":" ";" v "${v}")
+  list(GET v 0 num)
+  list(GET v 1 id)
+  string(REPLACE "-" "_" tid ${id})
+  demkit_add_plugin(demkit_variant_${tid} variants/eepa_variant.c)
+  target_compile_definitions(demkit_variant_${tid} PRIVATE DEMKIT_VARIANT=${num} "DEMKIT_VARIANT_NAME=\"${id}\"")
+  list(APPEND DEMKIT_VARIANT_TARGETS demkit_variant_${tid})
+endforeach()
+set(DEMKIT_VARIANTS ${DEMKIT_VARIANTS} PARENT_SCOPE)
+set(DEMKIT_VARIANT_TARGETS ${DEMKIT_VARIANT_TARGETS} PARENT_SCOPE)

@@ -21,6 +21,8 @@ add_library(demkit_verify STATIC
   shrink.cpp
   fuzz.cpp
   report_plugin.cpp
+  coverage.cpp
+  report_coverage.cpp
 )
 target_include_directories(demkit_verify PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(demkit_verify PUBLIC demkit_oracles demkit_input demkit_input_oracles PRIVATE ${CMAKE_DL_LIBS})
@@ -35,6 +37,9 @@ add_executable(demkit_verify_tests
   tests/test_collision.cpp
   tests/test_paths.cpp
   tests/test_mutants.cpp
+  tests/test_variants.cpp
+  tests/test_plugin_check.cpp
+  tests/test_coverage.cpp
   tests/test_trace_precision.cpp
 )
 target_link_libraries(demkit_verify_tests PRIVATE demkit_verify GTest::gtest GTest::gtest_main)
@@ -42,7 +47,8 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_tmp)
 target_compile_definitions(demkit_verify_tests PRIVATE
   DEMKIT_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/test_tmp"
   DEMKIT_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins")
-add_dependencies(demkit_verify_tests ${DEMKIT_MUTANT_TARGETS} demkit_plugin_eepa_correct)
+add_dependencies(demkit_verify_tests ${DEMKIT_MUTANT_TARGETS} ${DEMKIT_VARIANT_TARGETS}
+                 demkit_plugin_eepa_correct)
 gtest_discover_tests(demkit_verify_tests
   TEST_PREFIX "verify."
   PROPERTIES LABELS unit

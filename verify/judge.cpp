@@ -30,20 +30,27 @@ RowDetail detail(const Trace& tr, std::size_t i, const StepResult& r) {
 }  // namespace
 
 TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Tolerance& tol,
-                         bool recognise_cause) {
+                         bool recognise_cause, std::optional<double> delta_scale) {
   TraceVerdict v;
   v.tol = tol;
   v.rows = tr.rows();
   std::vector<StepResult> oracle(tr.rows());
   {
     LawModel m(law);
+    ForceLevel level(law.f0);  // F of verify/tolerance.hpp
+    CoverageTracker cov;
     for (std::size_t i = 0; i < tr.rows(); ++i) {
       oracle[i] = m.step(tr.delta[i], tr.delta_dot[i]);
-      v.force_scale = std::max(v.force_scale, std::abs(oracle[i].f_n));
+      level.add_normal(oracle[i].f_n, oracle[i].f_hys, oracle[i].f_nd);
+      cov.step(tr.delta[i], oracle[i].branch);
       v.rows_in_contact += tr.delta[i] > 0;
     }
+    v.force_scale = level.normal;
+    v.coverage = cov.coverage();
   }
-  if (v.force_scale == 0)  // never in contact per the oracle: judge on the trace's own scale
+  v.standard = standard_coverage(law, delta_scale);
+  v.gap = coverage_gap(v.coverage, v.standard);
+  if (v.force_scale == 0)  // never in contact, f0 = 0: judge on the trace's own scale
     for (double f : tr.f_n)
       v.force_scale = std::max(v.force_scale, std::abs(f));
   // the printed precision: resolution per row, added to the tolerance when small enough

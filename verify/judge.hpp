@@ -1,6 +1,7 @@
 // The trace verdict: the oracle's law re-run along the trace's own (delta, delta_dot) rows,
 // every f_n compared within the tolerance, the first failing row described (branch and state),
-// and, on failure, the recogniser's likely cause.
+// and, on failure, the recogniser's likely cause; what the rows exercised (coverage.hpp) beside
+// what the standard path exercises for the same law.
 #pragma once
 
 #include <cstddef>
@@ -9,6 +10,7 @@
 
 #include "demkit/oracles/law.hpp"
 #include "verify/cause.hpp"
+#include "verify/coverage.hpp"
 #include "verify/tolerance.hpp"
 #include "verify/trace.hpp"
 
@@ -40,7 +42,7 @@ struct PrecisionInfo {
 struct TraceVerdict {
   bool pass = false;
   Tolerance tol;
-  double force_scale = 0;  // F = max |f_oracle| (N)
+  double force_scale = 0;  // F = max |f_n|, |f_hys|, |f_nd|, |f0| of the oracle (tolerance.hpp)
   std::size_t rows = 0, rows_in_contact = 0, bad_rows = 0;
   double max_abs = 0;  // N
   double max_rel = 0;  // max_abs / F
@@ -51,9 +53,16 @@ struct TraceVerdict {
   // Reported, not judged: implementations store history differently (e.g. LIGGGHTS keeps
   // delta_max, and keeps the old delta_p on the plastic plateau), and f_hys is derived.
   std::optional<double> f_hys_max_abs, delta_p_max_abs;
+  Coverage coverage;              // the branches and transitions the rows exercised
+  Coverage standard;              // those of the standard path for this law
+  CoverageGap gap;                // the standard path's that the rows missed
+  bool require_branches = false;  // --require-branches: a gap in the branches fails the verdict
+  bool fails_coverage() const { return require_branches && !gap.complete(); }
+  bool verdict() const { return pass && !fails_coverage(); }  // pass: the forces alone
 };
 
+// delta_scale: the standard path's scale for the coverage comparison (default path_scale()).
 TraceVerdict judge_trace(const oracles::Law& law, const Trace& tr, const Tolerance& tol,
-                         bool recognise_cause = true);
+                         bool recognise_cause = true, std::optional<double> delta_scale = {});
 
 }  // namespace demkit::verify

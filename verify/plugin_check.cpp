@@ -9,72 +9,103 @@
 namespace demkit::verify {
 namespace {
 
-struct RampOracle {
+struct PathOracle {
+  std::vector<StepResult> normal;  // every step: the normal steps, then the ramp's
   std::vector<double> f_t;         // along x, per ramp step
-  std::vector<StepResult> normal;  // the normal law at the ramp's overlap, per ramp step
-  double scale = 0;
+  double limit = 0;                // the Coulomb limit on the ramp (N)
+  ForceLevel level;
 };
 
-RampOracle ramp_oracle(const LawInput& in, LawModel& m, const DrivePath& p) {
-  RampOracle r;
+PathOracle oracle_along(const LawInput& in, const DrivePath& p, bool ramp) {
+  PathOracle o;
+  o.level = ForceLevel(in.law.f0);
+  LawModel m(in.law);
+  auto add = [&](const StepResult& r) {
+    o.normal.push_back(r);
+    o.level.add_normal(r.f_n, r.f_hys, r.f_nd);
+  };
+  for (const auto& s : p.steps)
+    add(m.step(s.delta, s.delta_dot));
+  if (!ramp) return o;
   const double d = p.steps.empty() ? 0.0 : p.steps.back().delta;
   const auto& b = in.block.law;
   const auto which =
       b.total_normal_limit ? oracles::FrictionLimit::total_normal : oracles::FrictionLimit::eq13;
   std::optional<oracles::StickSlip> ss;
   const double beta_t = oracles::tangential_damping_coefficient(in.law, b.kt);
+  double max_f_t = 0;
   for (std::size_t k = 1; k <= p.ramp_steps; ++k) {
-    const auto n = m.step(d, 0.0);
+    add(m.step(d, 0.0));
     double f = 0;
     if (d > 0) {
-      if (!ss) ss = oracles::stick_slip(in.law, b.kt, b.mu, n.f_hys, d, which);
+      if (!ss) ss = oracles::stick_slip(in.law, b.kt, b.mu, o.normal.back().f_hys, d, which);
       f = oracles::stick_slip_force(*ss, b.kt, static_cast<double>(k) * p.ramp_v * p.dt, beta_t,
                                     p.ramp_v);
     }
-    r.f_t.push_back(f);
-    r.normal.push_back(n);
-    r.scale = std::max(r.scale, std::abs(f));
+    o.f_t.push_back(f);
+    max_f_t = std::max(max_f_t, std::abs(f));
   }
-  return r;
+  o.limit = ss ? ss->limit : 0.0;
+  const double kadh_term = d > 0 ? in.law.kadh * std::pow(d, oracles::chi_of(in.law)) : 0.0;
+  o.level.set_tangential(b.mu, kadh_term, max_f_t);
+  return o;
 }
 
 }  // namespace
 
+bool drives_ramps(const Plugin& plugin, const LawInput& in) {
+  return plugin.has_tangential() && in.block.law.kt > 0;
+}
+
 std::optional<Mismatch> check_path(const Plugin& plugin, const LawInput& in, const DrivePath& p,
                                    const Tolerance& tol) {
-  // the oracle first: the tolerance is scaled to the path's largest force
-  LawModel m(in.law);
-  std::vector<StepResult> o;
-  double scale = 0;
-  for (const auto& s : p.steps) {
-    o.push_back(m.step(s.delta, s.delta_dot));
-    scale = std::max(scale, std::abs(o.back().f_n));
-  }
-  const bool ramp = p.ramp_steps > 0 && plugin.has_tangential() && in.block.law.kt > 0;
-  RampOracle ro;
-  if (ramp) ro = ramp_oracle(in, m, p);
-
+  // the oracle first: the tolerance is scaled by the path's force levels
+  const bool ramp = p.ramp_steps > 0 && drives_ramps(plugin, in);
+  const PathOracle o = oracle_along(in, p, ramp);
+  const double F = o.level.normal, T = o.level.tangential;
   demkit_contact_state st{};
+  auto mismatch = [&](std::size_t i, bool tangential, double delta, double delta_dot, double f,
+                      double f_oracle, double bound) {
+    Mismatch m;
+    m.step = i;
+    m.tangential = tangential;
+    m.on_ramp = i >= p.steps.size();
+    m.delta = delta;
+    m.delta_dot = delta_dot;
+    m.f_plugin = f;
+    m.f_oracle = f_oracle;
+    m.bound = bound;
+    m.level = o.level;
+    m.limit_oracle = o.limit;
+    m.oracle = o.normal[i];
+    m.delta_p_plugin = st.delta_p;
+    return m;
+  };
+  auto normal_ok = [&](std::size_t i, double f) {
+    return std::abs(f - o.normal[i].f_n) <= tol.bound(o.normal[i].f_n, F);  // NaN fails too
+  };
   for (std::size_t i = 0; i < p.steps.size(); ++i) {
-    const double f = plugin.normal_force(st, p.steps[i].delta, p.steps[i].delta_dot, p.dt);
-    if (!(std::abs(f - o[i].f_n) <= tol.bound(o[i].f_n, scale)))  // NaN fails too
-      return Mismatch{i,         false,    p.steps[i].delta,           p.steps[i].delta_dot,
-                      f,         o[i].f_n, tol.bound(o[i].f_n, scale), o[i],
-                      st.delta_p};
+    const auto& s = p.steps[i];
+    const double f = plugin.normal_force(st, s.delta, s.delta_dot, p.dt);
+    if (!normal_ok(i, f))
+      return mismatch(i, false, s.delta, s.delta_dot, f, o.normal[i].f_n,
+                      tol.bound(o.normal[i].f_n, F));
   }
   if (!ramp) return std::nullopt;
   const double d = p.steps.empty() ? 0.0 : p.steps.back().delta;
   const double normal[3] = {0, 0, 1}, v[3] = {p.ramp_v, 0, 0};
   for (std::size_t k = 0; k < p.ramp_steps; ++k) {
-    plugin.normal_force(st, d, 0.0, p.dt);
+    const std::size_t i = p.steps.size() + k;
+    // the normal force of the ramp step first: a wrong f_n is named as such, not through f_t
+    const double fn = plugin.normal_force(st, d, 0.0, p.dt);
+    if (!normal_ok(i, fn))
+      return mismatch(i, false, d, 0.0, fn, o.normal[i].f_n, tol.bound(o.normal[i].f_n, F));
     double ft[3] = {0, 0, 0};
     const bool ok = plugin.tangential_force(st, normal, v, p.dt, ft);
-    const double bound = tol.bound(ro.f_t[k], ro.scale);
+    const double bound = tol.bound(o.f_t[k], T);
     const bool off_axis = std::abs(ft[1]) > bound || std::abs(ft[2]) > bound;
-    if (!ok || off_axis || !(std::abs(ft[0] - ro.f_t[k]) <= bound)) {
-      return Mismatch{p.steps.size() + k, true,      d, 0.0, ft[0], ro.f_t[k], bound,
-                      ro.normal[k],       st.delta_p};
-    }
+    if (!ok || off_axis || !(std::abs(ft[0] - o.f_t[k]) <= bound))
+      return mismatch(i, true, d, 0.0, ft[0], o.f_t[k], bound);
   }
   return std::nullopt;
 }

@@ -3,6 +3,7 @@
 #include "verify/faults.hpp"
 #include "verify/format.hpp"
 #include "verify/precision.hpp"
+#include "verify/report_coverage.hpp"
 
 namespace demkit::verify {
 namespace {
@@ -37,12 +38,6 @@ nlohmann::json row_json(const RowDetail& d) {
   return j;
 }
 
-std::string explains(const Candidate& c, std::size_t rows) {
-  if (c.explains_all()) return "explains every row (max error " + fmt(c.max_abs, 3) + " N)";
-  return "explains all but " + std::to_string(c.bad_rows) + " of " + std::to_string(rows) +
-         " rows (partly)";
-}
-
 std::string digits(const PrecisionInfo& p) {
   return std::to_string(p.digits) + " significant digits (most in one cell: delta " +
          std::to_string(p.digits_delta) + ", delta_dot " + std::to_string(p.digits_delta_dot) +
@@ -68,19 +63,35 @@ std::string atol_flag(const PrecisionInfo& p) {
 
 }  // namespace
 
+std::string explains(const Candidate& c, std::size_t rows) {
+  if (c.explains_all()) return "explains every row (max error " + fmt(c.max_abs, 3) + " N)";
+  return "explains all but " + std::to_string(c.bad_rows) + " of " + std::to_string(rows) +
+         " rows (partly)";
+}
+
 std::string trace_verdict_text(const std::string& title, const std::string& source,
                                const oracles::Law& law, const TraceVerdict& v) {
-  std::string s = title + ": " + (v.pass ? "PASS" : "FAIL") + "\n";
+  std::string s =
+      title + ": " + (v.verdict() ? "PASS" : "FAIL") + partial_note(v.standard, v.gap) + "\n";
   s += "  trace      " + source + ": " + std::to_string(v.rows) + " rows, " +
        std::to_string(v.rows_in_contact) + " in contact\n";
   s += "  law        " + law_summary(law) + "\n";
   s += "  tolerance  |f_n - f_oracle| <= " + fmt(v.tol.rtol, 3) + " |f_oracle| + " +
-       fmt(v.tol.atol_rel, 3) + " F, F = max|f_oracle| = " + fmt(v.force_scale, 4) + " N\n";
+       fmt(v.tol.atol_rel, 3) +
+       " F, F = max(|f_n|, |f_hys|, |f_nd|, |f0|) of the oracle = " + fmt(v.force_scale, 4) +
+       " N\n";
   if (v.precision.printed) s += precision_text(v);
   s += "  max error  " + fmt(v.max_abs, 3) + " N = " + fmt(v.max_rel, 3) + " F at line " +
        std::to_string(v.max_at.line) + " (t = " + fmt(v.max_at.t) + " s)\n";
   s += "  rows out of tolerance: " + std::to_string(v.bad_rows) + " of " + std::to_string(v.rows) +
        "\n";
+  s += coverage_text(v.coverage, v.standard, v.gap, "rows");
+  if (v.fails_coverage())
+    s += "  FAIL by --require-branches: the rows miss " + std::to_string(v.gap.phases.size()) +
+         " of the standard path's branches\n";
+  else if (!v.gap.complete() && v.pass)
+    s += "  note       PASS on fewer branches than the standard path's: the missing ones are not "
+         "checked (--require-branches makes this a failure)\n";
   if (v.first_bad) s += "  first failure at " + row_text(*v.first_bad);
   if (!v.pass) {
     if (v.precision.explains) {
@@ -121,7 +132,10 @@ std::string trace_verdict_text(const std::string& title, const std::string& sour
 nlohmann::json trace_verdict_json(const std::string& source, const oracles::Law& law,
                                   const TraceVerdict& v) {
   nlohmann::json j;
-  j["verdict"] = v.pass ? "pass" : "fail";
+  j["verdict"] = v.verdict() ? "pass" : "fail";
+  j["forces_verdict"] = v.pass ? "pass" : "fail";
+  j["require_branches"] = v.require_branches;
+  j["coverage"] = coverage_json(v.coverage, v.standard, v.gap);
   j["source"] = source;
   j["law"] = law_json(law);
   j["rows"] = v.rows;

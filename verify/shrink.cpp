@@ -7,7 +7,7 @@ namespace {
 
 // Everything after the failing step is irrelevant.
 DrivePath truncate(DrivePath p, const Mismatch& m) {
-  if (!m.tangential) {
+  if (m.step < p.steps.size()) {
     p.steps.resize(m.step + 1);
     p.ramp_steps = 0;
   } else {
@@ -52,6 +52,18 @@ public:
       if (chunk == 1) break;
     }
     return changed;
+  }
+
+  // A normal force wrong on a ramp step: the same steps as normal holds (delta kept,
+  // delta_dot = 0, no tangential call), so the counterexample needs no ramp.
+  bool ramp_to_holds() {
+    if (mm_.tangential || cur_.ramp_steps == 0 || cur_.steps.empty()) return false;
+    DrivePath c = cur_;
+    const double d = c.steps.back().delta;
+    c.steps.insert(c.steps.end(), c.ramp_steps, PathStep{d, 0.0});
+    c.ramp_steps = 0;
+    c.ramp_v = 0;
+    return attempt(c);
   }
 
   bool shorten_ramp() {
@@ -142,7 +154,8 @@ ShrinkResult shrink(const DrivePath& failing, const Mismatch& m, const FailCheck
                     double dc) {
   Shrinker s(failing, m, fails);
   for (int round = 0; round < 30; ++round) {
-    bool changed = s.remove_chunks();
+    bool changed = s.ramp_to_holds();
+    changed = s.remove_chunks() || changed;
     changed = s.shorten_ramp() || changed;
     changed = s.simplify_values(dc) || changed;
     if (!changed) break;

@@ -84,6 +84,8 @@ static double normal_force(void* handle, demkit_contact_state* s, double delta, 
     f = p->f0 - p->kadh * dc;
     if (FAULT(ADHESIVE_UPDATE_LINEAR))
       s->slot[0] = lambda_p * pow((p->k2 + p->kadh) / (p->k2 - p->k1) * delta, p->n);
+    else if (FAULT(ADHESIVE_UPDATE_SIGN))
+      s->slot[0] = dn - (p->kadh / p->k2) * dc;
     else if (!FAULT(ADHESIVE_NO_UPDATE))
       s->slot[0] = dn + (p->kadh / p->k2) * dc;
   }

@@ -28,6 +28,7 @@
 #define MUT_DAMPING_MISSING 15          /* no normal dashpot */
 #define MUT_FRICTION_TOTAL_NORMAL 16    /* Coulomb limit mu |f_n| although eq13 is asked for */
 #define MUT_DASHPOT_WHILE_SLIDING 17    /* tangential dashpot added while sliding */
+#define MUT_ADHESIVE_UPDATE_SIGN 18 /* delta_p^n <- delta^n - (kadh/k2) delta^chi: a sign slip */
 
 #ifndef DEMKIT_MUTANT_NAME
 #define DEMKIT_MUTANT_NAME "mutant"

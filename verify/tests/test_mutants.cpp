@@ -1,7 +1,8 @@
 // The mutation self-test: every seeded fault of plugins/example/eepa_correct.c (independent C
 // code; the faults are listed in plugins/mutants/eepa_faults.h) is caught by verify plugin with a
 // counterexample of at most 10 steps, and every normal-force fault is named by the trace recogniser
-// on the standard path; the unmutated control and the example plug-in pass.
+// on the standard path (adhesive-update-sign, not in the recogniser's catalogue, only as a
+// normal-force failure); the unmutated control and the example plug-in pass.
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -44,7 +45,8 @@ input::TwoBodyBlock block(Params p) {
 struct MutantCase {
   const char* id;  // plug-in id = fault name, "" for the control
   Params params;
-  bool tangential;  // caught only on a tangential ramp
+  bool tangential;         // caught only on a tangential ramp
+  bool recognised = true;  // a fault of the trace recogniser's catalogue (verify/faults.cpp)
 };
 
 // gtest prints the parameter in test names and failures: the mutant id.
@@ -77,7 +79,7 @@ TEST_P(Mutant, IsCaughtWithASmallCounterexampleAndNamed) {
   EXPECT_EQ(r.minimal->mismatch.tangential, c.tangential);
   if (c.tangential) {
     EXPECT_TRUE(r.standard.pass);  // the standard path has no tangential ramp
-  } else {
+  } else if (c.recognised) {
     ASSERT_FALSE(r.standard.causes.empty()) << c.id << ": cause not recognised";
     EXPECT_EQ(fault_set_name(r.standard.causes.front().faults), c.id);
     EXPECT_TRUE(r.standard.causes.front().explains_all());
@@ -102,7 +104,9 @@ INSTANTIATE_TEST_SUITE_P(
                       MutantCase{"k2-as-ratio", Params::rich, false},
                       MutantCase{"damping-missing", Params::rich, false},
                       MutantCase{"friction-total-normal", Params::rich, true},
-                      MutantCase{"dashpot-while-sliding", Params::rich, true}),
+                      MutantCase{"dashpot-while-sliding", Params::rich, true},
+                      // a normal-force fault that a ramp shows first: must be named as f_n
+                      MutantCase{"adhesive-update-sign", Params::rich, false, false}),
     [](const ::testing::TestParamInfo<MutantCase>& i) {
       std::string n = i.param.id;
       for (auto& ch : n)
