@@ -227,7 +227,7 @@ void add_common(CLI::App* c, bool tolerances) {
   if (tolerances) {
     c->add_option("--rtol", a.rtol, "relative force tolerance (default 1e-6)");
     c->add_option("--atol", a.atol,
-                  "absolute force tolerance as a fraction of max|f_oracle| (default 1e-6)");
+                  "absolute force tolerance as a fraction of the force level (default 1e-6)");
   }
   c->add_option("--format", a.format, "text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));

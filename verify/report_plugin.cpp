@@ -98,6 +98,9 @@ std::string plugin_verdict_text(const Plugin& plugin, const LawInput& in, const 
   s += "; delta_c = " + fmt(r.scale.delta_c, 4) + " m, dt = " + fmt(r.scale.dt, 4) + " s\n";
   const CoverageGap gap = coverage_gap(r.coverage, r.standard.standard);
   s += coverage_text(r.coverage, r.standard.standard, gap, "steps of the random paths");
+  if (!gap.phases.empty() && !r.fails_coverage())
+    s += "  note       the random paths miss branches that the standard path, judged too, "
+         "exercises (--require-branches asks the random paths for them)\n";
   if (r.fails_coverage())
     s += "  FAIL by --require-branches: the random paths miss " +
          std::to_string(gap.phases.size()) + " of the standard path's branches (more --paths)\n";

@@ -116,7 +116,7 @@ def report(rows, summary, problems):
             extra = ""
             if nj.get("delta_p_max_abs") and nj["delta_p_max_abs"] > 1e-12:
                 extra = " (δp column differs by up to %s m: LIGGGHTS' own history bookkeeping, not judged)" % g(nj["delta_p_max_abs"])
-            out.append("- **%s** (%s): agrees with SPEC §1 to %s N = %s of max|f_n| on %d rows%s." % (
+            out.append("- **%s** (%s): agrees with SPEC §1 to %s N = %s of F (the force level) on %d rows%s." % (
                 r["name"], r["expected"]["finding"], g(r["trace"]["max_abs_error"]),
                 g(r["trace"]["max_rel_error"]), r["trace"]["rows"], extra))
     out += ["", "### Deviations", ""]
