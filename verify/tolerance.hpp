@@ -14,8 +14,9 @@
 // are not: the eq13 limit mu |f_hys + kadh delta^chi - f0| is exactly 0 on the adhesive branch
 // in exact arithmetic, but 1e-19 N of round-off of terms of 1e-3 N in any real code; f_n crosses
 // 0 where f_hys and f_nd cancel. So the atol term is scaled by the size of the terms, never by
-// the result: F bounds every normal term (on the k2 line k2 delta^n and k2 delta_p^n cancel to
-// within k1 delta_max^n <= F, so their round-off is <= 2 eps k2/k1 F ~ 1e-14 F for k2/k1 = 100),
+// the result: F bounds every normal term (on the k2 line the terms k2 delta^n and k2 delta_p^n
+// are each <= (k2/k1) k1 delta_max^n <= 2 (k2/k1) F, so their round-off is <= 4 eps k2/k1 F
+// ~ 1e-13 F for k2/k1 = 100),
 // and mu max(F, kadh delta^chi) bounds the limit's terms times mu (on the adhesive branch
 // kadh delta^chi = f0 - f_hys <= 2F, off it the term is counted as it is). F = 0 only on a path
 // never in contact with f0 = 0, where SPEC's force is exactly 0; T falls back to F when
