@@ -104,7 +104,7 @@ TEST(VerifyCollision, DtBoundHoldsOnAFreshSample) {
 }
 
 // Issue 21, item 3: k1 = 1 kN/m, k2 = 3.5 kN/m, e = 0.4, no adhesion, v0 = 0.1 m/s, dt = 1e-7 s
-// (about 1 700 steps over the k1/k2 loop, 4 400 over the whole contact with its plateau drift).
+// (the oracle's segments: 1 160 steps on the k1 and k2 lines, 3 240 drifting across the plateau).
 // The restitution, 0.0082, is what the plateau's viscous loss leaves of a rebound at s_e = 0.30:
 // the former absolute bound C Omega dt = 0.0048 let 0.005 and 0.0114 (+-39 %) pass.
 TEST(VerifyCollision, PlasticContactSmallRestitutionIsJudgedRelativeToItsRebound) {
