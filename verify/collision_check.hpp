@@ -15,8 +15,10 @@
 //             the restitution that does not vanish when the plateau dissipates the rebound;
 //   f_exit  = |f_n| at separation = |f0| + beta_n e_o v0 (0 under the limit_force clamp).
 //
-// Where each term comes from (a plain DEM step, plain_dem.hpp; the orders measured on the grid of
-// dt_study.hpp: p = 1.0 +- 0.2 wherever beta_n or f0 act, p = 2.0 +- 0.2 without them):
+// (for a captured oracle, e_o = 0: s_e^2/e_o is taken as s_e and theta_tc is not used).
+// Where each term comes from (a plain DEM step, plain_dem.hpp; the orders of the error of e
+// measured on the grid of dt_study.hpp: p = 0.85-1.2 wherever beta_n or f0 act, 1.98-2.21
+// without them):
 // - the dashpot acts on a velocity half a step old and switches on/off with the contact: first
 //   order in beta_n dt/m*, on velocities of the size of the rebound, s_e v0. A plastic contact's
 //   restitution is the small remainder of that rebound after the plateau's viscous loss
