@@ -17,9 +17,10 @@
 //
 // (for a captured oracle, e_o = 0: s_e^2/e_o is taken as s_e and theta_tc is not used).
 // Where each term comes from (a plain DEM step, plain_dem.hpp; the orders of the error of e
-// measured on the grid of dt_study.hpp: p = 0.85-1.2 wherever beta_n or f0 act, 1.98-2.21
+// measured on the grid of dt_study.hpp: p = 0.85-1.37 wherever beta_n or f0 act, 1.98-2.21
 // without them):
-// - the dashpot acts on a velocity half a step old and switches on/off with the contact: first
+// - the dashpot acts on a velocity half a step old (or predicted) and switches on/off with the
+//   contact: first
 //   order in beta_n dt/m*, on velocities of the size of the rebound, s_e v0. A plastic contact's
 //   restitution is the small remainder of that rebound after the plateau's viscous loss
 //   (v_exit = u - beta_n delta_p/m*, linear in u), so its error is relative to s_e, not to e_o
@@ -59,10 +60,10 @@ struct CollisionClaim {
 struct CollisionTolerance {
   double rtol = 1e-6;  // relative part (the whole tolerance when no dt is given)
   // Constants of the dt terms: about twice the largest ratios |error| / theta of the study
-  // `demkit_verify_dt_study 4000 20 2024` (verify/tools/dt_study.cpp: 4000 random laws, 23 931
-  // plain DEM collisions with sqrt(k_eff/m*) dt in [0.005, 0.2] and Omega dt <= 0.3; its grid
-  // mode, `demkit_verify_dt_study grid`, stays below the same maxima). A fresh seed
-  // (test_collision.cpp) stays below them. docs/validating-your-code.md §4.
+  // `demkit_verify_dt_study 4000 20 2024` (verify/tools/dt_study.cpp: 4000 random laws, 47 862
+  // plain DEM collisions, both schemes of plain_dem.hpp, with sqrt(k_eff/m*) dt in [0.005, 0.2]
+  // and Omega dt <= 0.3; its grid mode, `demkit_verify_dt_study grid`, stays below the same
+  // maxima). Fresh seeds (test_collision.cpp) stay below them. docs/validating-your-code.md §4.
   double c_e = 3.0;   // largest |de| / theta_e: 1.41 (n = 1.5, limit_force, e_o = 0.0025)
   double c_tc = 2.0;  // largest |dtc|/tc / theta_tc: 0.94 (whole-step counting of an elastic pair)
   double c_d = 2.0;   // largest |ddmax|/dmax / theta_d: 0.98 (n = 1.5, limit_force)

@@ -9,7 +9,6 @@
 #include "demkit/oracles/collision.hpp"
 #include "verify/collision_check.hpp"
 #include "verify/format.hpp"
-#include "verify/plain_dem.hpp"
 
 namespace demkit::verify {
 namespace {
@@ -58,8 +57,9 @@ DtStudyResult run_dt_study(std::size_t laws, std::size_t steps_per_law, std::uin
                            double max_stiffness_theta, bool n_one_only, std::FILE* rows) {
   std::mt19937_64 g(seed);
   if (rows)
-    std::fprintf(rows, "n,chi,k1,k2,f0,kadh,e,limit_force,v0,dt,e_o,tc_o,dmax_o,s_e,omega_k,"
-                       "rate_damping,rate_pull_off,exit_drift,dem_stuck,dem_e,dem_tc,dem_dmax\n");
+    std::fprintf(rows,
+                 "n,chi,k1,k2,f0,kadh,e,limit_force,v0,dt,e_o,tc_o,dmax_o,s_e,omega_k,"
+                 "rate_damping,rate_pull_off,exit_drift,scheme,dem_stuck,dem_e,dem_tc,dem_dmax\n");
   std::uniform_real_distribution<double> u(0.0, 1.0);
   DtStudyResult r;
   for (std::size_t i = 0; i < laws; ++i) {
@@ -77,58 +77,64 @@ DtStudyResult run_dt_study(std::size_t laws, std::size_t steps_per_law, std::uin
       const double theta = sc.omega * dt;
       if (theta > 0.3) continue;  // outside the documented range of the tolerance
       const auto th = step_thetas(sc, o, dt);
-      const auto p = plain_dem_collision(law, v0, dt, 1.0 - u(g));
-      if (rows)
-        std::fprintf(rows,
-                     "%g,%g,%.9g,%.9g,%.9g,%.9g,%g,%d,%.9g,%.9g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g,"
-                     "%.9g,%.9g,%d,%.12g,%.12g,%.12g\n",
-                     law.n, oracles::chi_of(law), law.k1, law.k2, law.f0, law.kadh, law.e,
-                     int(law.limit_force), v0, dt, o.restitution, o.contact_time, o.max_overlap,
-                     sc.e_scale, sc.omega_k, sc.rate_damping, sc.rate_pull_off, sc.exit_drift,
-                     int(p.stuck), p.restitution, p.contact_time, p.max_overlap);
-      const std::string what = law_summary(law) + " v0=" + fmt(v0) + " dt=" + fmt(dt) +
-                               " Omega dt=" + fmt(theta, 3) + " s_e=" + fmt(sc.e_scale, 3);
-      if (p.stuck) {  // a capture is a restitution of 0: scored as such
-        ++r.stuck_mismatch;
-        r.stuck_example = what + ": oracle e " + fmt(o.restitution);
-        if (o.restitution / th.e > r.max_ratio_e) {
-          r.max_ratio_e = o.restitution / th.e;
-          r.worst_e = what + ": captured vs e " + fmt(o.restitution);
+      const double phase = 1.0 - u(g);
+      for (Scheme scheme : {Scheme::verlet_half_step, Scheme::verlet_predicted}) {
+        const auto p = plain_dem_collision(law, v0, dt, phase, scheme);
+        if (rows)
+          std::fprintf(rows,
+                       "%g,%g,%.9g,%.9g,%.9g,%.9g,%g,%d,%.9g,%.9g,%.12g,%.12g,%.12g,%.9g,%.9g,%.9g,"
+                       "%.9g,%.9g,%s,%d,%.12g,%.12g,%.12g\n",
+                       law.n, oracles::chi_of(law), law.k1, law.k2, law.f0, law.kadh, law.e,
+                       int(law.limit_force), v0, dt, o.restitution, o.contact_time, o.max_overlap,
+                       sc.e_scale, sc.omega_k, sc.rate_damping, sc.rate_pull_off, sc.exit_drift,
+                       scheme == Scheme::verlet_half_step ? "half_step" : "predicted", int(p.stuck),
+                       p.restitution, p.contact_time, p.max_overlap);
+        const std::string what = std::string(scheme_name(scheme)) + ", " + law_summary(law) +
+                                 " v0=" + fmt(v0) + " dt=" + fmt(dt) +
+                                 " Omega dt=" + fmt(theta, 3) + " s_e=" + fmt(sc.e_scale, 3);
+        if (p.stuck) {  // a capture is a restitution of 0: scored as such
+          ++r.stuck_mismatch;
+          r.stuck_example = what + ": oracle e " + fmt(o.restitution);
+          if (o.restitution / th.e > r.max_ratio_e) {
+            r.max_ratio_e = o.restitution / th.e;
+            r.worst_e = what + ": captured vs e " + fmt(o.restitution);
+          }
+          continue;
         }
-        continue;
-      }
-      ++r.collisions;
-      r.max_theta = std::max(r.max_theta, theta);
-      const double de = std::abs(p.restitution - o.restitution);
-      if (de / th.e > r.max_ratio_e) {
-        r.max_ratio_e = de / th.e;
-        r.worst_e = what + ": e " + fmt(p.restitution) + " vs " + fmt(o.restitution);
-      }
-      r.max_ratio_e_old = std::max(r.max_ratio_e_old, de / theta);
-      const double rtc = std::abs(p.contact_time - o.contact_time) / o.contact_time / th.tc;
-      if (rtc > r.max_ratio_tc) {
-        r.max_ratio_tc = rtc;
-        r.worst_tc = what + ": tc " + fmt(p.contact_time) + " vs " + fmt(o.contact_time) + ", e " +
-                     fmt(p.restitution) + " vs " + fmt(o.restitution);
-      }
-      const double rd = std::abs(p.max_overlap - o.max_overlap) / o.max_overlap / th.d;
-      if (rd > r.max_ratio_d) {
-        r.max_ratio_d = rd;
-        r.worst_d = what + ": dmax " + fmt(p.max_overlap) + " vs " + fmt(o.max_overlap);
+        ++r.collisions;
+        r.max_theta = std::max(r.max_theta, theta);
+        const double de = std::abs(p.restitution - o.restitution);
+        if (de / th.e > r.max_ratio_e) {
+          r.max_ratio_e = de / th.e;
+          r.worst_e = what + ": e " + fmt(p.restitution) + " vs " + fmt(o.restitution);
+        }
+        r.max_ratio_e_old = std::max(r.max_ratio_e_old, de / theta);
+        const double rtc = std::abs(p.contact_time - o.contact_time) / o.contact_time / th.tc;
+        if (rtc > r.max_ratio_tc) {
+          r.max_ratio_tc = rtc;
+          r.worst_tc = what + ": tc " + fmt(p.contact_time) + " vs " + fmt(o.contact_time) +
+                       ", e " + fmt(p.restitution) + " vs " + fmt(o.restitution);
+        }
+        const double rd = std::abs(p.max_overlap - o.max_overlap) / o.max_overlap / th.d;
+        if (rd > r.max_ratio_d) {
+          r.max_ratio_d = rd;
+          r.worst_d = what + ": dmax " + fmt(p.max_overlap) + " vs " + fmt(o.max_overlap);
+        }
       }
     }
   }
   return r;
 }
 
-DtSample plain_dem_sample(const oracles::Law& law, double v0, double dt, int phases) {
+DtSample plain_dem_sample(const oracles::Law& law, double v0, double dt, int phases,
+                          Scheme scheme) {
   const auto o = judged_collision(law, v0);
   const auto sc = step_scales(law, o, v0);
   const auto th = step_thetas(sc, o, dt);
   DtSample s{dt, sc.omega * dt, th.e, th.tc, th.d};
   int n = 0;
   for (int k = 1; k <= phases; ++k) {
-    const auto p = plain_dem_collision(law, v0, dt, (k - 0.5) / phases);
+    const auto p = plain_dem_collision(law, v0, dt, (k - 0.5) / phases, scheme);
     if (p.stuck) {
       ++s.stuck;
       continue;
@@ -145,7 +151,7 @@ DtSample plain_dem_sample(const oracles::Law& law, double v0, double dt, int pha
   return s;
 }
 
-std::vector<DtGridRow> run_dt_grid(int levels, int phases) {
+std::vector<DtGridRow> run_dt_grid(int levels, int phases, Scheme scheme) {
   struct Adhesion {
     const char* name;
     double f0, kadh;
@@ -186,7 +192,7 @@ std::vector<DtGridRow> run_dt_grid(int levels, int phases) {
       DtGridRow row{labels[i], laws[i], v0, o.restitution, sc.e_scale, {}, 0, 0, 0};
       for (int j = 0; j < levels; ++j)
         row.samples.push_back(
-            plain_dem_sample(laws[i], v0, 0.1 / std::pow(4.0, j) / sc.omega_k, phases));
+            plain_dem_sample(laws[i], v0, 0.1 / std::pow(4.0, j) / sc.omega_k, phases, scheme));
       row.order_e = fitted_order(row.samples, [](const DtSample& s) { return s.mean_de; });
       row.order_tc = fitted_order(row.samples, [](const DtSample& s) { return s.mean_dtc; });
       row.order_d = fitted_order(row.samples, [](const DtSample& s) { return s.mean_dd; });

@@ -1,6 +1,6 @@
 // The measured Delta-t study behind verify collision's tolerance: a plain DEM collision
-// (plain_dem.hpp) against the oracle, (1) over random EEPA laws, impact speeds, steps and touch
-// phases: the largest |error| / theta of each quantity (theta_e, theta_tc, theta_d:
+// (plain_dem.hpp, both schemes) against the oracle, (1) over random EEPA laws, impact speeds,
+// steps and touch phases: the largest |error| / theta of each quantity (theta_e, theta_tc, theta_d:
 // collision_check.hpp), which sets C_e, C_tc, C_d; (2) over a fixed grid of laws (k2/k1, e,
 // adhesion, n) x v0 x dt: the phase-averaged errors, their ratio to theta and the observed
 // order in dt, which shows how the error depends on dt and on how plastic the contact is.
@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "demkit/oracles/law.hpp"
+#include "verify/plain_dem.hpp"
 
 namespace demkit::verify {
 
@@ -54,12 +55,14 @@ struct DtGridRow {
   double order_e = 0, order_tc = 0, order_d = 0;  // fitted p of mean error ~ dt^p (least squares)
 };
 
-DtSample plain_dem_sample(const oracles::Law& law, double v0, double dt, int phases = 16);
+DtSample plain_dem_sample(const oracles::Law& law, double v0, double dt, int phases = 16,
+                          Scheme scheme = Scheme::verlet_half_step);
 
 // The grid: n = 1 laws with k1 = 1 kN/m, m* = 2.618e-6 kg (the paper's), k2/k1 in {1, 3.5, 10}
 // x e in {0.4, 0.9, 1} x {no adhesion, limit_force, f0 = -1 mN, f0 = -1 mN with kadh = 300 N/m},
 // and Hertzian n = 1.5 sets without kadh, at v0 in {0.2, 1} m/s; sqrt(k_eff/m*) dt = 0.1 / 4^j,
 // j = 0..levels-1. Captured pairs are left out.
-std::vector<DtGridRow> run_dt_grid(int levels = 4, int phases = 16);
+std::vector<DtGridRow> run_dt_grid(int levels = 4, int phases = 16,
+                                   Scheme scheme = Scheme::verlet_half_step);
 
 }  // namespace demkit::verify

@@ -7,7 +7,13 @@
 
 namespace demkit::verify {
 
-PlainDemResult plain_dem_collision(const oracles::Law& law, double v0, double dt, double phase) {
+const char* scheme_name(Scheme s) {
+  return s == Scheme::verlet_half_step ? "velocity Verlet, dashpot on v(n+1/2)"
+                                       : "velocity Verlet, dashpot on the predicted v(n+1)";
+}
+
+PlainDemResult plain_dem_collision(const oracles::Law& law, double v0, double dt, double phase,
+                                   Scheme scheme) {
   LawModel m(law);
   const double t_bound = oracles::collision_time_bound(law, v0);
   double x = -phase * v0 * dt, v = v0, a = 0;
@@ -17,8 +23,8 @@ PlainDemResult plain_dem_collision(const oracles::Law& law, double v0, double dt
   for (long step = 0;; ++step) {
     const double vh = v + 0.5 * dt * a;
     x += dt * vh;
-    const double f = m.step(x, vh).f_n;
-    a = -f / law.mass_star;
+    const double v_force = scheme == Scheme::verlet_half_step ? vh : vh + 0.5 * dt * a;
+    a = -m.step(x, v_force).f_n / law.mass_star;
     v = vh + 0.5 * dt * a;
     if (x > 0) {
       touched = true;

@@ -86,7 +86,7 @@ TEST(VerifyCollision, DtBoundHoldsOnAFreshSample) {
   std::printf("fresh sample n = 1: %zu collisions, ratios e %.3g tc %.3g dmax %.3g (C: %g %g %g)\n",
               r.collisions, r.max_ratio_e, r.max_ratio_tc, r.max_ratio_d, tol.c_e, tol.c_tc,
               tol.c_d);
-  EXPECT_GE(r.collisions, 1400u);
+  EXPECT_GE(r.collisions, 2800u);  // two schemes per sample
   EXPECT_LE(r.max_ratio_e, tol.c_e);
   EXPECT_LE(r.max_ratio_tc, tol.c_tc);
   EXPECT_LE(r.max_ratio_d, tol.c_d);
@@ -96,7 +96,7 @@ TEST(VerifyCollision, DtBoundHoldsOnAFreshSample) {
   const auto a = run_dt_study(150, 10, 7, 0.2, /*n_one_only=*/false);
   std::printf("fresh sample, all laws: %zu collisions, ratios e %.3g tc %.3g dmax %.3g\n",
               a.collisions, a.max_ratio_e, a.max_ratio_tc, a.max_ratio_d);
-  EXPECT_GE(a.collisions, 350u);
+  EXPECT_GE(a.collisions, 700u);
   EXPECT_LE(a.max_ratio_e, tol.c_e);
   EXPECT_LE(a.max_ratio_tc, tol.c_tc);
   EXPECT_LE(a.max_ratio_d, tol.c_d);
@@ -128,15 +128,18 @@ TEST(VerifyCollision, PlasticContactSmallRestitutionIsJudgedRelativeToItsRebound
     EXPECT_FALSE(v.checks[0].pass) << wrong;
     EXPECT_LT(v.checks[0].tol, 0.5 * std::abs(wrong - e_o)) << "the bound is not marginal";
   }
-  // a real loop at that dt: plain DEM at 8 touch phases (|de| up to 1.04e-4) passes on all three
-  // quantities, and so does LIGGGHTS 3.8's 0.008106 (cases/peers/liggghts/report.md, this law)
-  for (int k = 0; k < 8; ++k) {
-    const auto p = plain_dem_collision(l, v0, dt, (k + 0.5) / 8);
-    ASSERT_FALSE(p.stuck);
-    EXPECT_GT(std::abs(p.restitution - e_o), 5e-5);  // a real first-order error, not round-off
-    const auto v = judge_collision(l, {v0, p.restitution, p.contact_time, p.max_overlap, dt});
-    EXPECT_TRUE(v.pass) << k;
-  }
+  // a real loop at that dt: plain DEM (both schemes) at 8 touch phases (|de| up to 1.04e-4)
+  // passes on all three quantities, and so does LIGGGHTS 3.8's 0.008106
+  // (cases/peers/liggghts/report.md, this law)
+  for (Scheme scheme : {Scheme::verlet_half_step, Scheme::verlet_predicted})
+    for (int k = 0; k < 8; ++k) {
+      const auto p = plain_dem_collision(l, v0, dt, (k + 0.5) / 8, scheme);
+      ASSERT_FALSE(p.stuck);
+      // a real discretisation error, not round-off: ~1e-4 on v(n+1/2), 3e-6..6e-6 predicted
+      EXPECT_GT(std::abs(p.restitution - e_o), 1e-6);
+      const auto v = judge_collision(l, {v0, p.restitution, p.contact_time, p.max_overlap, dt});
+      EXPECT_TRUE(v.pass) << scheme_name(scheme) << ", phase " << k;
+    }
   EXPECT_TRUE(judge_collision(l, {v0, 0.008106, std::nullopt, std::nullopt, dt}).pass);
 }
 

@@ -17,24 +17,36 @@ namespace {
 
 void print_grid() {
   using demkit::verify::DtSample;
-  const auto rows = demkit::verify::run_dt_grid();
-  std::printf("law | v0 | e_o | s_e | sqrt(k/m*)dt: Omega dt, mean|de|/e_o, max|de|/theta_e, "
+  using demkit::verify::Scheme;
+  std::printf("law | v0 | e_o | s_e | per sqrt(k/m*)dt: Omega dt, mean|de|/e_o, max|de|/theta_e, "
               "max|dtc|/tc/theta_tc, max|dd|/d/theta_d | order p of mean |de|, |dtc|, |dd|\n");
-  double worst_e = 0, worst_tc = 0, worst_d = 0;
-  for (const auto& r : rows) {
-    std::printf("%-34s %.2g %.4g %.3g |", r.label.c_str(), r.v0, r.e_o, r.e_scale);
-    for (const DtSample& s : r.samples) {
-      std::printf(" %.3g: %.2g %.2g %.2f %.2f %.2f%s", s.omega_dt, s.omega_dt, s.mean_de / r.e_o,
-                  s.max_de / s.theta_e, s.max_dtc / s.theta_tc, s.max_dd / s.theta_d,
-                  s.stuck ? " (stuck)" : "");
-      worst_e = std::max(worst_e, s.max_de / s.theta_e);
-      worst_tc = std::max(worst_tc, s.max_dtc / s.theta_tc);
-      worst_d = std::max(worst_d, s.max_dd / s.theta_d);
+  for (Scheme scheme : {Scheme::verlet_half_step, Scheme::verlet_predicted}) {
+    const auto rows = demkit::verify::run_dt_grid(4, 16, scheme);
+    double worst_e = 0, worst_tc = 0, worst_d = 0;
+    double p_lo[2] = {1e9, 1e9}, p_hi[2] = {0, 0};  // order of e: [with beta_n or f0, without]
+    for (const auto& r : rows) {
+      if (scheme == Scheme::verlet_half_step)
+        std::printf("%-34s %.2g %.4g %.3g |", r.label.c_str(), r.v0, r.e_o, r.e_scale);
+      for (const DtSample& s : r.samples) {
+        if (scheme == Scheme::verlet_half_step)
+          std::printf(" %.3g: %.2g %.2f %.2f %.2f%s", s.omega_dt, s.mean_de / r.e_o,
+                      s.max_de / s.theta_e, s.max_dtc / s.theta_tc, s.max_dd / s.theta_d,
+                      s.stuck ? " (stuck)" : "");
+        worst_e = std::max(worst_e, s.max_de / s.theta_e);
+        worst_tc = std::max(worst_tc, s.max_dtc / s.theta_tc);
+        worst_d = std::max(worst_d, s.max_dd / s.theta_d);
+      }
+      if (scheme == Scheme::verlet_half_step)
+        std::printf(" | p %.2f %.2f %.2f\n", r.order_e, r.order_tc, r.order_d);
+      const int smooth = r.law.e == 1.0 && r.law.f0 == 0 ? 1 : 0;
+      p_lo[smooth] = std::min(p_lo[smooth], r.order_e);
+      p_hi[smooth] = std::max(p_hi[smooth], r.order_e);
     }
-    std::printf(" | p %.2f %.2f %.2f\n", r.order_e, r.order_tc, r.order_d);
+    std::printf("grid, %s: %zu (law, v0) rows, largest ratios e %.3g tc %.3g dmax %.3g; order of "
+                "e %.2f-%.2f with beta_n or f0, %.2f-%.2f without\n",
+                demkit::verify::scheme_name(scheme), rows.size(), worst_e, worst_tc, worst_d,
+                p_lo[0], p_hi[0], p_lo[1], p_hi[1]);
   }
-  std::printf("grid: %zu (law, v0) rows, largest ratios e %.3g tc %.3g dmax %.3g\n", rows.size(),
-              worst_e, worst_tc, worst_d);
   // issue 21 item 3: k1 = 1 kN/m, k2 = 3.5 kN/m, e = 0.4, no adhesion, m* = 2.618e-6 kg
   const demkit::oracles::Law l{
       .k1 = 1000, .k2 = 3500, .f0 = 0, .kadh = 0, .e = 0.4, .mass_star = 2.618e-6};
