@@ -132,7 +132,7 @@ def report(rows, summary, problems):
                            t["rows_out_of_tolerance"], t["rows"], g(t["max_abs_error"]),
                            t["cause"], " (explains every row)" if c and c["explains_all"] else " (partly)",
                            c["cause"] if c else "not recognised"))
-    out += ["", "### Collisions: restitution by `demkit verify collision` (tolerance C_e Ω Δt)", "",
+    out += ["", "### Collisions: restitution by `demkit verify collision` (tolerance C_e θ_e, docs/validating-your-code.md §4)", "",
             "| variant | LIGGGHTS | oracle | tolerance | verdict |", "|---|---|---|---|---|"]
     for r in rows:
         c = r.get("collision")
