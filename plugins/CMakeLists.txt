@@ -53,16 +53,24 @@ set(DEMKIT_MUTANTS
   "16:friction-total-normal"
   "17:dashpot-while-sliding"
   "18:adhesive-update-sign")
-set(DEMKIT_MUTANT_TARGETS "")
-foreach(m IN LISTS DEMKIT_MUTANTS)
-  string(REPLACE ":" ";" m "${m}")
-  list(GET m 0 num)
-  list(GET m 1 id)
-  string(REPLACE "-" "_" tid ${id})
-  demkit_add_plugin(demkit_mutant_${tid} example/eepa_correct.c)
-  target_compile_definitions(demkit_mutant_${tid} PRIVATE DEMKIT_MUTANT=${num} "DEMKIT_MUTANT_NAME=\"${id}\"")
-  list(APPEND DEMKIT_MUTANT_TARGETS demkit_mutant_${tid})
-endforeach()
+# One plug-in per catalogue entry "number:id": target demkit_<kind>_<id with '_' for '-'> built
+# from SOURCE with -DDEMKIT_<KIND>=number -DDEMKIT_<KIND>_NAME="id"; the targets in OUT.
+function(demkit_add_catalogue kind source entries out)
+  string(TOUPPER ${kind} KIND)
+  set(targets "")
+  foreach(m IN LISTS entries)
+    string(REPLACE ":" ";" m "${m}")
+    list(GET m 0 num)
+    list(GET m 1 id)
+    string(REPLACE "-" "_" tid ${id})
+    demkit_add_plugin(demkit_${kind}_${tid} ${source})
+    target_compile_definitions(demkit_${kind}_${tid} PRIVATE DEMKIT_${KIND}=${num}
+                               "DEMKIT_${KIND}_NAME=\"${id}\"")
+    list(APPEND targets demkit_${kind}_${tid})
+  endforeach()
+  set(${out} ${targets} PARENT_SCOPE)
+endfunction()
+demkit_add_catalogue(mutant example/eepa_correct.c "${DEMKIT_MUTANTS}" DEMKIT_MUTANT_TARGETS)
 set(DEMKIT_MUTANTS ${DEMKIT_MUTANTS} PARENT_SCOPE)
 set(DEMKIT_MUTANT_TARGETS ${DEMKIT_MUTANT_TARGETS} PARENT_SCOPE)
 
@@ -81,15 +89,6 @@ set(DEMKIT_VARIANTS
   "9:limit-per-branch"
   "10:sum-order"
   "11:normal-only")
-set(DEMKIT_VARIANT_TARGETS "")
-foreach(v IN LISTS DEMKIT_VARIANTS)
-  string(REPLACE ":" ";" v "${v}")
-  list(GET v 0 num)
-  list(GET v 1 id)
-  string(REPLACE "-" "_" tid ${id})
-  demkit_add_plugin(demkit_variant_${tid} variants/eepa_variant.c)
-  target_compile_definitions(demkit_variant_${tid} PRIVATE DEMKIT_VARIANT=${num} "DEMKIT_VARIANT_NAME=\"${id}\"")
-  list(APPEND DEMKIT_VARIANT_TARGETS demkit_variant_${tid})
-endforeach()
+demkit_add_catalogue(variant variants/eepa_variant.c "${DEMKIT_VARIANTS}" DEMKIT_VARIANT_TARGETS)
 set(DEMKIT_VARIANTS ${DEMKIT_VARIANTS} PARENT_SCOPE)
 set(DEMKIT_VARIANT_TARGETS ${DEMKIT_VARIANT_TARGETS} PARENT_SCOPE)

@@ -10,6 +10,7 @@
 
 #include "verify/fuzz.hpp"
 #include "verify/law_input.hpp"
+#include "verify/tests/plugin_support.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
@@ -19,18 +20,12 @@ namespace {
 enum class Params { rich, clamp_adhesive, clamp };
 
 input::TwoBodyBlock block(Params p) {
+  if (p == Params::rich) return test::rich_block();  // almost every fault shows on it
   input::TwoBodyBlock b;
   auto& l = b.law;
   l.mu = 0.5;
   l.e = 0.4;
-  if (p == Params::rich) {  // n = 1.5, chi = 1.25, f0, kadh: almost every fault shows
-    l.n = 1.5;
-    l.chi = 1.25;
-    l.k1 = 1000 * std::pow(1e-5, -0.5);
-    l.k2 = 3.5 * l.k1;
-    l.f0 = -0.003;
-    l.kadh = 500 * std::pow(1e-5, -0.25);
-  } else {
+  {
     l.n = l.chi = 1;
     l.k1 = 1000;
     l.k2 = 3500;
@@ -55,10 +50,7 @@ void PrintTo(const MutantCase& c, std::ostream* os) {
 }
 
 std::string lib(const std::string& id) {
-  std::string t = id;
-  for (auto& c : t)
-    c = c == '-' ? '_' : c;
-  return std::string(DEMKIT_PLUGIN_DIR) + "/libdemkit_mutant_" + t + ".so";
+  return test::catalogue_lib("mutant", id);
 }
 
 class Mutant : public ::testing::TestWithParam<MutantCase> {};

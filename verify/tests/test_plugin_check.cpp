@@ -9,32 +9,15 @@
 #include "verify/fuzz.hpp"
 #include "verify/law_input.hpp"
 #include "verify/plugin_check.hpp"
+#include "verify/tests/plugin_support.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
 
 namespace {
 
-// The set: n = 1.5, chi = 1.25, f0 = -3 mN, kadh > 0, mu = 0.5, e = 0.4.
-input::TwoBodyBlock rich() {
-  input::TwoBodyBlock b;
-  auto& l = b.law;
-  l.n = 1.5;
-  l.chi = 1.25;
-  l.k1 = 1000 * std::pow(1e-5, -0.5);
-  l.k2 = 3.5 * l.k1;
-  l.f0 = -0.003;
-  l.kadh = 500 * std::pow(1e-5, -0.25);
-  l.mu = 0.5;
-  l.e = 0.4;
-  l.kt = 2.0 / 7.0 * l.k1;
-  b.mass_star = 2.618e-6;
-  return b;
-}
-
-std::string plugin_lib(const std::string& kind, const std::string& id) {
-  return std::string(DEMKIT_PLUGIN_DIR) + "/libdemkit_" + kind + "_" + id + ".so";
-}
+using test::catalogue_lib;
+using test::rich_block;
 
 // virgin loading to delta_c, unloading to 0.25 delta_c (ending on the adhesive branch), then a
 // 5-step tangential ramp held there.
@@ -53,7 +36,7 @@ DrivePath adhesive_then_ramp(const PathScale& sc) {
 }  // namespace
 
 TEST(VerifyPluginCheck, SignSlipInTheAdhesiveUpdateIsNamedAsANormalForceFailure) {
-  const auto b = rich();
+  const auto b = rich_block();
   const LawInput in{b, to_oracle_law(b)};
   const auto p = adhesive_then_ramp(path_scale(in.law, std::nullopt));
   {
@@ -63,9 +46,9 @@ TEST(VerifyPluginCheck, SignSlipInTheAdhesiveUpdateIsNamedAsANormalForceFailure)
       last = m.step(s.delta, s.delta_dot).branch;
     ASSERT_EQ(last, oracles::Branch::adhesive);
   }
-  const Plugin good(plugin_lib("plugin", "eepa_correct"), b);
+  const Plugin good(catalogue_lib("plugin", "eepa_correct"), b);
   EXPECT_FALSE(check_path(good, in, p, Tolerance{}).has_value());
-  const Plugin bad(plugin_lib("mutant", "adhesive_update_sign"), b);
+  const Plugin bad(catalogue_lib("mutant", "adhesive-update-sign"), b);
   const auto m = check_path(bad, in, p, Tolerance{});
   ASSERT_TRUE(m.has_value());
   // the adhesive force itself is right; the stored delta_p^n = delta^n - (kadh/k2) delta^chi is
@@ -82,9 +65,9 @@ TEST(VerifyPluginCheck, SignSlipInTheAdhesiveUpdateIsNamedAsANormalForceFailure)
 }
 
 TEST(VerifyPluginCheck, ShrunkCounterexampleOfTheSignSlipIsANormalPath) {
-  const auto b = rich();
+  const auto b = rich_block();
   const LawInput in{b, to_oracle_law(b)};
-  const Plugin bad(plugin_lib("mutant", "adhesive_update_sign"), b);
+  const Plugin bad(catalogue_lib("mutant", "adhesive-update-sign"), b);
   FuzzOptions opt;
   opt.paths = 500;
   const auto r = fuzz_plugin(bad, in, opt);

@@ -13,6 +13,7 @@
 #include "verify/fuzz.hpp"
 #include "verify/law_input.hpp"
 #include "verify/report_plugin.hpp"
+#include "verify/tests/plugin_support.hpp"
 
 using namespace demkit;
 using namespace demkit::verify;
@@ -46,18 +47,14 @@ input::TwoBodyBlock block(Set s) {
   b.mass_star = 2.618e-6;
   if (s == Set::rich || s == Set::rich_total_normal || s == Set::rich_elastic_mu03) {
     // the set: n = 1.5, chi = 1.25, f0 = -3 mN, kadh > 0, mu = 0.5
-    l.n = 1.5;
-    l.chi = 1.25;
-    l.k1 = 1000 * std::pow(1e-5, -0.5);
-    l.k2 = 3.5 * l.k1;
-    l.f0 = -0.003;
-    l.kadh = 500 * std::pow(1e-5, -0.25);
-    l.total_normal_limit = s == Set::rich_total_normal;
+    b = test::rich_block();
+    b.law.total_normal_limit = s == Set::rich_total_normal;
     if (s == Set::rich_elastic_mu03) {
-      l.e = 1;
-      l.mu = 0.3;
+      b.law.e = 1;
+      b.law.mu = 0.3;
       b.mass_star = 0;
     }
+    return b;
   } else if (s == Set::eskal_adhesive) {  // SPEC §6 ESKAL set with kadh
     l.k1 = 1000;
     l.k2 = 3500;
@@ -86,10 +83,7 @@ void PrintTo(const VariantCase& c, std::ostream* os) {
 }
 
 std::string lib(const std::string& id) {
-  std::string t = id;
-  for (auto& c : t)
-    c = c == '-' ? '_' : c;
-  return std::string(DEMKIT_PLUGIN_DIR) + "/libdemkit_variant_" + t + ".so";
+  return test::catalogue_lib("variant", id);
 }
 
 const char* const kVariants[] = {"plain",
