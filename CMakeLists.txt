@@ -37,7 +37,7 @@ include(GoogleTest)
 #   input/ (parameter blocks, strict JSON/CSV input) is used by cases/, cli/ and reference/scene
 #   (the scene loader reads with input's ObjectReader), never by oracles/. input comes first so
 #   that its target exists when reference/scene links it.
-foreach(dir input reference oracles plugins verify cases cli bench tests examples)
+foreach(dir input reference oracles plugins verify cases cli bench tests examples studies)
   add_subdirectory(${dir})
 endforeach()
 include(cmake/package.cmake)

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Runs a study's workflow (studies/Snakefile) with Snakemake; `./kit study NAME` calls it after
+# building demkit, the tests call it directly:
+#   studies/run_study.sh DATA WORK DEMKIT [--dry-run] [--cores N] [--profile DIR] [SNAKEMAKE ARGS...]
+# DATA the study's data file, WORK its work folder (runs, checkpoints, Snakemake's metadata),
+# DEMKIT the binary the tasks run. Case files: a data file with "case_dir" must have them up to
+# date there (studies/make_cases.py --check); one without gets them generated into WORK/cases.
+# A study killed at any moment continues when run again: a kit lock held while Snakemake runs
+# (released by the kernel when every process of the run has gone) tells a stale Snakemake lock
+# from a live run, and --rerun-incomplete restarts the tasks it stopped (paths from their latest
+# checkpoint).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+[ $# -ge 3 ] || { echo "usage: run_study.sh DATA WORK DEMKIT [--dry-run] [--cores N] [--profile DIR] [ARGS...]" >&2; exit 2; }
+data="$(realpath "$1")" work="$2" demkit="$(realpath "$3")"; shift 3
+cores="$(nproc)" dry=() profile=() extra=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --dry-run|-n) dry=(--dry-run); shift ;;
+    --cores|-c) [[ "${2:-}" =~ ^[1-9][0-9]*$ ]] || { echo "kit study: --cores: must be a positive integer (got '${2:-}')" >&2; exit 2; }
+                cores="$2"; shift 2 ;;
+    --profile) [ -f "${2:-}/config.yaml" ] || { echo "kit study: --profile: '${2:-}' has no config.yaml" >&2; exit 2; }
+               profile=(--profile "$(realpath "$2")"); shift 2 ;;
+    *) extra+=("$1"); shift ;;
+  esac
+done
+command -v snakemake > /dev/null || { echo "kit study: snakemake is not installed (Debian package snakemake; ./kit installs it)" >&2; exit 2; }
+mkdir -p "$work"
+work="$(realpath "$work")"
+if /usr/bin/python3 -c 'import json,sys; sys.exit(0 if json.load(open(sys.argv[1])).get("case_dir") else 1)' "$data"; then
+  /usr/bin/python3 "$here/make_cases.py" "$data" --check > /dev/null || exit 2
+else
+  /usr/bin/python3 "$here/make_cases.py" "$data" --out "$work/cases" > /dev/null
+fi
+args=(--snakefile "$here/Snakefile" --directory "$work" --config "data=$data" "demkit=$demkit"
+      --cores "$cores" --rerun-incomplete --keep-going "${profile[@]}")
+if [ ${#dry[@]} -eq 0 ]; then
+  exec 9> "$work/.kit-study.lock"
+  flock -n 9 || { echo "kit study: a study is already running in $work" >&2; exit 1; }
+  # we hold the kit lock, so a Snakemake lock left in $work is a killed run's
+  snakemake "${args[@]}" --unlock > /dev/null 2>&1 || true
+fi
+exec snakemake "${args[@]}" "${dry[@]}" "${extra[@]}"
