@@ -5,7 +5,10 @@ as its seed mean with its sd and the number of seeds) and TABLES/index.json (eac
 claim and numbers from the data file, its table, the cases it still lacks, its fit or sums).
 Runs only what is published: a figure whose cases are not all run yet lists them as missing.
 
-    /usr/bin/python3 studies/tables.py DATA RUNS TABLES"""
+    /usr/bin/python3 studies/tables.py DATA RUNS TABLES [CASES]
+e.g. studies/paper/figures.json reports/paper/runs reports/paper/tables (CASES: the study's
+case files, default its case_dir). A published run whose parameters are no longer its case
+file's is listed in index.json "stale" and warned about."""
 import csv
 import json
 import math
@@ -19,6 +22,24 @@ import study_lib  # noqa: E402
 LEVEL_FIELDS = ("sigma_u", "strain_at_peak", "porosity_c", "Z_peak", "f_atp", "bulk_plasticity",
                 "inertial_number_max", "rumpf", "rumpf_x", "sigma_cross", "H_c", "H_sigma1")
 CASE_STATS = ("fill_porosity", "fill_porosity_0.3kPa", "fill_Z", "fill_time")
+
+
+def stale(result, case_file):
+    """What differs between a published run and its case file now ("" when it is the case's):
+    a run is not redone by the workflow once published, so a case changed since is named here
+    (delete reports/<study>/runs/<name>/ to run it again)."""
+    with open(case_file) as f:
+        c = json.load(f)
+    par = result["parameters"]
+    for k, v in c["material"].items():
+        if par["material"].get(k, "eq13" if k == "friction_limit" else None) != v:
+            return f"material.{k}"
+    for k in ("sigma1", "seeds", "particles"):
+        if par[k] != c[k]:
+            return k
+    if "dt" in c and abs(result["dt"] - c["dt"]) > 1e-12 * c["dt"]:
+        return "dt"
+    return ""
 
 
 def mean_sd(values):
@@ -125,9 +146,9 @@ def fmt(x):
 
 
 def main():
-    if len(sys.argv) != 4:
-        sys.exit("usage: tables.py DATA RUNS TABLES")
-    data, runs, out = sys.argv[1:]
+    if len(sys.argv) not in (4, 5):
+        sys.exit("usage: tables.py DATA RUNS TABLES [CASES]")
+    data, runs, out = sys.argv[1:4]
     d = study_lib.load(data)
     os.makedirs(out, exist_ok=True)
     loaded = {}
@@ -136,8 +157,16 @@ def main():
         if os.path.exists(p):
             with open(p) as f:
                 loaded[c["name"]] = json.load(f)
+    cases_dir = sys.argv[4] if len(sys.argv) == 5 else study_lib.case_dir(d)
+    stale_runs = {}
+    for n, r in loaded.items():
+        cf = os.path.join(cases_dir, n + ".json")
+        why = stale(r, cf) if os.path.exists(cf) else ""
+        if why:
+            stale_runs[n] = why
     index = {"study": d["group"], "data": os.path.relpath(os.path.abspath(data), study_lib.TOP),
-             "runs": os.path.relpath(os.path.abspath(runs), study_lib.TOP), "figures": []}
+             "runs": os.path.relpath(os.path.abspath(runs), study_lib.TOP),
+             "stale": stale_runs, "figures": []}
     for f in d["figures"]:
         rows, missing = [], []
         want = set(f["seeds"]) if "seeds" in f else None
@@ -179,6 +208,9 @@ def main():
     done = sum(e["complete"] for e in index["figures"])
     print(f"tables.py: {len(index['figures'])} figure tables in {out} ({done} complete, "
           f"{len(loaded)} of {len(d['cases'])} cases run)")
+    for n, why in sorted(stale_runs.items()):
+        print(f"tables.py: WARNING: the published run of {n} is not its case file's ({why} "
+              f"differs): delete {os.path.join(runs, n)} and run the study again", file=sys.stderr)
 
 
 if __name__ == "__main__":

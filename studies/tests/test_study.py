@@ -124,6 +124,8 @@ def check_published(pub, names):
         if kept != {f"seed{seeds[0]}"} or glob.glob(os.path.join(d, "**", "*.vtk"), recursive=True):
             fail(f"{n}: published curves are not the lowest seed's alone: {sorted(kept)}")
     idx = load(os.path.join(pub, "tables", "index.json"))
+    if idx["stale"]:
+        fail(f"tables: runs not of their case files: {idx['stale']}")
     if not all(f["complete"] and f["rows"] > 0 for f in idx["figures"]):
         fail(f"tables: incomplete figures {[f['id'] for f in idx['figures'] if not f['complete']]}")
     else:
@@ -273,7 +275,8 @@ def slurm(demkit, work):
     env = dict(os.environ, PATH=fake + os.pathsep + os.environ["PATH"], FAKE_SLURM=fake)
     sw = os.path.join(work, "study")
     r = study(demkit, data, sw, "--cores", "1", "--profile",
-              os.path.join(STUDIES, "profiles", "slurm"), "--latency-wait", "5", env=env)
+              os.path.join(STUDIES, "profiles", "slurm"), "--latency-wait", "5",
+              "--max-status-checks-per-second", "10", env=env)
     if r.returncode != 0:
         fail(f"slurm study: exit {r.returncode}: {r.stderr[-2000:]}")
         return
