@@ -46,7 +46,7 @@ if bad:
 PY
 fi
 args=(--snakefile "$here/Snakefile" --directory "$work" --config "data=$data" "demkit=$demkit" "${only[@]}"
-      --cores "$cores" --rerun-incomplete --keep-going "${profile[@]}")
+      --cores "$cores" --rerun-incomplete --rerun-triggers mtime --keep-going "${profile[@]}")
 if [ ${#dry[@]} -eq 0 ]; then
   exec 9> "$work/.kit-study.lock"
   flock -n 9 || { echo "kit study: a study is already running in $work" >&2; exit 1; }
