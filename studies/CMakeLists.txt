@@ -1,17 +1,12 @@
 # The study workflow (studies/README.md) in the default tier, label `study`: the small study
 # through Snakemake against `demkit run` of the same cases, killed and restarted, through the
 # Slurm profile with a fake sbatch, the paper study's dry run, and the data file's case files.
-# Snakemake is installed by ./kit (Debian package snakemake); without it the tests are skipped
-# (exit 77), which ./kit test reports as NOT CHECKED.
-find_program(DEMKIT_SNAKEMAKE snakemake)
+# Snakemake is installed by ./kit (Debian package snakemake); without it on PATH the tests that
+# need it are skipped (exit 77), which ./kit test reports as NOT CHECKED.
 set(study_test ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_study.py)
 set(study_work ${CMAKE_CURRENT_BINARY_DIR}/tests)
 foreach(t small killed slurm dry-run data)
-  if(DEMKIT_SNAKEMAKE OR t STREQUAL "data")
-    set(cmd /usr/bin/python3 ${study_test} ${t} $<TARGET_FILE:demkit> ${study_work}/${t})
-  else()
-    set(cmd /bin/sh -c "echo 'snakemake is not installed (./kit installs it)'; exit 77")
-  endif()
+  set(cmd /usr/bin/python3 ${study_test} ${t} $<TARGET_FILE:demkit> ${study_work}/${t})
   if(t STREQUAL "killed")
     list(APPEND cmd ${study_work}/small)
   endif()

@@ -195,7 +195,8 @@ def main():
                 w.writerow([fmt(r.get(c)) for c in cols])
         os.replace(os.path.join(out, table + ".tmp"), os.path.join(out, table))
         e = {k: f[k] for k in ("id", "title", "set", "claim", "numbers", "cases", "causes")}
-        e.update(table=table, rows=len(rows), missing=missing, complete=not missing)
+        e.update(table=table, rows=len(rows), missing=missing, complete=not missing,
+                 curves=f.get("curves", []))
         if "fit" in f:
             e["fit"] = fit(rows, *f["fit"])
         if "sums" in f:

@@ -364,6 +364,9 @@ def data(demkit, work):
 
 def main():
     mode, demkit, work = sys.argv[1], os.path.abspath(sys.argv[2]), os.path.abspath(sys.argv[3])
+    if mode != "data" and not shutil.which("snakemake"):
+        print("snakemake is not installed (Debian package snakemake; ./kit installs it): skipped")
+        sys.exit(77)
     {"small": lambda: small(demkit, work),
      "killed": lambda: killed(demkit, work, os.path.abspath(sys.argv[4])),
      "slurm": lambda: slurm(demkit, work),
