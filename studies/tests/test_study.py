@@ -7,9 +7,10 @@ must agree except in its wall-clock fields (keys with "second" in their name, an
     test_study.py small   DEMKIT WORK    the small study through the engine == demkit run, every
                                          CSV the same bytes, tables and meta written
     test_study.py killed  DEMKIT WORK REF  the small study killed (SIGKILL to Snakemake and its
-                                         tasks) right after its first path task, then run
-                                         again: the same result.json files as REF's (a finished
-                                         small study) and the same curves
+                                         tasks) right after its first path task, its case files
+                                         touched, then run again: the same result.json files as
+                                         REF's (a finished small study) and the same curves, a
+                                         path killed after its fill resumed from its checkpoint
     test_study.py slurm   DEMKIT WORK    a tiny study through studies/profiles/slurm with a fake
                                          sbatch/sacct on PATH: one batch job per path and level
                                          task, with the profile's options; result == demkit run
@@ -194,6 +195,10 @@ def killed(demkit, work, ref):
                            "fill.csv")
         if not os.path.exists(done) and os.path.exists(csv):
             fills[csv] = os.stat(csv).st_mtime_ns
+    # A case file touched in between (a checkout) must not restart its case: the stamp is
+    # compared by content and the tasks take the case file as ancient().
+    for cf in cases_of(work, "study-small"):
+        os.utime(cf)
     t0 = time.monotonic()
     r = study(demkit, SMALL, work, "--cores", "2", "--quiet")
     if r.returncode != 0:
