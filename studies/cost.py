@@ -41,10 +41,13 @@ def main():
               f"| {n} | {ss:.3g} | {h:.2f} |")
     total = sum(per_case.values())
     print()
-    print("| figure | cases | CPU-h of its cases (shared cases counted in each figure) |")
-    print("|---|---|---|")
+    print(f"| figure | cases | CPU-h of its cases (shared cases counted in each figure) | wall h "
+          f"alone on {a.cores} cores |")
+    print("|---|---|---|---|")
     for f in d["figures"]:
-        print(f"| {f['id']} | {len(f['cases'])} | {sum(per_case[n] for n in f['cases']):.2f} |")
+        cpu = sum(per_case[n] for n in f["cases"])
+        w = max(cpu / a.cores, max(longest[n] for n in f["cases"]))
+        print(f"| {f['id']} | {len(f['cases'])} | {cpu:.2f} | {w:.1f} |")
     crit = max(longest.values())
     wall = max(total / a.cores, crit)
     print()
