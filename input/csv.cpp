@@ -232,6 +232,12 @@ CsvTable read_csv(std::istream& in, const std::string& path,
   for (std::size_t c = 0; c < nc; ++c) {
     t.precision[c].fixed = fixed[c];
     if (!fixed[c]) t.half_unit[c] = half_units(t, c, t.precision[c].digits);
+    // Every cell a bare "0" (or "-0"), no decimal point: the exact zeros a code writes for a
+    // force out of contact (a %g or %.17g printer writes exactly 0 so), not a %.0f rounding of
+    // forces below 0.5 N. Without this a trace whose rows are all out of contact read as "rounding
+    // moves f_n by 0.5 N" and "the trace cannot resolve" its tolerance. "0.000" keeps its 5e-4.
+    if (fixed[c] && decimals[c] == 0 && t.precision[c].digits == 0)
+      t.half_unit[c].assign(t.rows(), 0.0);
   }
   return t;
 }

@@ -172,6 +172,10 @@ TEST(Csv, PrintedPrecisionAndRange) {
   EXPECT_DOUBLE_EQ(t.half_unit[1][0], 5e-4);           // fixed: the last decimal
   EXPECT_DOUBLE_EQ(t.half_unit[2][0], 0.5e-7 * 1e-4);  // %g with 5 digits: 1.0000e-7
   EXPECT_DOUBLE_EQ(t.half_unit[0][1], 0.5e-3 * 1e-2);  // 3 digits: 2.25e-3
+  // a column of bare zeros is exact (a force out of contact), one of "0.000" good to 5e-4
+  const auto z = read_csv(write("z.csv", "a,b\n0,0.000\n-0,0.000\n"), {"a", "b"}, {});
+  EXPECT_EQ(z.half_unit[0], std::vector<double>({0.0, 0.0}));
+  EXPECT_DOUBLE_EQ(z.half_unit[1][1], 5e-4);
   try {
     read_path_csv(write("o.csv", "t,delta\n0,1e999\n"));
     FAIL();
