@@ -101,9 +101,11 @@ json num_or_null(double x) {
 }
 
 json stat_json(const Stat& s) {
-  json j = {{"mean", num_or_null(s.mean)}, {"sd", num_or_null(s.sd)}, {"per_seed", s.per_seed}};
-  if (std::isfinite(s.sd) && s.mean != 0) j["cov"] = s.sd / std::abs(s.mean);
-  return j;
+  // cov = sd / |mean| in every statistic: null where it is undefined (one seed: no sd; mean 0)
+  return {{"mean", num_or_null(s.mean)},
+          {"sd", num_or_null(s.sd)},
+          {"cov", s.mean != 0 ? num_or_null(s.sd / std::abs(s.mean)) : json(nullptr)},
+          {"per_seed", s.per_seed}};
 }
 
 double get(const json& j, const char* key) {
@@ -249,7 +251,7 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
         {"stages", "drop_fraction", &st.drop_fraction, positive},
         {"stages", "post_peak_strain", &st.post_peak_strain, positive},
         {"stages", "max_strain", &st.max_strain, positive},
-        {"stages", "peak_arm_stress", &st.peak_arm_stress, any},
+        {"stages", "arm_strain", &st.arm_strain, non_negative},
         {"stages", "eta_f_stress", &st.eta_f_stress, positive},
         {"stages", "eta_f_stress_alt", &st.eta_f_stress_alt, positive},
         {"stages", "inertial_min_stress", &st.inertial_min_stress, positive},
@@ -258,9 +260,14 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
         {"stages", "sample_interval", &st.sample_interval, positive},
         {"stages", "balance_rel_tol", &st.balance_rel_tol, positive},
         {"stages", "balance_window", &st.balance_window, positive},
+        {"stages", "relax_balance_window", &st.relax_balance_window, positive},
     };
     for (const std::string section : {"particle", "geometry", "stages"}) {
       Fields f{sub(top, section.c_str())};
+      if (section == "stages" && f.r.has("peak_arm_stress"))
+        f.r.fail("peak_arm_stress",
+                 "retired (issue 22): the drop rule is armed from the sample's response, by "
+                 "'arm_strain' (cases/uniaxial/README.md, \"Unconfined stop rules\")");
       for (const auto& n : numbers) {
         if (section != n.section) continue;
         f.num(n.key, *n.x);

@@ -99,12 +99,21 @@ void UniaxialTest::emit(const CurveRow& r) {
   if (hooks_.row) hooks_.row(r);
 }
 
-void UniaxialTest::record_balance() {
+std::pair<double, double> UniaxialTest::balance_terms() const {
   const WallSet& W = solver_->system().walls;
   const double top = W.normal_load(layout_.top), bottom = W.normal_load(layout_.bottom);
   const double side = W.active[layout_.mould] ? -W.load[layout_.mould].force.z() : 0.0;
-  const std::pair<double, double> x{top + layout_.weight - bottom - side,
-                                    std::max(top + layout_.weight, bottom)};
+  return {top + layout_.weight - bottom - side, std::max(top + layout_.weight, bottom)};
+}
+
+void UniaxialTest::emit_stage_end(Stage s, double eps_a) {
+  // The stage's last step, unless the sampling has just written it (a step on the row grid):
+  // each step once, so no two rows are 0 s apart.
+  if (rows_.empty() || rows_.back().step != solver_->steps()) emit(sample(s, eps_a, 0));
+}
+
+void UniaxialTest::record_balance() {
+  const std::pair<double, double> x = balance_terms();
   if (bal_count_ == bal_ring_.size()) {
     bal_num_ -= bal_ring_[bal_next_].first;
     bal_scale_ -= bal_ring_[bal_next_].second;
@@ -306,39 +315,47 @@ BranchResult UniaxialTest::branch() {
   }
   b.H_c = platen_z();
   b.porosity_c = porosity(b.H_c);
-  emit(sample(Stage::unloading, (load_.H_contact - b.H_c) / load_.H_contact, 0));
+  emit_stage_end(Stage::unloading, (load_.H_contact - b.H_c) / load_.H_contact);
   if (hooks_.stage_end) hooks_.stage_end(Stage::unloading, S);
 
   // Stage 3: the mould goes, the sample relaxes with the platen held, then unconfined compression.
   W.remove(layout_.mould);
   const std::uint64_t relax =
       static_cast<std::uint64_t>(std::llround(st.relax_time / layout_.dt.dt));
+  // The relaxation's own balance window: its last relax_balance_window (at most the whole
+  // relaxation), summed here; the ring keeps balance_window for the other moments.
+  const std::uint64_t relax_window = std::min<std::uint64_t>(
+      relax, static_cast<std::uint64_t>(std::llround(st.relax_balance_window / layout_.dt.dt)));
+  double relax_num = 0, relax_scale = 0;
   t0 = S.time();
   n = 0;
   for (std::uint64_t k = 0; k < relax; ++k) {
     advance(Stage::relax, n, t0);
+    if (k >= relax - relax_window) {
+      const auto x = balance_terms();
+      relax_num += x.first;
+      relax_scale += x.second;
+    }
     if (S.steps() % every_ == 0) emit(sample(Stage::relax, kNaN, 0));
   }
-  emit(sample(Stage::relax, kNaN, 0));
-  check_balance("relax", /*moving_allowed=*/true);
+  emit_stage_end(Stage::relax, kNaN);
+  check_balance("relax", relax_num, relax_scale, relax_window, S.time(), /*moving_allowed=*/true);
   if (hooks_.stage_end) hooks_.stage_end(Stage::relax, S);
 
   const double vu = st.unconfined_speed;
   W.set_program(layout_.top, {MotionSegment::forever(V3(0, 0, -vu))});
   t0 = S.time();
   n = 0;
-  bool contact = false, armed = false;
-  double H0 = b.H_c, peak = 0, eps_peak = 0, eps = kNaN, peak_num = 0, peak_scale = 0;
+  bool contact = false;
+  UnconfinedStop rules({st.drop_fraction, st.post_peak_strain, st.max_strain, st.arm_strain});
+  double H0 = b.H_c, eps = kNaN, peak_num = 0, peak_scale = 0;
   std::size_t peak_n = 0;
   std::size_t rows_before = rows_.size();
   // A sample whose top has fallen below half its consolidated height in the relaxation can only
   // end by the collapse rule below (the platen would travel half the height without a touch; a
   // resting heap does not rise): decided now, not after driving the platen through the gap
   // (about 1e6 steps per level for the paper-size cohesionless case).
-  if (highest_sphere_top() < 0.5 * b.H_c) {
-    b.stop_reason = "collapsed";
-    emit(sample(Stage::unconfined, eps, 0));
-  }
+  if (highest_sphere_top() < 0.5 * b.H_c) b.stop_reason = "collapsed";  // its state: relax's row
   while (b.stop_reason.empty()) {
     advance(Stage::unconfined, n, t0);
     const double s = sigma_a(), H = platen_z();
@@ -352,24 +369,13 @@ BranchResult UniaxialTest::branch() {
     I_max = std::max(I_max, I);
     bool stop = false;
     if (contact) {
-      if (s > peak) {
-        peak = s;
-        eps_peak = eps;
+      b.stop_reason = rules.step(s, eps);
+      stop = !b.stop_reason.empty();
+      if (rules.new_peak()) {
         b.t_peak = S.time();
         peak_num = bal_num_;
         peak_scale = bal_scale_;
         peak_n = bal_count_;
-      }
-      armed = armed || peak >= st.peak_arm_stress;
-      if (armed && s < st.drop_fraction * peak) {
-        b.stop_reason = "drop";
-        stop = true;
-      } else if (armed && eps >= eps_peak + st.post_peak_strain) {
-        b.stop_reason = "post_peak_strain";
-        stop = true;
-      } else if (eps >= st.max_strain) {
-        b.stop_reason = "max_strain";
-        stop = true;
       }
     } else if (b.H_c - H > 0.5 * b.H_c) {
       // half the sample height travelled without a touch: the unconfined sample has slumped
@@ -382,8 +388,8 @@ BranchResult UniaxialTest::branch() {
   }
   const bool collapsed = b.stop_reason == "collapsed";
   b.peak_reached = b.stop_reason != "max_strain" && !collapsed;
-  b.sigma_u = peak;
-  b.strain_at_peak = collapsed ? kNaN : eps_peak;
+  b.sigma_u = rules.peak();
+  b.strain_at_peak = collapsed ? kNaN : rules.eps_peak();
   // Z and f_at at the peak: the unconfined row nearest it.
   std::size_t ip = rows_before;
   for (std::size_t j = rows_before; j < rows_.size(); ++j)

@@ -9,7 +9,8 @@
 //                 path to the highest level passes every lower one (save() at each crossing)
 //   branch()      from the state at a crossing: stage 2 unloading (up at consolidation_speed
 //                 until no sphere touches the platen), stage 3 (mould removed, relax_time with
-//                 the platen held, then down at unconfined_speed until a stop rule)
+//                 the platen held, then down at unconfined_speed until a stop rule of
+//                 uniaxial_stop.hpp)
 //
 // save()/restore() hold the Solver checkpoint, the stage state and the force-balance window, so
 // branch() or load_to() after restore() in another process gives the same bits as in the process
@@ -25,9 +26,10 @@
 // particles, F_top + W = F_bottom + F_side (F_side the vertical force of the mould on the
 // particles), averaged over every step of the last balance_window before each quasi-static
 // moment (end of the fill, each sigma1 crossing, end of the relaxation, the unconfined peak),
-// must hold to balance_rel_tol of the mean max(F_top + W, F_bottom); and I must stay below
-// inertial_limit. (The mean residual over a window T is the particles' momentum change / T: it
-// is small only when the sample moves steadily, and it catches forces the accounting misses.)
+// must hold to balance_rel_tol of the mean max(F_top + W, F_bottom) (the relaxation's end over
+// its own relax_balance_window, longer than the relaxed sample's ringing period); and I must stay
+// below inertial_limit. (The mean residual over a window T is the particles' momentum change / T:
+// it is small only when the sample moves steadily, and it catches forces the accounting misses.)
 #pragma once
 
 #include <cstdint>
@@ -40,6 +42,7 @@
 
 #include "reference/protocol/uniaxial_params.hpp"
 #include "reference/protocol/uniaxial_setup.hpp"
+#include "reference/protocol/uniaxial_stop.hpp"
 #include "reference/solver/solver.hpp"
 
 namespace demkit::ref::protocol {
@@ -153,7 +156,9 @@ private:
   void check_balance(const std::string& moment, bool moving_allowed = false) {
     check_balance(moment, bal_num_, bal_scale_, bal_count_, solver_->time(), moving_allowed);
   }
+  std::pair<double, double> balance_terms() const;  // (F_top + W - F_bottom - F_side, scale)
   void record_balance();
+  void emit_stage_end(Stage s, double eps_a);
   void advance(Stage s, std::uint64_t& stage_steps, double t0);
   double inertial_number(double speed) const;
 

@@ -36,9 +36,11 @@ struct UniaxialStages {
   double drop_fraction = 0.5;      // stop when sigma_a < this x peak after the peak
   double post_peak_strain = 0.05;  // ... or at eps_a = eps_a(peak) + this
   double max_strain = 0.25;        // ... or here (then the peak is "not reached")
-  // [choice] the two peak rules are armed once sigma_a has reached this (Pa): the first
-  // touches of a rough top layer make sigma_a jump and fall long before the sample carries load.
-  double peak_arm_stress = 500;
+  // [choice] the drop rule is armed once eps_a >= this and sigma_a >= drop_fraction x the running
+  // peak (uniaxial_stop.hpp): a first-contact crush of the rough top layer peaks within
+  // eps_a = 0.0015 (reports/flow-function.md, dt-0.3), the samples' own peaks lie at
+  // eps_a >= 0.009 (every committed run), so 0.005 is past the one and well before the other.
+  double arm_strain = 0.005;
   // measured quantities
   double eta_f_stress = 500;          // fill porosity at the first sigma_a >= this (Pa)
   double eta_f_stress_alt = 300;      // and here (also reported)
@@ -48,7 +50,12 @@ struct UniaxialStages {
   double sample_interval = 1e-4;      // s of simulated time between two curve rows
   // Self-check: vertical force balance at quasi-static moments (see uniaxial.hpp).
   double balance_rel_tol = 0.05;
-  double balance_window = 5e-3;  // s averaged over at each check
+  double balance_window = 5e-3;  // s averaged over at each check (fill, sigma1, peak)
+  // ... and at the end of the relaxation (at most relax_time): the relaxed sample rings at
+  // 120-140 Hz (7-8 ms, the issue-22 audit of the paper-size run), so a 5 ms mean depends on the
+  // phase; 10 ms spans more than one period (a sinusoid's mean over T is at most P / (pi T) of
+  // its amplitude: 0.25 at P = 8 ms against 0.51 over 5 ms).
+  double relax_balance_window = 10e-3;
 };
 
 struct UniaxialParams {

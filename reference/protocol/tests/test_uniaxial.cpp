@@ -233,3 +233,31 @@ TEST(Uniaxial, SlumpedSampleIsCollapsedWithoutDrivingThePlatenThroughTheGap) {
   // unloading + relaxation, nothing after it
   EXPECT_LT(static_cast<double>(t.solver().steps() - before), relax_steps + 0.5 * relax_steps);
 }
+
+// Each step is written once (issue 22: unloading.csv repeated the stage's last step, rows 0 s
+// apart). With a row at every step (sample_interval below dt) every stage end falls on the row
+// grid, where the stage-end row used to be written a second time; the rows' steps must rise
+// strictly, and the unloading's last row is the state at its end (H = H_c).
+TEST(Uniaxial, EveryStepIsWrittenOnce) {
+  UniaxialParams p = small_params();
+  p.stages.sample_interval = 1e-9;  // < dt: one row per step
+  std::vector<CurveRow> rows;
+  Hooks h;
+  h.row = [&rows](const CurveRow& r) { rows.push_back(r); };
+  UniaxialTest t(p, 3, h);
+  fill_and_load(t, p);
+  rows.clear();
+  const BranchResult b = t.branch();
+  ASSERT_GT(rows.size(), 2u);
+  std::size_t unloading = 0, relax = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (i > 0) {
+      EXPECT_LT(rows[i - 1].step, rows[i].step) << "row " << i;
+    }
+    if (rows[i].stage == Stage::unloading) unloading = i;
+    if (rows[i].stage == Stage::relax) relax = i;
+  }
+  EXPECT_EQ(rows[unloading].H, b.H_c);
+  EXPECT_EQ(rows[relax].step - rows[unloading].step,
+            static_cast<std::uint64_t>(std::llround(p.stages.relax_time / t.layout().dt.dt)));
+}
