@@ -43,6 +43,11 @@ UniaxialTest::UniaxialTest(const UniaxialParams& p, std::uint64_t seed, Hooks ho
       1, static_cast<std::uint64_t>(std::llround(p_.stages.sample_interval / layout_.dt.dt)));
   bal_ring_.resize(std::max<std::size_t>(
       1, static_cast<std::size_t>(std::llround(p_.stages.balance_window / layout_.dt.dt))));
+  rules_.solid_volume = layout_.solid_volume;
+  rules_.area = layout_.area;
+  rules_.eta_f_stress = p_.stages.eta_f_stress;
+  rules_.eta_f_stress_alt = p_.stages.eta_f_stress_alt;
+  rules_.rumpf_diameter = p_.stages.rumpf_diameter;
 }
 
 UniaxialTest::~UniaxialTest() = default;
@@ -61,7 +66,7 @@ double UniaxialTest::highest_sphere_top() const {
   return top;
 }
 double UniaxialTest::porosity(double H) const {
-  return 1.0 - layout_.solid_volume / (layout_.area * H);
+  return protocol::porosity(layout_.solid_volume, layout_.area, H);
 }
 
 double UniaxialTest::inertial_number(double speed) const {
@@ -96,6 +101,7 @@ CurveRow UniaxialTest::sample(Stage st, double eps_a, double inertial) const {
 
 void UniaxialTest::emit(const CurveRow& r) {
   rows_.push_back(r);
+  if (r.stage == Stage::unconfined) unconfined_.row(r.t, r.Z, r.f_at);
   if (hooks_.row) hooks_.row(r);
 }
 
@@ -235,32 +241,13 @@ void UniaxialTest::load_to(double sigma1) {
   for (;;) {
     advance(Stage::loading, n, t0);
     const double s = sigma_a(), H = platen_z();
-    if (!load_.contact && s > 0) {
-      load_.contact = 1;
-      load_.H_contact = H;
-    }
-    if (!load_.have_eta_f_alt && s >= st.eta_f_stress_alt) {
-      load_.have_eta_f_alt = 1;
-      load_.H_eta_f_alt = H;
-      load_.eta_f_alt = porosity(H);
-    }
-    if (!load_.have_eta_f && s >= st.eta_f_stress) {
-      load_.have_eta_f = 1;
-      load_.H_eta_f = H;
-      load_.eta_f = porosity(H);
-    }
+    observe_loading(load_, rules_, s, H);
     const double I = inertial_number(v);
     load_.inertial_max = std::max(load_.inertial_max, I);
-    const double eps = load_.contact ? (load_.H_contact - H) / load_.H_contact : kNaN;
-    const bool crossed = s >= sigma1;
-    if (crossed || S.steps() % every_ == 0) emit(sample(Stage::loading, eps, I));
-    if (crossed) {
-      load_.sigma_cross = s;
-      load_.H_sigma1 = H;
-      load_.eps_sigma1 = eps;
-      load_.t_sigma1 = S.time();
-      break;
-    }
+    const double eps = loading_strain(load_, H);
+    const bool cross = crossed(load_, s, H, S.time());
+    if (cross || S.steps() % every_ == 0) emit(sample(Stage::loading, eps, I));
+    if (cross) break;
     if (load_.contact && H < 0.3 * load_.H_contact)
       throw RunFailure("uniaxial loading (seed " + std::to_string(seed_) +
                        "): sigma_a = " + fmt(s) + " Pa after 70 % strain; sigma1 = " + fmt(sigma1) +
@@ -280,12 +267,8 @@ BranchResult UniaxialTest::branch() {
   auto& W = S.system().walls;
   const auto& st = p_.stages;
   BranchResult b;
-  b.sigma1 = load_.sigma1;
-  b.sigma_cross = load_.sigma_cross;
-  b.H_sigma1 = load_.H_sigma1;
-  b.H_eta_f = load_.H_eta_f;
-  b.eta_f = load_.have_eta_f ? load_.eta_f : kNaN;
-  b.eta_f_alt = load_.have_eta_f_alt ? load_.eta_f_alt : kNaN;
+  start_branch(b, load_);
+  unconfined_ = PeakTracker{};
   double I_max = load_.inertial_max;
   const std::uint64_t step0 = S.steps();
   rows_.clear();
@@ -304,8 +287,7 @@ BranchResult UniaxialTest::branch() {
     if (platen_z() > 2 * load_.H_sigma1)
       throw RunFailure("uniaxial unloading: the platen never left the sample");
   }
-  b.H_c = platen_z();
-  b.porosity_c = porosity(b.H_c);
+  end_unloading(b, rules_, platen_z());
   emit(sample(Stage::unloading, (load_.H_contact - b.H_c) / load_.H_contact, 0));
   if (hooks_.stage_end) hooks_.stage_end(Stage::unloading, S);
 
@@ -327,10 +309,13 @@ BranchResult UniaxialTest::branch() {
   W.set_program(layout_.top, {MotionSegment::forever(V3(0, 0, -vu))});
   t0 = S.time();
   n = 0;
-  bool contact = false, armed = false;
-  double H0 = b.H_c, peak = 0, eps_peak = 0, eps = kNaN, peak_num = 0, peak_scale = 0;
+  bool armed = false;
+  PeakTracker& u = unconfined_;
+  u.H0 = b.H_c;
+  const bool& contact = u.contact;
+  const double &peak = u.peak, &eps_peak = u.eps_peak, &eps = u.eps;
+  double peak_num = 0, peak_scale = 0;
   std::size_t peak_n = 0;
-  std::size_t rows_before = rows_.size();
   // A sample whose top has fallen below half its consolidated height in the relaxation can only
   // end by the collapse rule below (the platen would travel half the height without a touch; a
   // resting heap does not rise): decided now, not after driving the platen through the gap
@@ -342,20 +327,12 @@ BranchResult UniaxialTest::branch() {
   while (b.stop_reason.empty()) {
     advance(Stage::unconfined, n, t0);
     const double s = sigma_a(), H = platen_z();
-    if (!contact && s > 0) {
-      contact = true;
-      H0 = H;
-      b.H_unconfined_contact = H;
-    }
-    if (contact) eps = (H0 - H) / H0;
+    const bool new_peak = u.observe(S.time(), H, s);
     const double I = inertial_number(vu);
     I_max = std::max(I_max, I);
     bool stop = false;
     if (contact) {
-      if (s > peak) {
-        peak = s;
-        eps_peak = eps;
-        b.t_peak = S.time();
+      if (new_peak) {
         peak_num = bal_num_;
         peak_scale = bal_scale_;
         peak_n = bal_count_;
@@ -380,22 +357,8 @@ BranchResult UniaxialTest::branch() {
     if (stop || S.steps() % every_ == 0) emit(sample(Stage::unconfined, eps, I));
     if (stop) break;
   }
-  const bool collapsed = b.stop_reason == "collapsed";
-  b.peak_reached = b.stop_reason != "max_strain" && !collapsed;
-  b.sigma_u = peak;
-  b.strain_at_peak = collapsed ? kNaN : eps_peak;
-  // Z and f_at at the peak: the unconfined row nearest it.
-  std::size_t ip = rows_before;
-  for (std::size_t j = rows_before; j < rows_.size(); ++j)
-    if (std::abs(rows_[j].t - b.t_peak) < std::abs(rows_[ip].t - b.t_peak)) ip = j;
-  b.Z_peak = collapsed || ip >= rows_.size() ? kNaN : rows_[ip].Z;
-  b.f_atp = collapsed || ip >= rows_.size() ? kNaN : rows_[ip].f_at;
+  finish_branch(b, load_, u, rules_);
   b.inertial_number_max = I_max;
-  const double eps_total = (load_.H_eta_f - load_.H_sigma1) / load_.H_eta_f;
-  const double eps_plastic = (load_.H_eta_f - b.H_c) / load_.H_eta_f;
-  b.bulk_plasticity = load_.have_eta_f ? eps_plastic / eps_total : kNaN;
-  b.rumpf = b.f_atp > 0 ? b.sigma_u * st.rumpf_diameter * st.rumpf_diameter / b.f_atp : kNaN;
-  b.rumpf_x = (1 - b.porosity_c) * b.Z_peak;
   b.steps = S.steps() - step0;
   check_balance("peak", peak_num, peak_scale, peak_n, b.t_peak);
   if (I_max > st.inertial_limit)

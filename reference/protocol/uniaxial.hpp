@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "reference/protocol/uniaxial_measure.hpp"
 #include "reference/protocol/uniaxial_params.hpp"
 #include "reference/protocol/uniaxial_setup.hpp"
 #include "reference/solver/solver.hpp"
@@ -91,31 +92,6 @@ struct FillResult {
   std::uint64_t steps = 0;
 };
 
-// What the unloading branch needs from the loading path (saved with the checkpoint).
-struct LoadingState {
-  double H_contact = 0;  // H at the first contact of stage 2 (eps_a reference)
-  double H_eta_f = 0, eta_f = 0, H_eta_f_alt = 0, eta_f_alt = 0;  // at eta_f_stress / _alt
-  double sigma1 = 0, sigma_cross = 0, H_sigma1 = 0, eps_sigma1 = 0, t_sigma1 = 0;
-  double inertial_max = 0;
-  std::uint8_t contact = 0, have_eta_f = 0, have_eta_f_alt = 0, platen_placed = 0;
-};
-
-struct BranchResult {
-  double sigma1 = 0, sigma_cross = 0;  // target, and sigma_a at the crossing step
-  double sigma_u = 0, strain_at_peak = 0, t_peak = 0;
-  bool peak_reached = false;
-  // "drop" | "post_peak_strain" | "max_strain" | "collapsed" (the unconfined sample slumped: its
-  // top below half the consolidated height when the relaxation ends, or the platen travelled
-  // half that height without a touch; sigma_u = 0, no peak)
-  std::string stop_reason;
-  double porosity_c = 0, H_c = 0, H_sigma1 = 0, H_eta_f = 0;
-  double eta_f = 0, eta_f_alt = 0;
-  double Z_peak = 0, f_atp = 0, bulk_plasticity = 0, rumpf = 0, rumpf_x = 0;
-  double inertial_number_max = 0;  // over stages 2 and 3 where sigma_a >= inertial_min_stress
-  double H_unconfined_contact = 0;
-  std::uint64_t steps = 0;  // steps of the branch
-};
-
 struct Hooks {
   std::function<void(const CurveRow&)> row;             // every sample
   std::function<void(Stage, const Solver&)> stage_end;  // after each stage (snapshots)
@@ -163,6 +139,8 @@ private:
   UniaxialLayout layout_;
   std::unique_ptr<Solver> solver_;
   LoadingState load_;
+  MeasureRules rules_;          // the measurement (uniaxial_measure.hpp)
+  PeakTracker unconfined_;      // of the current branch
   std::uint64_t every_ = 1;     // steps per row
   std::vector<CurveRow> rows_;  // rows of the current branch / loading (for the checks)
   std::vector<BalanceCheck> checks_;
