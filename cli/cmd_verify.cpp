@@ -7,6 +7,9 @@
 // demkit verify plugin    LIB.so --params P.json --replay PATH.csv [--trace-out FILE] ...
 //                         (both plugin forms also take --require-branches)
 // demkit verify path      --print [--params P.json] [--delta-scale D]   (the standard path CSV)
+// demkit verify uniaxial  --run DIR --reference DIR|RESULT.json [--format text|json]
+//                         (another code's uniaxial run, interchange format; exit 1 also when
+//                         undecided)
 // Judge another implementation against the oracles (docs/validating-your-code.md).
 // Exit 0 pass, 1 fail, 2 bad input (one stderr line, nothing on stdout, no file written).
 #include <cmath>
@@ -17,8 +20,10 @@
 #include <optional>
 #include <string>
 
+#include "cases/bulk/bulk_judge.hpp"
 #include "cli/commands.hpp"
 #include "input/input_error.hpp"
+#include "input/json_reader.hpp"
 #include "reference/io/atomic_file.hpp"
 #include "verify/collision_check.hpp"
 #include "verify/format.hpp"
@@ -34,6 +39,7 @@ namespace {
 
 struct VerifyArgs {
   std::string params, trace, format = "text", lib, replay, trace_out, counterexample;
+  std::string run, reference;
   double rtol = verify::Tolerance{}.rtol, atol = verify::Tolerance{}.atol_rel;
   double v0 = NAN, restitution = NAN, contact_time = NAN, max_overlap = NAN, dt = NAN;
   double delta_scale = NAN;
@@ -221,6 +227,38 @@ int run_path() {
   return 0;
 }
 
+// The other code's run (interchange format) against a kit result.json or another run, both
+// measured by the kit's measurement; exit 0 agree, 1 deviate or undecided.
+int run_uniaxial() {
+  namespace bk = cases::bulk;
+  namespace fs = std::filesystem;
+  const bk::BulkRun run = bk::read_bulk_run(args().run);
+  const std::string& ref = args().reference;
+  std::error_code ec;
+  bk::Side theirs, ours;
+  if (fs::is_directory(ref, ec) && fs::exists(fs::path(ref) / "run.json")) {
+    const bk::BulkRun other = bk::read_bulk_run(ref);
+    ours = bk::side_from_run(other, bk::MeasureSettings{});
+    theirs = bk::side_from_run(run, bk::MeasureSettings{});
+  } else {
+    const std::string file =
+        fs::is_directory(ref, ec) ? (fs::path(ref) / "result.json").string() : ref;
+    if (!fs::exists(file, ec))
+      throw input::InputError("--reference: " + file +
+                              ": missing (a kit result.json, or a folder with run.json or "
+                              "result.json)");
+    const nlohmann::json result = input::load_json_file(file);
+    ours = bk::side_from_result(result, file);
+    theirs = bk::side_from_run(run, bk::settings_from_result(result));
+  }
+  const bk::Judgement j = bk::judge(theirs, ours);
+  if (args().format == "json")
+    std::cout << bk::judgement_json(j).dump(1) << "\n";
+  else
+    std::cout << bk::judgement_text(j);
+  return j.verdict == "agree" ? 0 : 1;
+}
+
 void add_common(CLI::App* c, bool tolerances) {
   auto& a = args();
   c->add_option("--params", a.params, "contact-law block (SPEC §9 [+ mass_star])")->required();
@@ -283,6 +321,17 @@ void add_verify_commands(CLI::App& app, Action& action) {
   path->add_option("--params", a.params, "contact-law block: the path's scale delta_c and dt");
   path->add_option("--delta-scale", a.delta_scale, "overlap scale delta_c, m");
   path->callback([&action] { action = run_path; });
+
+  auto* uni = verify->add_subcommand(
+      "uniaxial", "Judge another code's uniaxial run (interchange format) at the bulk level");
+  uni->add_option("--run", a.run, "folder of the run: run.json + seed<S>/sigma<K>kPa/*.csv")
+      ->required();
+  uni->add_option("--reference", a.reference,
+                  "a kit result.json (or its folder), or another run's folder")
+      ->required();
+  uni->add_option("--format", a.format, "text (default) or json")
+      ->check(CLI::IsMember({"text", "json"}));
+  uni->callback([&action] { action = run_uniaxial; });
 }
 
 }  // namespace demkit::cli
