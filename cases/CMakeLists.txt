@@ -20,3 +20,11 @@ target_link_libraries(demkit_cases PUBLIC demkit_scene demkit_reference demkit_o
                                            demkit_input_oracles)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.
 add_subdirectory(hard)
+
+# cases/bulk (demkit verify uniaxial): Welch's test against GSL, the measurement of interchange
+# curves against closed forms and against the kit's own values (verify/tests/bulk/).
+add_executable(demkit_bulk_tests bulk/tests/test_bulk.cpp)
+target_link_libraries(demkit_bulk_tests PRIVATE demkit_cases GSL::gsl GTest::gtest_main)
+target_compile_definitions(demkit_bulk_tests PRIVATE
+  DEMKIT_BULK_DIR="${PROJECT_SOURCE_DIR}/verify/tests/bulk")
+gtest_discover_tests(demkit_bulk_tests PROPERTIES LABELS unit)

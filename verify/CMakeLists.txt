@@ -97,3 +97,11 @@ set_tests_properties(peers-full:liggghts-uniaxial PROPERTIES LABELS "peers-full"
 # failed with a session-directory error on this machine, so the LIGGGHTS tests never overlap.
 set_tests_properties(peers:liggghts peers:liggghts-precision peers:liggghts-uniaxial peers-full:liggghts-uniaxial
                      PROPERTIES RESOURCE_LOCK liggghts)
+
+# The self-test of `demkit verify uniaxial` (issue 24 item 5) on the kit's own curves
+# (verify/tests/bulk/README.md): agree, the friction-limit variant deviates, a doubled platen
+# speed is a protocol deviation, one seed is undecided, an early eta_c is refused.
+add_test(NAME verify:bulk-self-test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/bulk/self_test.py
+          $<TARGET_FILE:demkit> ${CMAKE_CURRENT_BINARY_DIR}/bulk_self_test)
+set_tests_properties(verify:bulk-self-test PROPERTIES LABELS unit)
