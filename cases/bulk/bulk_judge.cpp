@@ -279,8 +279,8 @@ std::string judgement_text(const Judgement& j) {
                   "find with power " +
                   g(j.power) + "\n";
   char b[400];
-  std::snprintf(b, sizeof b, "  %-16s %8s  %-21s %-21s %10s %7s %7s %10s %10s  %s\n", "quantity",
-                "sigma1", "run mean (sd) n", "reference mean (sd) n", "difference", "", "p",
+  std::snprintf(b, sizeof b, "  %-16s %8s  %-22s %-22s %11s %7s %7s %10s %9s  %s\n", "quantity",
+                "sigma1", "run mean (sd) n", "reference mean (sd) n", "difference", "(rel)", "p",
                 "detectable", "seeds@10%", "verdict");
   o += b;
   for (const auto& r : j.rows) {
@@ -288,13 +288,26 @@ std::string judgement_text(const Judgement& j) {
     const std::string run = g(c.run.mean) + " (" + g(c.run.sd, 2) + ") " + std::to_string(c.run.n);
     const std::string ref = g(c.ref.mean) + " (" + g(c.ref.sd, 2) + ") " + std::to_string(c.ref.n);
     const std::string rel = c.ref.mean != 0 ? g(100 * c.diff / c.ref.mean, 2) + "%" : "";
-    std::snprintf(b, sizeof b, "  %-16s %6gkPa  %-21s %-21s %10s %7s %7s %10s %10s  %s\n",
+    std::snprintf(b, sizeof b, "  %-16s %6gkPa  %-22s %-22s %11s %7s %7s %10s %9s  %s\n",
                   r.quantity.c_str(), r.sigma1 / 1000, run.c_str(), ref.c_str(), g(c.diff).c_str(),
                   rel.c_str(), g(c.p, 2).c_str(), g(c.detectable, 2).c_str(),
                   r.seeds_for_10pct > 0 ? std::to_string(r.seeds_for_10pct).c_str() : ">1000",
                   c.verdict.c_str());
     o += b;
   }
+  std::string weak;
+  int n_weak = 0;
+  for (const auto& r : j.rows)
+    if (r.c.verdict == "agree" && !(r.c.detectable <= 0.1 * std::abs(r.c.ref.mean))) {
+      ++n_weak;
+      weak += (weak.empty() ? "" : ", ") + r.quantity + " at " + g(r.sigma1 / 1000) + " kPa (" +
+              g(100 * r.c.detectable / std::abs(r.c.ref.mean), 2) + " %)";
+    }
+  if (n_weak > 0)
+    o += "  power: " + std::to_string(n_weak) + " of the " + std::to_string(j.rows.size()) +
+         " comparisons agree without the power to detect a 10 % difference: " + weak +
+         " (detectable difference / reference mean); seeds@10% says what a sharper verdict "
+         "needs\n";
   for (const auto& p : j.protocol)
     o += "  protocol: " + p.rate + " from the run's curves " + g(p.run, 6) + " m/s, reference " +
          g(p.reference, 6) + " m/s (" + g(100 * p.rel, 2) + " %, tolerance " + g(100 * kRateTol) +
