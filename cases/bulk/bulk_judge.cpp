@@ -215,13 +215,13 @@ Judgement judge(const Side& run, const Side& ref, double alpha, double power) {
         want += r.*m / static_cast<double>(ref.rates.size());
       Judgement::Protocol p{name, NAN, want, 0, true};
       for (const auto& r : run.rates) {
+        if (!std::isfinite(r.*m)) continue;  // a stage of one row shows no speed
         const double rel = std::abs(r.*m - want) / want;
         if (!(rel <= p.rel)) {
           p.rel = rel;
           p.run = r.*m;
         }
       }
-      if (std::isnan(p.run) && !run.rates.empty()) p.run = run.rates.front().*m;
       p.ok = p.rel <= kRateTol;
       any_deviate = any_deviate || !p.ok;
       j.protocol.push_back(p);
@@ -263,7 +263,9 @@ json judgement_json(const Judgement& j) {
                         {"reference", num(p.reference)},
                         {"relative_difference", num(p.rel)},
                         {"tolerance", kRateTol},
-                        {"verdict", p.ok ? "agree" : "deviate"}});
+                        {"verdict", !p.ok               ? "deviate"
+                                    : std::isnan(p.run) ? "not shown"
+                                                        : "agree"}});
   return {{"verdict", j.verdict},      {"protocol", protocol}, {"run", j.run_source},
           {"reference", j.ref_source}, {"alpha", j.alpha},     {"alpha_each", j.alpha_each},
           {"power", j.power},          {"comparisons", rows},  {"notes", j.notes}};
@@ -309,9 +311,12 @@ std::string judgement_text(const Judgement& j) {
          " (detectable difference / reference mean); seeds@10% says what a sharper verdict "
          "needs\n";
   for (const auto& p : j.protocol)
-    o += "  protocol: " + p.rate + " from the run's curves " + g(p.run, 6) + " m/s, reference " +
-         g(p.reference, 6) + " m/s (" + g(100 * p.rel, 2) + " %, tolerance " + g(100 * kRateTol) +
-         " %): " + (p.ok ? "agree" : "deviate") + "\n";
+    if (std::isnan(p.run))
+      o += "  protocol: " + p.rate + ": not shown by the run's curves (no stage of two rows)\n";
+    else
+      o += "  protocol: " + p.rate + " from the run's curves " + g(p.run, 6) + " m/s, reference " +
+           g(p.reference, 6) + " m/s (" + g(100 * p.rel, 2) + " %, tolerance " + g(100 * kRateTol) +
+           " %): " + (p.ok ? "agree" : "deviate") + "\n";
   for (const auto& n : j.notes)
     o += "  note: " + n + "\n";
   return o;
