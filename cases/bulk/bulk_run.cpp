@@ -19,10 +19,12 @@ using nlohmann::json;
 namespace {
 
 constexpr const char* kFormat = "demkit-uniaxial-run 1";
-// Rows of the unconfined compression at most this far apart (s): twice the kit's sample interval
-// (1e-4 s, SPEC §6's curves), so that a code sampling like the kit passes with its rounding of the
-// interval to whole steps, and the peak of sigma_a is not missed by more than one row.
-constexpr double kMaxRowGap = 2e-4;
+// Rows of the unconfined compression at most this far apart (s): 2.5 x the kit's sample interval
+// (1e-4 s, SPEC §6's curves), so that a code sampling every 1e-4 s or every 20 steps of the kit's
+// reduced-case dt (2.01e-4 s, LIGGGHTS' fix ave/time in cases/peers/liggghts-uniaxial) passes,
+// and the peak is read within 0.5 um of platen travel (2 mm/s): the kit's own rows (every 10
+// steps) give a sigma_u 0.003 % below its step-by-step peak.
+constexpr double kMaxRowGap = 2.5e-4;
 // Rows of the loading and the unloading at most this far apart (s): these stages are read at their
 // events (first contact, sigma_a >= 300 and 500 Pa for eta_f, the crossing, the platen free); a
 // row up to 1e-3 s late at consolidation_speed = 5 mm/s moves H by 5 um, eta_f by (1 - eta) 5 um /
