@@ -86,7 +86,7 @@ set_tests_properties(peers:liggghts-precision PROPERTIES LABELS "peers" SKIP_RET
 # functions, the verdict, the race) under peers-full. Both skipped (77) without LIGGGHTS.
 add_test(NAME peers:liggghts-uniaxial
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/test_reduced.py
-          --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial)
+          --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial --demkit $<TARGET_FILE:demkit>)
 set_tests_properties(peers:liggghts-uniaxial PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 2400)
 add_test(NAME peers-full:liggghts-uniaxial
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/run_all.py

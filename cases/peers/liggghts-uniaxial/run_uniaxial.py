@@ -9,7 +9,8 @@ Per seed: one fill (fill.in, written to a restart), then one LIGGGHTS process pe
 from that restart (level.in); each level's series and contact frames go through postprocess.py.
 Writes DIR/result.json (the kit's layout: fill_porosity, fill_time, flow_function [{sigma1,
 sigma_u: {mean, sd, per_seed}, ...}], seeds [...], wall_seconds, dt) and per run
-DIR/curves/seed<S>-<L>kPa-{confined,unconfined,micro}.csv. Exit 0 ran, 77 LIGGGHTS missing,
+DIR/curves/seed<S>-<L>kPa-{confined,unconfined,micro}.csv, and the curves in the interchange
+format of `demkit verify uniaxial` (interchange.py) in DIR/interchange/. Exit 0 ran, 77 LIGGGHTS missing,
 1 a LIGGGHTS run failed, 2 bad input.
 """
 import argparse
@@ -24,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 sys.path.append(os.path.join(HERE, "..", "..", "..", "bench"))
 import adapter  # noqa: E402
+import interchange  # noqa: E402
 from common import run_main  # noqa: E402 (bench/common.py)
 import postprocess as pp  # noqa: E402
 import protocol  # noqa: E402
@@ -60,7 +62,7 @@ def run_fill(binary, p, v, seed, wdir, ranks, nice):
                 insertion_seed=adapter.insertion_seed(seed))
 
 
-def run_level(binary, p, v, seed, sigma1, fill_dir, wdir, ranks, nice, keep_raw):
+def run_level(binary, p, v, seed, sigma1, fill_dir, wdir, ranks, nice, keep_raw, ich_dir):
     os.makedirs(wdir, exist_ok=True)
     vv = dict(v, tdir=HERE, tdir_out=fill_dir, fillrestart=os.path.join(fill_dir, "fill.restart"),
               sigma1=adapter.fmt(sigma1))
@@ -73,9 +75,12 @@ def run_level(binary, p, v, seed, sigma1, fill_dir, wdir, ranks, nice, keep_raw)
         frames.append((step, z, fat))
     res, curves = pp.measures(series, frames, p, sigma1)
     # sigma_a where the stop rule fired (the chunk's last step, between two series rows)
-    for ln in adapter.demkit_lines(open(os.path.join(wdir, "log.level"), errors="replace").read()):
+    lines = adapter.demkit_lines(open(os.path.join(wdir, "log.level"), errors="replace").read())
+    for ln in lines:
         if ln.startswith("demkit: loaded"):
             res["sigma_cross"] = float(ln.split("sigma_a=")[1].split()[0])
+    # the same curves in the interchange format, for `demkit verify uniaxial`
+    interchange.write_level(ich_dir, series, interchange.events(lines), p, sigma1)
     res["wall_seconds"] = wall
     res["cpu_seconds"] = adapter.CPU_SECONDS.get(wdir + "/log.level")
     res["steps"] = int(series["step"][-1] - series["step"][0])
@@ -148,7 +153,9 @@ def main(argv=None):
 
             def one(s1, seed=seed, fdir=fdir):
                 wdir = os.path.join(raw, "seed%d" % seed, "%gkPa" % (s1 / 1000))
-                return run_level(binary, p, v, seed, s1, fdir, wdir, a.ranks, a.nice, a.keep_raw)
+                ich = os.path.join(out, "interchange", "seed%d" % seed, "sigma%gkPa" % (s1 / 1000))
+                return run_level(binary, p, v, seed, s1, fdir, wdir, a.ranks, a.nice, a.keep_raw,
+                                 ich)
             with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as ex:
                 results = list(ex.map(one, p["sigma1"]))
         except RuntimeError as e:
@@ -176,6 +183,10 @@ def main(argv=None):
 
         write_result(out, case, binary, a, p, seeds, t0, failed)
     result = write_result(out, case, binary, a, p, seeds, t0, failed)
+    if seeds:
+        interchange.write_run_json(os.path.join(out, "interchange", "run.json"), p, case,
+                                   a.variant, "LIGGGHTS-PUBLIC", [s["seed"] for s in seeds],
+                                   p["sigma1"])
     log("liggghts-uniaxial: wrote %s (%.1f s)" % (os.path.join(out, "result.json"),
                                                  result["wall_seconds"]))
     if not seeds:

@@ -15,6 +15,11 @@ the adapter's own arithmetic:
   kit       when the kit's golden (cases/uniaxial/reduced.golden.json) exists: LIGGGHTS' sigma_u at
             16 kPa inside the golden's band widened by the known LIGGGHTS/kit difference (see
             report.md); otherwise this check is reported as not run
+  judge     with --demkit: LIGGGHTS' curves in the interchange format (interchange.py) go through
+            `demkit verify uniaxial` against the kit's 12-seed reduced golden source: read (not
+            exit 2), one seed is "undecided" (exit 1, never "agree"), the judge names the declared
+            friction limit, and the kit's measurement of LIGGGHTS' rows gives postprocess.py's
+            sigma_u and eta_c (the same rows, two implementations) to 1e-9
 
 Exit 0 pass, 1 fail, 77 LIGGGHTS missing (skipped).
 """
@@ -49,6 +54,7 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--case", default=os.path.join(ROOT, "cases", "uniaxial", "reduced.json"))
     ap.add_argument("--level", type=float, default=16e3)
+    ap.add_argument("--demkit", help="the demkit binary: judge the run with `verify uniaxial`")
     ap.add_argument("--no-run", action="store_true",
                     help="check an existing OUT (a kept run: raw/ is removed only on success)")
     a = ap.parse_args()
@@ -128,6 +134,38 @@ def main():
                   % (a.level / 1000, q["value"], band, ratio))
     else:
         print("not run: kit golden %s absent" % gpath)
+    if a.demkit:
+        ref = os.path.join(ROOT, "reports", "golden-sources", "uniaxial-reduced-12-seeds",
+                           "result.json")
+        r = subprocess.run([a.demkit, "verify", "uniaxial", "--run",
+                            os.path.join(out, "interchange"), "--reference", ref,
+                            "--format", "json"], capture_output=True, text=True)
+        check(r.returncode == 1 and r.stdout and not r.stderr,
+              "demkit verify uniaxial reads LIGGGHTS' interchange files (exit %d%s)"
+              % (r.returncode, ": " + r.stderr.strip() if r.stderr else ""))
+        if r.stdout:
+            j = json.loads(r.stdout)
+            check(j["verdict"] == "undecided", "one seed: verdict undecided (got %s)" % j["verdict"])
+            check(any("friction_limit" in n for n in j["notes"]),
+                  "the judge names LIGGGHTS' declared friction limit (total-normal)")
+            got = {c["quantity"]: c["run"]["mean"] for c in j["comparisons"]}
+            rel = abs(got["sigma_u"] - lv["sigma_u"]) / abs(lv["sigma_u"])
+            check(rel <= 1e-9, "kit's measurement of LIGGGHTS' rows: sigma_u = %.6g, "
+                  "postprocess.py %.6g (rel %.1e; the same stage-4 rows)"
+                  % (got["sigma_u"], lv["sigma_u"], rel))
+            # eta_c: the kit reads it at the platen-free event (level.in's print); postprocess.py
+            # at the first stage-2 row with no touch, else at the last stage-2 row, which is up
+            # to one series row (print_every steps) before the event: the kit's eta_c is then
+            # higher by at most (1 - eta) v dt print_every / H
+            row = p["v_consolidate"] * p["dt"] * float(adapter.liggghts_vars(p)["print_every"])
+            d = got["porosity_c"] - lv["porosity_c"]
+            h_c = p["solid_volume"] / (p["area"] * (1 - lv["porosity_c"]))
+            bound = (1 - lv["porosity_c"]) * row / h_c
+            check(0 <= d <= bound, "kit's eta_c of LIGGGHTS' rows %.6f = postprocess.py's %.6f "
+                  "+ %.2g (0 .. one row of platen travel, %.2g)"
+                  % (got["porosity_c"], lv["porosity_c"], d, bound))
+    else:
+        print("not run: demkit verify uniaxial (no --demkit)")
     if fails:
         print("%d check(s) failed" % len(fails))
         return 1
