@@ -5,6 +5,7 @@ add_library(demkit_cases STATIC
   lib/scene_case.cpp lib/scene_view.cpp lib/probes.cpp lib/truths.cpp lib/truth_collision.cpp
   lib/oblique_truth.cpp lib/scene_golden.cpp
   lib/uniaxial_case.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp
+  bulk/bulk_run.cpp bulk/bulk_measure.cpp bulk/welch.cpp bulk/bulk_judge.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp)
 # build_id.cpp: the commit of the build (cases/lib/build_id.hpp), rewritten at every build only
 # when it changes.
@@ -19,3 +20,11 @@ target_link_libraries(demkit_cases PUBLIC demkit_scene demkit_reference demkit_o
                                            demkit_input_oracles)
 # Every case file is registered as a ctest test in tests/CMakeLists.txt.
 add_subdirectory(hard)
+
+# cases/bulk (demkit verify uniaxial): Welch's test against GSL, the measurement of interchange
+# curves against closed forms and against the kit's own values (verify/tests/bulk/).
+add_executable(demkit_bulk_tests bulk/tests/test_bulk.cpp)
+target_link_libraries(demkit_bulk_tests PRIVATE demkit_cases GSL::gsl GTest::gtest_main)
+target_compile_definitions(demkit_bulk_tests PRIVATE
+  DEMKIT_BULK_DIR="${PROJECT_SOURCE_DIR}/verify/tests/bulk")
+gtest_discover_tests(demkit_bulk_tests PROPERTIES LABELS unit)

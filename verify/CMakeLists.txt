@@ -86,7 +86,7 @@ set_tests_properties(peers:liggghts-precision PROPERTIES LABELS "peers" SKIP_RET
 # functions, the verdict, the race) under peers-full. Both skipped (77) without LIGGGHTS.
 add_test(NAME peers:liggghts-uniaxial
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/test_reduced.py
-          --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial)
+          --out ${PROJECT_BINARY_DIR}/peers/liggghts-uniaxial --demkit $<TARGET_FILE:demkit>)
 set_tests_properties(peers:liggghts-uniaxial PROPERTIES LABELS "peers" SKIP_RETURN_CODE 77 TIMEOUT 2400)
 add_test(NAME peers-full:liggghts-uniaxial
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/cases/peers/liggghts-uniaxial/run_all.py
@@ -97,3 +97,11 @@ set_tests_properties(peers-full:liggghts-uniaxial PROPERTIES LABELS "peers-full"
 # failed with a session-directory error on this machine, so the LIGGGHTS tests never overlap.
 set_tests_properties(peers:liggghts peers:liggghts-precision peers:liggghts-uniaxial peers-full:liggghts-uniaxial
                      PROPERTIES RESOURCE_LOCK liggghts)
+
+# The self-test of `demkit verify uniaxial` (issue 24 item 5) on the kit's own curves
+# (verify/tests/bulk/README.md): agree, the friction-limit variant deviates, a doubled platen
+# speed is a protocol deviation, one seed is undecided, an early eta_c is refused.
+add_test(NAME verify:bulk-self-test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/bulk/self_test.py
+          $<TARGET_FILE:demkit> ${CMAKE_CURRENT_BINARY_DIR}/bulk_self_test)
+set_tests_properties(verify:bulk-self-test PROPERTIES LABELS unit)
