@@ -26,6 +26,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "uniaxial"))
+from run_fields import without_wall_clock  # noqa: E402
+
 DEMKIT, WORK = sys.argv[1], sys.argv[2]
 BODY = {
     "kind": "uniaxial", "particles": 60, "sigma1": [4000, 8000], "seeds": [3, 4],
@@ -64,14 +67,6 @@ def files(root):
             p = os.path.join(d, n)
             out[os.path.relpath(p, root)] = p
     return out
-
-
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if "second" not in k and k != "jobs"}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
 
 
 def same_bytes(a, b):
@@ -121,7 +116,7 @@ def check_scenario(name, case, ref, jobs, when, resume_jobs):
         fail(f"{name}: --resume exited {r.returncode}: {r.stderr.strip()}")
         return
     with open(os.path.join(out, "result.json")) as f, open(os.path.join(ref, "result.json")) as g:
-        a, b = strip(json.load(f)), strip(json.load(g))
+        a, b = without_wall_clock(json.load(f)), without_wall_clock(json.load(g))
     if a != b:
         fail(f"{name}: resumed result.json differs from the uninterrupted run's")
     now = files(out)

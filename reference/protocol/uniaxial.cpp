@@ -328,8 +328,8 @@ BranchResult UniaxialTest::branch() {
   W.set_program(layout_.top, {MotionSegment::forever(V3(0, 0, -vu))});
   t0 = S.time();
   n = 0;
-  // The measurement (PeakTracker: contact, eps_a, the running peak) and the stop rules
-  // (UnconfinedStop) see the same steps in contact, so their peaks are the same step's.
+  // The measurement (PeakTracker: contact, eps_a, the running peak) keeps the one peak; the stop
+  // rules (UnconfinedStop) read it on every step in contact.
   PeakTracker& u = unconfined_;
   u.H0 = b.H_c;
   const bool& contact = u.contact;
@@ -350,7 +350,7 @@ BranchResult UniaxialTest::branch() {
     I_max = std::max(I_max, I);
     bool stop = false;
     if (contact) {
-      b.stop_reason = rules.step(s, eps);
+      b.stop_reason = rules.step(u, s);
       stop = !b.stop_reason.empty();
       if (new_peak) {
         peak_num = bal_num_;

@@ -46,8 +46,13 @@ bool PeakTracker::observe(double t, double H, double s) {
     contact = true;
     H0 = H;
   }
-  if (contact) eps = (H0 - H) / H0;
-  if (!contact || !(s > peak)) return false;
+  if (!contact) return false;
+  return observe_strain(t, (H0 - H) / H0, s);
+}
+
+bool PeakTracker::observe_strain(double t, double eps_a, double s) {
+  eps = eps_a;
+  if (!(s > peak)) return false;
   peak = s;
   eps_peak = eps;
   t_peak = t;

@@ -59,6 +59,8 @@ struct PeakTracker {
   std::vector<double> row_t, row_Z, row_f_at;  // the stage's rows
   // One sample; true when it is a new peak (sigma_a > the peak so far, after the first contact).
   bool observe(double t, double H, double sigma_a);
+  // The same in contact at a known strain eps_a (observe's second half).
+  bool observe_strain(double t, double eps_a, double sigma_a);
   void row(double t, double Z, double f_at);
 };
 

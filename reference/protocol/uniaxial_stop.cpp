@@ -2,12 +2,8 @@
 
 namespace demkit::ref::protocol {
 
-std::string UnconfinedStop::step(double s, double eps) {
-  new_peak_ = s > peak_;
-  if (new_peak_) {
-    peak_ = s;
-    eps_peak_ = eps;
-  }
+std::string UnconfinedStop::step(const PeakTracker& u, double s) {
+  const double eps = u.eps, peak_ = u.peak, eps_peak_ = u.eps_peak;
   const bool strained = eps >= r_.arm_strain;
   armed_ = armed_ || (strained && s >= r_.drop_fraction * peak_);
   if (armed_ && s < r_.drop_fraction * peak_) return "drop";

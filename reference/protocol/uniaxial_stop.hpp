@@ -1,5 +1,5 @@
-// The unconfined stage's stop rules (SPEC §6), one step at a time: the running peak of sigma_a
-// and the three rules
+// The unconfined stage's stop rules (SPEC §6), one step at a time, on the running peak that the
+// measurement keeps (PeakTracker, uniaxial_measure.hpp: one peak for the result and the rules)
 //
 //   drop              sigma_a < drop_fraction x peak, once armed
 //   post_peak_strain  eps_a >= eps_a(peak) + post_peak_strain (and eps_a >= arm_strain)
@@ -23,6 +23,8 @@
 
 #include <string>
 
+#include "reference/protocol/uniaxial_measure.hpp"
+
 namespace demkit::ref::protocol {
 
 struct StopRules {
@@ -36,18 +38,15 @@ class UnconfinedStop {
 public:
   explicit UnconfinedStop(const StopRules& r) : r_(r) {}
 
-  // One step in contact: sigma_a (Pa) and eps_a. Returns the stop reason, or "" to go on.
-  std::string step(double sigma_a, double eps_a);
+  // One step in contact (u.contact): sigma_a (Pa) of this step, already observed by u, whose
+  // eps, peak and eps_peak include it. Returns the stop reason, or "" to go on.
+  std::string step(const PeakTracker& u, double sigma_a);
 
-  double peak() const { return peak_; }
-  double eps_peak() const { return eps_peak_; }
-  bool new_peak() const { return new_peak_; }  // this step raised the running peak
-  bool armed() const { return armed_; }        // the drop rule is armed
+  bool armed() const { return armed_; }  // the drop rule is armed
 
 private:
   StopRules r_;
-  double peak_ = 0, eps_peak_ = 0;
-  bool new_peak_ = false, armed_ = false;
+  bool armed_ = false;
 };
 
 }  // namespace demkit::ref::protocol

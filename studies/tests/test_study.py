@@ -29,6 +29,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "cases", "uniaxial"))
+from run_fields import without_wall_clock  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 STUDIES = os.path.dirname(HERE)
 TOP = os.path.dirname(STUDIES)
@@ -45,14 +48,6 @@ def fail(msg):
 
 def ok(msg):
     print("ok   " + msg, flush=True)
-
-
-def strip(x):
-    if isinstance(x, dict):
-        return {k: strip(v) for k, v in x.items() if "second" not in k and k != "jobs"}
-    if isinstance(x, list):
-        return [strip(v) for v in x]
-    return x
 
 
 def load(p):
@@ -98,7 +93,7 @@ def compare_with(label, work, truth_dirs, pub):
         if not os.path.exists(mine):
             fail(f"{label}: {name}: no published result.json")
             continue
-        if strip(load(mine)) != strip(load(os.path.join(d, "result.json"))):
+        if without_wall_clock(load(mine)) != without_wall_clock(load(os.path.join(d, "result.json"))):
             fail(f"{label}: {name}: the study's result.json differs from the truth's")
         else:
             ok(f"{label}: {name}: result.json equal to the truth's (wall-clock fields aside)")
@@ -220,7 +215,7 @@ def killed(demkit, work, ref):
     for n in names:
         a = load(os.path.join(work, "reports", "runs", n, "result.json"))
         b = load(os.path.join(ref, "reports", "runs", n, "result.json"))
-        if strip(a) != strip(b):
+        if without_wall_clock(a) != without_wall_clock(b):
             fail(f"killed: {n}: published result.json differs from the uninterrupted study's")
     if glob.glob(os.path.join(work, "**", "*.tmp.*"), recursive=True):
         fail("killed: temporaries left after the restart")

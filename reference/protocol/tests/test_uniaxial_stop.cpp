@@ -24,13 +24,27 @@ struct Stop {
 };
 
 // Feeds sigma(eps_k), eps_k = k kDeps, k = 0, 1, ... until a rule stops.
+// The platen in contact from eps = 0, the peak kept by the measurement's PeakTracker as in
+// UniaxialTest::branch().
+PeakTracker in_contact() {
+  PeakTracker u;
+  u.contact = true;
+  return u;
+}
+
+std::string step(UnconfinedStop& rules, PeakTracker& u, double s, double eps) {
+  u.observe_strain(eps, eps, s);
+  return rules.step(u, s);
+}
+
 Stop run(const std::function<double(double)>& sigma, UnconfinedStop rules) {
+  PeakTracker u = in_contact();
   for (std::size_t k = 0; k < kSteps; ++k) {
     const double eps = static_cast<double>(k) * kDeps;
-    std::string r = rules.step(sigma(eps), eps);
-    if (!r.empty()) return {k, r, rules.peak(), rules.eps_peak()};
+    std::string r = step(rules, u, sigma(eps), eps);
+    if (!r.empty()) return {k, r, u.peak, u.eps_peak};
   }
-  return {kSteps, "none", rules.peak(), rules.eps_peak()};
+  return {kSteps, "none", u.peak, u.eps_peak};
 }
 
 // The rule before issue 22, as it was in UniaxialTest::branch(): both peak rules armed once the
@@ -100,9 +114,11 @@ TEST(UnconfinedStop, FirstContactCrushDoesNotStopTheRun) {
   const auto sigma = polyline(
       {{0, 0}, {0.0015, 523}, {0.003, 100}, {0.006, 100}, {0.02, 2000}, {0.02 + 2 * 0.010005, 0}});
   UnconfinedStop rules{StopRules{}};
-  for (std::size_t k = 0; k <= 650; ++k)  // eps_a 0.0065: 100 ... 150 Pa, below 523 / 2
-    EXPECT_EQ(rules.step(sigma(static_cast<double>(k) * kDeps), static_cast<double>(k) * kDeps),
-              "");
+  PeakTracker u = in_contact();
+  for (std::size_t k = 0; k <= 650; ++k) {  // eps_a 0.0065: 100 ... 150 Pa, below 523 / 2
+    const double eps = static_cast<double>(k) * kDeps;
+    EXPECT_EQ(step(rules, u, sigma(eps), eps), "");
+  }
   EXPECT_FALSE(rules.armed());
   const Stop s = run(sigma, UnconfinedStop(StopRules{}));
   EXPECT_EQ(s.reason, "drop");
