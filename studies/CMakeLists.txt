@@ -15,3 +15,7 @@ foreach(t small killed slurm dry-run data)
 endforeach()
 set_tests_properties(study:small PROPERTIES FIXTURES_SETUP study_small PROCESSORS 2)
 set_tests_properties(study:killed PROPERTIES FIXTURES_REQUIRED study_small PROCESSORS 2)
+# the report's verdicts on hand-worked tables, and reports/paper.md written from the committed
+# tables (no Snakemake needed)
+add_test(NAME study:report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report.py)
+set_tests_properties(study:report PROPERTIES LABELS study TIMEOUT 120)

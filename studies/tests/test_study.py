@@ -315,7 +315,8 @@ def dry_run(demkit, work):
         os.path.join(TOP, d["publish"], "runs", c["name"], "result.json"))]
     want = {"stamp": len(todo), "assemble": len(todo), "publish": len(todo),
             "path": sum(len(c["seeds"]) for c in todo),
-            "level": sum(len(c["seeds"]) * len(c["sigma1"]) for c in todo), "tables": 1}
+            "level": sum(len(c["seeds"]) * len(c["sigma1"]) for c in todo), "tables": 1,
+            "report": 1}
     want = {k: v for k, v in want.items() if v}
     got = {k: int(v) for k, v in stats.items() if k in want}
     if got != want:
