@@ -56,7 +56,7 @@ def liggghts_vars(p, variant="matched"):
         v1=fmt(p["v_consolidate"]), v2=fmt(p["v_unconfined"]),
         ke_pe=fmt(p["settle_ke_pe"]), dz_rel=fmt(p["settle_dz"]),
         de_after_peak=fmt(p["strain_after_peak"]), ea_max=fmt(p["strain_max"]),
-        arm=fmt(p["peak_arm_stress"]), drop=fmt(p["unconfined_drop"]),
+        arm_strain=fmt(p["arm_strain"]), drop=fmt(p["unconfined_drop"]),
     )
     win = max(1, int(round(p["settle_window"] / p["dt"])))
     v["win_steps"] = str(win)

@@ -22,7 +22,7 @@ DEFAULTS = dict(
     sigma1=[16e3, 36e3, 56e3, 76e3, 96e3], seeds=[1, 2, 3],
     settle_ke_pe=1.0e-5, settle_dz=0.01, settle_window=0.01, settle_max_time=3.0,
     fill_stress=0.5e3, fill_stress_alt=0.3e3, inertial_min_stress=1.0e3,
-    peak_arm_stress=500.0, unconfined_drop=0.5, strain_after_peak=0.05, strain_max=0.25,
+    arm_strain=0.005, unconfined_drop=0.5, strain_after_peak=0.05, strain_max=0.25,
     dt=None, dt_factor=0.1,
 )
 
@@ -91,7 +91,7 @@ FIELD_MAP = {
     "unconfined_drop": ("stages.drop_fraction",),
     "strain_after_peak": ("stages.post_peak_strain",),
     "strain_max": ("stages.max_strain",),
-    "peak_arm_stress": ("stages.peak_arm_stress",),
+    "arm_strain": ("stages.arm_strain",),
     "fill_stress": ("stages.eta_f_stress",),
     "fill_stress_alt": ("stages.eta_f_stress_alt",),
     "inertial_min_stress": ("stages.inertial_min_stress",),
