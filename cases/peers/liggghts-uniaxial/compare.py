@@ -1,32 +1,35 @@
 #!/usr/bin/python3
-"""The verdict (SPEC §6 flow function, LIGGGHTS 3.8 against the kit) and the report.
+"""The verdict (SPEC §6 flow function, LIGGGHTS 3.8 against the kit) and the report, from
+`demkit verify uniaxial`.
 
-    /usr/bin/python3 cases/peers/liggghts-uniaxial/compare.py --case CASE.json \
-        --kit KIT_OUT --liggghts LIG_OUT [--kit-defaults KIT_DEF_OUT] [--liggghts-defaults OUT]
+    /usr/bin/python3 cases/peers/liggghts-uniaxial/compare.py --demkit build/demkit \
+        --case CASE.json --kit KIT_MATCHED_OUT --liggghts LIG_OUT [--kit-defaults KIT_SPEC_OUT]
         [--race race.json] --report report.md [--json verdict.json]
 
-Both codes' runs are measured by the same code: postprocess.measures() on LIGGGHTS' series and
-contact frames (run_uniaxial.py) and on the kit's curves (kit_curves.py); the kit's own
-result.json values are shown next to the re-measured ones as a check of that claim.
+Nothing is measured here. Both codes' quantities (sigma_u, eps_a at the peak, eta_f, eta_c,
+lambda_b) come from the judge's JSON, which measures LIGGGHTS' curves (LIG_OUT/interchange,
+written by run_uniaxial.py) with the C++ code that measures the kit's own runs and takes the
+kit's values from its result.json:
 
-The test, per sigma1 level: Delta = mean_L - mean_K of sigma_u over the seeds; the combined seed
-scatter s = sqrt(sd_L^2 + sd_K^2) (sample standard deviations); **agreement when |Delta| < s**,
-otherwise a deviation. Welch's t statistic and its two-sided p-value are reported with it.
+    demkit verify uniaxial --run LIG_OUT/interchange --reference KIT_MATCHED_OUT --format json
+    demkit verify uniaxial --run LIG_OUT/interchange --reference KIT_SPEC_OUT --format json
+
+(KIT_SPEC_OUT may be a folder holding only a result.json, e.g. a committed paper-size run). The
+test is the judge's: per quantity and level Welch's t-test at alpha = 0.05 / m (Bonferroni),
+"undecided" below 2 seeds a side, the detectable difference and the seeds a 10 % difference
+needs (docs/validating-your-code.md §9). The flow-function plot is drawn from the judge's sigma_u
+rows; the sigma_a - eps_a plots from the CSV curves (plotting only: eps_a = (H0 - H) / H0 with
+H0 at a stage's first row with sigma_a > 0, the format's rule, for both codes alike).
+Exit 0 judged (whatever the verdict), 2 bad input (the judge's message).
 """
 import argparse
 import json
-import math
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-import kit_curves  # noqa: E402
-import postprocess as pp  # noqa: E402
-import protocol  # noqa: E402
-
-FIELDS = ("sigma_u", "strain_at_peak", "porosity_c", "Z_peak", "f_atp", "bulk_plasticity",
-          "inertial_number_max", "fill_porosity")
+import verify_uniaxial  # noqa: E402
 
 # Contact-level verdicts of cases/peers/liggghts/ (FINDINGS.md) and the matched-variant list:
 # the candidate causes of a bulk deviation for an n = 1, chi = n, f0 != 0 material.
@@ -43,103 +46,79 @@ CANDIDATES = [
     "algorithm (insert/pack: bounding-sphere overlap test; the kit: sphere test) - statistical",
 ]
 
+NAMES = {"sigma_u": "σu (Pa)", "strain_at_peak": "εa at peak", "fill_porosity": "ηf",
+         "porosity_c": "ηc", "bulk_plasticity": "λb", "Z_peak": "Z at peak", "f_atp": "f_atp (N)"}
 
-def load(path):
-    f = os.path.join(path, "result.json")
-    return json.load(open(f)) if os.path.exists(f) else None
-
-
-def kit_seed_list(kit_out):
-    """Seeds with curves in a kit output dir (result.json is absent when a seed failed)."""
-    seeds = []
-    for d in sorted(os.listdir(kit_out)):
-        if d.startswith("seed") and d[4:].isdigit():
-            seeds.append(int(d[4:]))
-    return seeds
+# Not judged for LIGGGHTS, and why (README.md, "Measures")
+NOT_JUDGED = ("Z and f_at at the peak: LIGGGHTS' interchange files have no Z or f_at column — its "
+              "contact dump (level.in) is every 2000 steps confined and 200 steps unconfined, not "
+              "at every series row, and the judge reads them at the peak's row")
 
 
-def welch(m1, s1, n1, m2, s2, n2):
-    if None in (m1, s1, m2, s2) or n1 < 2 or n2 < 2:
-        return None, None
-    v1, v2 = s1 * s1 / n1, s2 * s2 / n2
-    if v1 + v2 == 0:
-        return None, None
-    t = (m1 - m2) / math.sqrt(v1 + v2)
-    df = (v1 + v2) ** 2 / (v1 * v1 / (n1 - 1) + v2 * v2 / (n2 - 1))
+def load_json(path):
     try:
-        from scipy import stats
-        p = float(2 * stats.t.sf(abs(t), df))
-    except ImportError:
-        p = None
-    return t, p
-
-
-def remeasure_kit(kit_out, kres, p):
-    """The kit's runs measured by postprocess.measures (same code as LIGGGHTS')."""
-    per = {}
-    for seed in kit_seed_list(kit_out):
-        for s1 in p["sigma1"]:
-            got = kit_curves.kit_series(kit_out, seed, s1, p["area"])
-            if got is None:
-                continue
-            res, curves = pp.measures(got[0], got[1], p, s1)
-            per[(seed, s1)] = (res, curves)
-    return per
-
-
-def stats_by_level(per, sigma1, seeds, field):
-    vals = [per[(s, sigma1)][0].get(field) for s in seeds if (s, sigma1) in per]
-    vals = [v for v in vals if v is not None]
-    m, sd = pp.mean_sd(vals)
-    return m, sd, len(vals), vals
-
-
-def liggghts_per(lres):
-    per = {}
-    for s in lres["seeds"]:
-        for e in s["flow_function"]:
-            per[(int(s["seed"]), float(e["sigma1"]))] = (e, None)
-    return per
-
-
-def verdict_table(p, lper, lseeds, kper, kseeds):
-    rows = []
-    for s1 in p["sigma1"]:
-        mL, sL, nL, vL = stats_by_level(lper, s1, lseeds, "sigma_u")
-        mK, sK, nK, vK = stats_by_level(kper, s1, kseeds, "sigma_u")
-        row = dict(sigma1=s1, liggghts=dict(mean=mL, sd=sL, n=nL, per_seed=vL),
-                   kit=dict(mean=mK, sd=sK, n=nK, per_seed=vK))
-        if mL is not None and mK is not None:
-            comb = math.sqrt((sL or 0) ** 2 + (sK or 0) ** 2)
-            d = mL - mK
-            t, pv = welch(mL, sL, nL, mK, sK, nK)
-            row.update(delta=d, combined_sd=comb, ratio=mL / mK if mK else None,
-                       agree=bool(abs(d) < comb), welch_t=t, welch_p=pv)
-        row["measures"] = {
-            "liggghts": {f: stats_by_level(lper, s1, lseeds, f)[0] for f in FIELDS},
-            "kit": {f: stats_by_level(kper, s1, kseeds, f)[0] for f in FIELDS}}
-        rows.append(row)
-    return rows
+        return json.load(open(path))
+    except (OSError, ValueError):
+        return None
 
 
 def fmt(x, f="%.4g"):
     return "—" if x is None else f % x
 
 
-def plots(outdir, p, lig_curves_dir, kper, kseeds, lseeds, table, title):
+def num(x):
+    """A judged number for the tables: whole units from 100 up (Pa), else 4 digits."""
+    return "—" if x is None else "%.0f" % x if abs(x) >= 100 else "%.4g" % x
+
+
+def resolves(c):
+    """The comparison could have detected 10 % of the reference mean (docs §9's power line)."""
+    d, m = c.get("detectable_difference"), c["reference"]["mean"]
+    return d is not None and m is not None and d <= 0.1 * abs(m)
+
+
+def stage_curves(folder, seed, sigma1, kit):
+    """(confined+unloading, unconfined) as (eps_a, sigma_a) lists from one level's CSVs; kit curves
+    hold relaxation rows (stage 3) in unconfined.csv and stage 0 rows before loading: dropped."""
+    import numpy as np
+    d = os.path.join(folder, "seed%d" % seed, "sigma%gkPa" % (sigma1 / 1000))
+    parts = {}
+    for name in ("confined", "unloading", "unconfined"):
+        path = os.path.join(d, name + ".csv")
+        if not os.path.exists(path):
+            return None
+        a = np.genfromtxt(path, delimiter=",", names=True)
+        a = np.atleast_1d(a)
+        if kit:
+            a = a[np.isin(a["stage"].astype(int), (1, 2) if name != "unconfined" else (4,))]
+        parts[name] = a
+
+    def strain(H, first):
+        pos = first["H"][first["sigma_a"] > 0]
+        h0 = pos[0] if pos.size else first["H"][0]
+        return (h0 - H) / h0
+
+    H = np.concatenate([parts["confined"]["H"], parts["unloading"]["H"]])
+    sa = np.concatenate([parts["confined"]["sigma_a"], parts["unloading"]["sigma_a"]])
+    unc = parts["unconfined"]
+    return ((strain(H, parts["confined"]), sa), (strain(unc["H"], unc), unc["sigma_a"]))
+
+
+def plots(outdir, levels, ich_dir, lseeds, kit_dir, kseeds, vm, vs, title):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    import numpy as np
     made = []
-    # flow function
     fig, ax = plt.subplots(figsize=(5.5, 4))
-    for key, lab, mk in (("kit", "demkit", "o-"), ("liggghts", "LIGGGHTS 3.8", "s--")):
-        xs = [r["sigma1"] / 1e3 for r in table if r[key]["mean"] is not None]
-        ys = [r[key]["mean"] / 1e3 for r in table if r[key]["mean"] is not None]
-        es = [(r[key]["sd"] or 0) / 1e3 for r in table if r[key]["mean"] is not None]
-        if xs:
-            ax.errorbar(xs, ys, yerr=es, fmt=mk, capsize=3, label=lab)
+    series = [("run", vm, "LIGGGHTS 3.8", "s--"), ("reference", vm, "demkit matched", "o-")]
+    if vs:
+        series.append(("reference", vs, "demkit SPEC defaults", "^:"))
+    for side, v, lab, mk in series:
+        r = sorted(verify_uniaxial.rows(v, "sigma_u").items())
+        r = [(s1, c[side]) for s1, c in r if c[side]["mean"] is not None]
+        if r:
+            ax.errorbar([s1 / 1e3 for s1, _ in r], [c["mean"] / 1e3 for _, c in r],
+                        yerr=[(c["sd"] or 0) / 1e3 for _, c in r], fmt=mk, capsize=3, label=lab)
     ax.set_xlabel("σ1 (kPa)")
     ax.set_ylabel("σu (kPa)")
     ax.set_title("Flow function, " + title)
@@ -150,22 +129,16 @@ def plots(outdir, p, lig_curves_dir, kper, kseeds, lseeds, table, title):
     fig.savefig(fn, dpi=110)
     plt.close(fig)
     made.append(fn)
-    # sigma_a - eps_a, both codes on the same axes, per level (confined and unconfined)
-    for stage in ("confined", "unconfined"):
-        fig, axes = plt.subplots(1, len(p["sigma1"]), figsize=(4.5 * len(p["sigma1"]), 3.8),
-                                 squeeze=False)
-        for ax, s1 in zip(axes[0], p["sigma1"]):
-            for seed in kseeds:
-                if (seed, s1) in kper:
-                    c = kper[(seed, s1)][1][stage]
-                    ax.plot(c["eps_a"], c["sigma_a"] / 1e3, "C0-", lw=1,
-                            label="demkit" if seed == kseeds[0] else None)
-            for seed in lseeds:
-                path = os.path.join(lig_curves_dir, "seed%d-%gkPa-%s.csv" % (seed, s1 / 1e3, stage))
-                if os.path.exists(path):
-                    a = np.genfromtxt(path, delimiter=",", names=True)
-                    ax.plot(a["eps_a"], a["sigma_a"] / 1e3, "C3--", lw=1,
-                            label="LIGGGHTS" if seed == lseeds[0] else None)
+    for k, stage in enumerate(("confined", "unconfined")):
+        fig, axes = plt.subplots(1, len(levels), figsize=(4.5 * len(levels), 3.8), squeeze=False)
+        for ax, s1 in zip(axes[0], levels):
+            for folder, seeds, kit, style, lab in ((kit_dir, kseeds, True, "C0-", "demkit"),
+                                                   (ich_dir, lseeds, False, "C3--", "LIGGGHTS")):
+                for seed in seeds:
+                    c = stage_curves(folder, seed, s1, kit)
+                    if c:
+                        ax.plot(c[k][0], c[k][1] / 1e3, style, lw=1,
+                                label=lab if seed == seeds[0] else None)
             ax.set_title("%s, σ1 = %g kPa" % (stage, s1 / 1e3))
             ax.set_xlabel("εa")
             ax.set_ylabel("σa (kPa)")
@@ -181,114 +154,118 @@ def plots(outdir, p, lig_curves_dir, kper, kseeds, lseeds, table, title):
 
 def main(argv=None):
     ap = argparse.ArgumentParser()
+    ap.add_argument("--demkit", required=True, help="the demkit binary (its verify uniaxial)")
     ap.add_argument("--case", required=True)
     ap.add_argument("--kit", required=True, help="kit output dir of the matched case")
     ap.add_argument("--liggghts", required=True, help="run_uniaxial.py output dir (matched)")
-    ap.add_argument("--kit-defaults", help="kit output dir with SPEC defaults")
+    ap.add_argument("--kit-defaults", help="kit output dir (or result.json folder), SPEC defaults")
     ap.add_argument("--race")
     ap.add_argument("--report", required=True)
     ap.add_argument("--json")
     ap.add_argument("--title", default="")
     a = ap.parse_args(argv)
 
-    p = protocol.protocol(json.load(open(a.case)))
-    lres = load(a.liggghts)
-    p["sigma1"] = [float(e["sigma1"]) for e in lres["flow_function"]]
-    kres = load(a.kit)
-    kper = remeasure_kit(a.kit, kres, p)
-    kseeds = sorted({k[0] for k in kper})
-    lper = liggghts_per(lres)
-    lseeds = sorted({k[0] for k in lper})
-    table = verdict_table(p, lper, lseeds, kper, kseeds)
-    out = dict(case=a.case, test="agreement when |mean_L - mean_K| < sqrt(sd_L^2 + sd_K^2)",
-               levels=table, candidates=CANDIDATES)
-    # the kit's own numbers against the re-measured ones (same post-processing check)
-    check = []
-    for e in (kres or {}).get("flow_function", []):
-        s1 = float(e["sigma1"])
-        for seed_i, seed in enumerate([int(s["seed"]) for s in kres["seeds"]]):
-            if (seed, s1) not in kper:
-                continue
-            own = e["sigma_u"]["per_seed"][seed_i]
-            re = kper[(seed, s1)][0]["sigma_u"]
-            check.append(dict(seed=seed, sigma1=s1, kit=own, remeasured=re))
-    out["remeasure_check"] = check
-    if a.kit_defaults and os.path.isdir(a.kit_defaults):
-        dper = remeasure_kit(a.kit_defaults, None, p)
-        dseeds = sorted({k[0] for k in dper})
-        out["defaults_levels"] = verdict_table(p, lper, lseeds, dper, dseeds)
+    ich = os.path.join(a.liggghts, "interchange")
+    run_meta = load_json(os.path.join(ich, "run.json"))
+    if run_meta is None:
+        sys.stderr.write("%s: no interchange run.json (run_uniaxial.py's output?)\n"
+                         % os.path.join(ich, "run.json"))
+        return 2
+    lres = load_json(os.path.join(a.liggghts, "result.json")) or {}
+    out = dict(case=a.case, commands={}, candidates=CANDIDATES, not_judged=NOT_JUDGED,
+               liggghts_seeds=run_meta["seeds"], liggghts_failed=lres.get("seeds_failed") or [])
+    verdicts = {}
+    refs = [("matched", a.kit)]
+    if a.kit_defaults:
+        refs.append(("spec", a.kit_defaults))
+    for key, ref in refs:
+        try:
+            code, v, _ = verify_uniaxial.judge(a.demkit, ich, ref)
+        except verify_uniaxial.BadInput as e:
+            sys.stderr.write(str(e) + "\n")
+            return 2
+        out["commands"][key] = " ".join(verify_uniaxial.command(a.demkit, ich, ref))
+        out[key] = v
+        verdicts[key] = v
     if a.race and os.path.exists(a.race):
         out["race"] = json.load(open(a.race))
     rdir = os.path.dirname(os.path.abspath(a.report))
     os.makedirs(rdir, exist_ok=True)
-    out["plots"] = plots(rdir, p, os.path.join(a.liggghts, "curves"), kper, kseeds, lseeds,
-                         table, a.title or os.path.basename(a.case))
+    kres = load_json(os.path.join(a.kit, "result.json")) or {}
+    kseeds = [int(s) for s in kres.get("parameters", {}).get("seeds", [])]
+    levels = [float(s) for s in run_meta["sigma1"]]
+    out["plots"] = plots(rdir, levels, ich, run_meta["seeds"], a.kit, kseeds, verdicts["matched"],
+                         verdicts.get("spec"), a.title or os.path.basename(a.case))
     if a.json:
         with open(a.json + ".tmp", "w") as f:
             json.dump(out, f, indent=1)
+            f.write("\n")
         os.replace(a.json + ".tmp", a.json)
-    write_report(a.report, out, p, lres, kres)
-    for r in table:
-        print("sigma1 %6.0f Pa: sigma_u LIGGGHTS %s ± %s, kit %s ± %s -> %s"
-              % (r["sigma1"], fmt(r["liggghts"]["mean"]), fmt(r["liggghts"]["sd"]),
-                 fmt(r["kit"]["mean"]), fmt(r["kit"]["sd"]),
-                 {True: "agree", False: "DEVIATION", None: "?"}[r.get("agree")]))
+    write_report(a.report, out)
+    for key in ("matched", "spec"):
+        if key in out:
+            print("LIGGGHTS against the kit (%s): %s" % (key, out[key]["verdict"]))
+            for s1, c in sorted(verify_uniaxial.rows(out[key], "sigma_u").items()):
+                print("  sigma1 %6.0f Pa: sigma_u LIGGGHTS %s ± %s, kit %s ± %s, p %s -> %s"
+                      % (s1, fmt(c["run"]["mean"]), fmt(c["run"]["sd"]),
+                         fmt(c["reference"]["mean"]), fmt(c["reference"]["sd"]), fmt(c["p"]),
+                         c["verdict"]))
     return 0
 
 
-def write_report(path, out, p, lres, kres):
-    L = []
-    L.append("## Verdict (generated by compare.py)\n")
-    L.append("Test: " + out["test"] + " (sample SDs over the seeds; Welch's t-test alongside).\n")
-    for f in lres.get("seeds_failed") or []:
-        L.append("LIGGGHTS stopped on seed %s (left out of its statistics): `%s`\n"
-                 % (f["seed"], f["error"]))
-    L.append("| σ1 (kPa) | σu LIGGGHTS (Pa) | σu demkit (Pa) | Δ (Pa) | combined SD (Pa) | L/K | "
-             "Welch p | verdict |")
-    L.append("|---|---|---|---|---|---|---|---|")
-    for r in out["levels"]:
-        L.append("| %g | %s ± %s (n=%d) | %s ± %s (n=%d) | %s | %s | %s | %s | %s |" % (
-            r["sigma1"] / 1e3, fmt(r["liggghts"]["mean"], "%.0f"), fmt(r["liggghts"]["sd"], "%.0f"),
-            r["liggghts"]["n"], fmt(r["kit"]["mean"], "%.0f"), fmt(r["kit"]["sd"], "%.0f"),
-            r["kit"]["n"], fmt(r.get("delta"), "%.0f"), fmt(r.get("combined_sd"), "%.0f"),
-            fmt(r.get("ratio"), "%.3f"), fmt(r.get("welch_p"), "%.3f"),
-            {True: "agree", False: "**deviation**", None: "—"}[r.get("agree")]))
-    L.append("")
-    if "defaults_levels" in out:
-        L.append("LIGGGHTS (as run) against the kit in SPEC defaults (friction limit eq13, "
-                 "kt = 2/7 k1):\n")
-        L.append("| σ1 (kPa) | σu LIGGGHTS (Pa) | σu demkit SPEC defaults (Pa) | L/K | verdict |")
-        L.append("|---|---|---|---|---|")
-        for r in out["defaults_levels"]:
-            L.append("| %g | %s ± %s | %s ± %s | %s | %s |" % (
-                r["sigma1"] / 1e3, fmt(r["liggghts"]["mean"], "%.0f"),
-                fmt(r["liggghts"]["sd"], "%.0f"), fmt(r["kit"]["mean"], "%.0f"),
-                fmt(r["kit"]["sd"], "%.0f"), fmt(r.get("ratio"), "%.3f"),
-                {True: "agree", False: "**deviation**", None: "—"}[r.get("agree")]))
-        L.append("")
-    L.append("Other measures (mean over seeds, same post-processing for both codes):\n")
-    L.append("| σ1 (kPa) | code | εa at peak | ηc | Z at peak | f_atp (mN) | λb | I max | ηf |")
+def table(L, v, ref_name):
+    L.append("| quantity | σ1 (kPa) | LIGGGHTS mean ± sd (n) | %s mean ± sd (n) | Δ (rel) | "
+             "Welch p | detectable | seeds for 10 %% | verdict |" % ref_name)
     L.append("|---|---|---|---|---|---|---|---|---|")
-    for r in out["levels"]:
-        for code in ("liggghts", "kit"):
-            m = r["measures"][code]
-            L.append("| %g | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-                r["sigma1"] / 1e3, {"liggghts": "LIGGGHTS", "kit": "demkit"}[code],
-                fmt(m["strain_at_peak"], "%.4f"), fmt(m["porosity_c"], "%.4f"),
-                fmt(m["Z_peak"], "%.3f"), fmt(m["f_atp"] and m["f_atp"] * 1e3, "%.3f"),
-                fmt(m["bulk_plasticity"], "%.3f"), fmt(m["inertial_number_max"], "%.2e"),
-                fmt(m["fill_porosity"], "%.4f")))
+    for c in v["comparisons"]:
+        r, k = c["run"], c["reference"]
+        verdict = {"deviate": "**deviate**"}.get(c["verdict"], c["verdict"])
+        if c["verdict"] == "agree" and not resolves(c):
+            verdict += " (cannot resolve 10 %)"
+        L.append("| %s | %g | %s ± %s (%d) | %s ± %s (%d) | %s (%s) | %s | %s | %s | %s |" % (
+            NAMES.get(c["quantity"], c["quantity"]), c["sigma1"] / 1e3, num(r["mean"]),
+            num(r["sd"]), r["seeds"], num(k["mean"]), num(k["sd"]), k["seeds"],
+            num(c["difference"]),
+            fmt(c["relative_difference"] and 100 * c["relative_difference"], "%+.1f %%"),
+            fmt(c["p"], "%.2g"), num(c["detectable_difference"]),
+            fmt(c.get("seeds_for_10pct"), "%d"), verdict))
     L.append("")
-    if out.get("remeasure_check"):
-        worst = max(abs(c["remeasured"] - c["kit"]) / abs(c["kit"]) for c in out["remeasure_check"]
-                    if c["kit"])
-        L.append("Same post-processing check: σu re-measured from the kit's curves by postprocess.py "
-                 "against the kit's own result.json: largest relative difference %.2g over %d runs "
-                 "(the kit takes its peak every step, the curves hold one row per 1e-4 s).\n"
-                 % (worst, len(out["remeasure_check"])))
-    if any(r.get("agree") is False for r in out["levels"]):
-        L.append("Candidate causes of the deviation (LIGGGHTS' EEPA law itself is SPEC §1 to "
-                 "rounding for n = 1, fixKc on, limitForce off: cases/peers/liggghts FINDINGS A1):\n")
+    for p in v["protocol"]:
+        L.append("- protocol: %s from LIGGGHTS' curves %s m/s, the reference's %s m/s: %s"
+                 % (p["rate"], fmt(p["run"], "%.6g"), fmt(p["reference"], "%.6g"), p["verdict"]))
+    for n in v["notes"]:
+        L.append("- note: " + n)
+    L.append("")
+
+
+def write_report(path, out):
+    L = ["## Verdict (generated by compare.py from `demkit verify uniaxial`)\n"]
+    L.append("Every number below is the judge's: it measures LIGGGHTS' curves (interchange "
+             "format, docs/validating-your-code.md §9) with the kit's own measurement and takes "
+             "the kit's from its result.json. Welch's t-test per quantity and level at "
+             "α = %g / m (Bonferroni); \"undecided\" below 2 seeds a side; *detectable* = the "
+             "difference these seeds find with power %g.\n"
+             % (out["matched"]["alpha"], out["matched"]["power"]))
+    L.append("```")
+    for key in ("matched", "spec"):
+        if key in out["commands"]:
+            L.append(out["commands"][key])
+    L.append("```\n")
+    for f in out["liggghts_failed"]:
+        L.append("LIGGGHTS stopped on seed %s (not in its interchange files): `%s`\n"
+                 % (f["seed"], f["error"]))
+    L.append("### Against the kit in LIGGGHTS' choices (matched): **%s**\n"
+             % out["matched"]["verdict"])
+    table(L, out["matched"], "demkit matched")
+    if "spec" in out:
+        L.append("### Against the kit in SPEC defaults (friction limit eq13, kt = 2/7 k1): **%s**\n"
+                 % out["spec"]["verdict"])
+        table(L, out["spec"], "demkit SPEC defaults")
+    L.append("Not judged for LIGGGHTS: %s.\n" % out["not_judged"])
+    if any(c["verdict"] == "deviate" for c in out["matched"]["comparisons"]):
+        L.append("Candidate causes of a deviation from the matched kit (LIGGGHTS' EEPA law itself "
+                 "is SPEC §1 to rounding for n = 1, fixKc on, limitForce off: cases/peers/liggghts "
+                 "FINDINGS A1):\n")
         for c in out["candidates"]:
             L.append("- " + c)
         L.append("")

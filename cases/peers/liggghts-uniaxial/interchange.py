@@ -1,7 +1,7 @@
 """LIGGGHTS' level series in the interchange format of `demkit verify uniaxial`
 (docs/validating-your-code.md §9), so that the kit measures LIGGGHTS' curves with its own code.
 
-A level's series (postprocess.read_liggghts_series: rows every print_every steps, stage 1
+A level's series (liggghts_output.read_liggghts_series: rows every print_every steps, stage 1
 loading, 2 unloading, 3 relaxation, 4 unconfined) has no row at the two events the format ends a
 stage at — the sigma1 crossing and the platen free fall at the end of a stop-rule chunk, between
 two rows — so level.in prints them (step, platen height, sigma_a) and they are added here:
@@ -11,11 +11,15 @@ two rows — so level.in prints them (step, platen height, sigma_a) and they are
                   platen-free event
   unconfined.csv  stage 4 rows
 
-Columns t, H, sigma_a (Z and f_at come from contact dumps every 200 steps, not from every row:
-left out, so the judge does not judge them).
+Columns t, H, sigma_a. t = step x dt (exact); H and sigma_a as LIGGGHTS printed them (the series:
+6 significant digits of H; the events: every digit). No Z or f_at column: LIGGGHTS' contact
+dump is every 2000 (confined) and 200 (unconfined) steps, not at every row, so the judge does not
+judge Z and f_at at the peak for LIGGGHTS (its notes say so).
 """
 import json
 import os
+
+from liggghts_output import write_csv
 
 
 def events(log_lines):
@@ -30,12 +34,8 @@ def events(log_lines):
 
 
 def _write(path, rows):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path + ".tmp", "w") as f:
-        f.write("t,H,sigma_a\n")
-        for t, h, s in rows:
-            f.write("%r,%r,%r\n" % (t, h, s))
-    os.replace(path + ".tmp", path)
+    write_csv(path, dict(zip(("t", "H", "sigma_a"), zip(*rows))) if rows else
+              {"t": [], "H": [], "sigma_a": []}, "%r")
 
 
 def write_level(folder, series, ev, p, sigma1):
@@ -77,6 +77,8 @@ def write_run_json(path, p, case, variant, code, seeds, levels):
     # LIGGGHTS' Coulomb limit is mu |F_n| of the total normal force (README.md, difference 1);
     # its limitForce is off in the matched variant, on by default
     law["friction_limit"] = "total-normal"
+    # and its tangential stiffness is kt = kn = k1 (edinburgh model; README.md, difference 2)
+    law["kt"] = p["k1"]
     law["limit_force"] = variant != "matched"
     meta = {"format": "demkit-uniaxial-run 1", "code": code, "version": "3.8.0 (%s)" % variant,
             "law": law, "particles": p["n_bodies"], "solid_volume": p["solid_volume"],

@@ -1,10 +1,11 @@
 """SPEC §6 protocol parameters, read from a kit uniaxial case (kind "uniaxial") with SPEC's
 defaults, and the exact mass properties of the paired particle.
 
-protocol(case) -> a flat dict of SI numbers that both the LIGGGHTS input writer (adapter.py) and
-the post-processing (postprocess.py) use. The case is read leniently: the kit's case format was
-being written while this adapter was, so every field it does not find takes SPEC §6's default and
-the dict records which fields came from the case (`from_case`).
+protocol(case) -> a flat dict of SI numbers that the LIGGGHTS input writer (adapter.py), the
+interchange writer (interchange.py) and the reduced check (test_reduced.py) use. The case is
+read leniently: the kit's case format was being written while this adapter was, so every field
+it does not find takes SPEC §6's default and the dict records which fields came from the case
+(`from_case`).
 """
 import math
 

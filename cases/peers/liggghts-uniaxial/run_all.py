@@ -2,17 +2,22 @@
 """The one command of issue 11: both flow functions, the verdict and the race, from one run.
 
     /usr/bin/python3 cases/peers/liggghts-uniaxial/run_all.py --case cases/uniaxial/reduced.json \
-        --demkit build/demkit --out OUT [--seeds 1,2,3] [--no-race] [--race-levels 16000,...]
+        --demkit build/demkit --out OUT [--seeds 1,2,3] [--levels 16000,96000] [--kit-spec DIR]
+        [--no-race] [--race-levels 16000,...] [--reuse]
 
 1. OUT/kit-matched.json: the case with the kit switched to LIGGGHTS' choices where it has the
    option (matched_case()); `demkit run` on it (OUT/kit-matched/) and on the case as given, SPEC
-   defaults (OUT/kit-spec/).
-2. LIGGGHTS on the same case (run_uniaxial.py, variant matched: OUT/liggghts/).
+   defaults (OUT/kit-spec/) — or, with --kit-spec DIR, an existing SPEC-default kit run (a folder
+   with its result.json, e.g. a committed paper-size run) instead of the second.
+2. LIGGGHTS on the same case (run_uniaxial.py, variant matched: OUT/liggghts/, its curves in
+   OUT/liggghts/interchange/).
 3. The race (unless --no-race): fill + 5 levels (SPEC's 16 ... 96 kPa), one seed, LIGGGHTS on 1
    and 2 MPI ranks and demkit on 1 and 2 threads (one process each, levels in sequence), one
    after the other in this run; OUT/race.json with the machine's load average around each entry.
-4. compare.py: OUT/report/report.md, OUT/report/verdict.json and the plots.
-Exit 0 ran (whatever the verdict), 77 LIGGGHTS missing, 1 a run failed, 2 bad input.
+4. compare.py: `demkit verify uniaxial --run OUT/liggghts/interchange` against OUT/kit-matched and
+   the SPEC-default run; OUT/report/report.md, OUT/report/verdict.json and the plots.
+--seeds and --levels (sigma1 in Pa) replace the case's. Exit 0 ran (whatever the verdict),
+77 LIGGGHTS missing, 1 a run failed, 2 bad input.
 """
 import argparse
 import copy
@@ -45,6 +50,22 @@ def matched_case(case):
                         "friction_limit total-normal, kt = k1" % case.get("description", ""))
     c["labels"] = ["peers-full"]
     return c
+
+
+def check_kit_spec(folder, levels):
+    """None when folder/result.json is a kit run holding every level; else the rule broken."""
+    path = os.path.join(folder, "result.json")
+    try:
+        r = json.load(open(path))
+        have = [float(e["sigma1"]) for e in r["flow_function"]]
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        return "no readable kit result.json (%s: %s)" % (path, e)
+    missing = [s for s in levels if not any(abs(s - h) <= 1e-9 * s for h in have)]
+    if missing:
+        return ("no level sigma1 = %s Pa in result.json (it has %s): the levels must be among "
+                "its own" % (", ".join("%g" % s for s in missing),
+                             ", ".join("%g" % h for h in have)))
+    return None
 
 
 def case_file(path, case):
@@ -91,6 +112,9 @@ def main(argv=None):
     ap.add_argument("--demkit", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--seeds")
+    ap.add_argument("--levels", help="sigma1 levels in Pa, comma-separated (replace the case's)")
+    ap.add_argument("--kit-spec", help="an existing SPEC-default kit run of the case (a folder "
+                    "with its result.json) instead of running one")
     ap.add_argument("--no-race", action="store_true")
     ap.add_argument("--race-levels")
     ap.add_argument("--reuse", action="store_true", help="keep steps 1-2 where OUT already holds "
@@ -106,10 +130,23 @@ def main(argv=None):
     except (OSError, ValueError) as e:
         sys.stderr.write("%s: cannot read: %s\n" % (a.case, e))
         return 2
+    try:
+        if a.seeds:
+            case["seeds"] = [int(s) for s in a.seeds.split(",")]
+        if a.levels:
+            case["sigma1"] = [float(s) for s in a.levels.split(",")]
+    except ValueError as e:
+        sys.stderr.write("--seeds/--levels: must be comma-separated numbers (%s)\n" % e)
+        return 2
+    kit_spec = None
+    if a.kit_spec:
+        kit_spec = os.path.abspath(a.kit_spec)
+        err = check_kit_spec(kit_spec, case.get("sigma1") or SPEC_LEVELS)
+        if err:
+            sys.stderr.write("--kit-spec %s: %s\n" % (a.kit_spec, err))
+            return 2
     out = os.path.abspath(a.out)
     os.makedirs(out, exist_ok=True)
-    if a.seeds:
-        case["seeds"] = [int(s) for s in a.seeds.split(",")]
     spec = copy.deepcopy(case)
     case_file(os.path.join(out, "kit-spec.json"), spec)
     mc = matched_case(case)
@@ -120,7 +157,7 @@ def main(argv=None):
     def done(name):
         return a.reuse and os.path.exists(os.path.join(out, name, "result.json"))
     for name, path in (("kit-matched", "kit-matched.json"), ("kit-spec", "kit-spec.json")):
-        if done(name):
+        if done(name) or (name == "kit-spec" and kit_spec):
             continue
         sh(nice + [a.demkit, "run", os.path.join(out, path), "--out", os.path.join(out, name),
                    "--quiet"] + jobs, os.path.join(out, name + ".log"))
@@ -172,9 +209,9 @@ def main(argv=None):
                                    machine_cores=os.cpu_count(), entries=entries,
                                    date=time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())))
     # 4. verdict and report
-    cmd = ["/usr/bin/python3", os.path.join(HERE, "compare.py"), "--case",
+    cmd = ["/usr/bin/python3", os.path.join(HERE, "compare.py"), "--demkit", a.demkit, "--case",
            os.path.join(out, "kit-matched.json"), "--kit", os.path.join(out, "kit-matched"),
-           "--kit-defaults", os.path.join(out, "kit-spec"), "--liggghts",
+           "--kit-defaults", kit_spec or os.path.join(out, "kit-spec"), "--liggghts",
            os.path.join(out, "liggghts"), "--report", os.path.join(out, "report", "report.md"),
            "--json", os.path.join(out, "report", "verdict.json")]
     if os.path.exists(race_path):

@@ -1,17 +1,22 @@
 #!/usr/bin/python3
-"""Run a kit uniaxial case (SPEC §6, kind "uniaxial") in LIGGGHTS 3.8 and write the kit's outputs.
+"""Run a kit uniaxial case (SPEC §6, kind "uniaxial") in LIGGGHTS 3.8 and write its curves in the
+interchange format of `demkit verify uniaxial`.
 
     /usr/bin/python3 cases/peers/liggghts-uniaxial/run_uniaxial.py CASE.json --out DIR
         [--variant matched|defaults] [--ranks R] [--dt DT | --kit-result KIT/result.json]
         [--seeds 1,2] [--levels 16000,36000] [--jobs J] [--nice N] [--keep-raw] [--liggghts BIN]
 
 Per seed: one fill (fill.in, written to a restart), then one LIGGGHTS process per sigma1 level
-from that restart (level.in); each level's series and contact frames go through postprocess.py.
-Writes DIR/result.json (the kit's layout: fill_porosity, fill_time, flow_function [{sigma1,
-sigma_u: {mean, sd, per_seed}, ...}], seeds [...], wall_seconds, dt) and per run
-DIR/curves/seed<S>-<L>kPa-{confined,unconfined,micro}.csv, and the curves in the interchange
-format of `demkit verify uniaxial` (interchange.py) in DIR/interchange/. Exit 0 ran, 77 LIGGGHTS missing,
-1 a LIGGGHTS run failed, 2 bad input.
+from that restart (level.in); each level's series (liggghts_output.py) goes into
+DIR/interchange/seed<S>/sigma<K>kPa/{confined,unloading,unconfined}.csv and DIR/interchange/run.json
+(interchange.py; rewritten after every seed, so a run cut short can be judged on the seeds done).
+Nothing is measured here: `demkit verify uniaxial --run DIR/interchange --reference ...` measures
+sigma_u, eps_a at the peak, eta_f, eta_c and lambda_b with the kit's own code (compare.py).
+DIR/result.json holds the run's facts only: per seed the fill (settle time, KE/PE, insertion
+seed, wall and CPU seconds) and per level the wall and CPU seconds, steps, sigma_a where the
+loading's stop rule fired and eps_a where the unconfined one did (level.in's chunk values); dt,
+ranks, variant, the protocol parameters, the seeds LIGGGHTS failed on. Exit 0 ran, 77 LIGGGHTS
+missing, 1 a LIGGGHTS run failed, 2 bad input.
 """
 import argparse
 import json
@@ -27,24 +32,13 @@ sys.path.append(os.path.join(HERE, "..", "..", "..", "bench"))
 import adapter  # noqa: E402
 import interchange  # noqa: E402
 from common import run_main  # noqa: E402 (bench/common.py)
-import postprocess as pp  # noqa: E402
+import liggghts_output  # noqa: E402
 import protocol  # noqa: E402
-
-LEVEL_FIELDS = ("sigma_u", "strain_at_peak", "porosity_c", "Z_peak", "f_atp", "bulk_plasticity",
-                "inertial_number_max", "sigma1_reached", "fill_porosity")
 
 
 def die(msg):
     sys.stderr.write(msg + "\n")
     sys.exit(2)
-
-
-def stat(values):
-    m, sd = pp.mean_sd(values)
-    j = {"mean": m, "sd": sd, "per_seed": values}
-    if m and sd is not None:
-        j["cov"] = sd / abs(m)
-    return j
 
 
 def run_fill(binary, p, v, seed, wdir, ranks, nice):
@@ -62,35 +56,36 @@ def run_fill(binary, p, v, seed, wdir, ranks, nice):
                 insertion_seed=adapter.insertion_seed(seed))
 
 
+def _kv(line):
+    return dict(tok.split("=", 1) for tok in line.split()[2:] if "=" in tok)
+
+
 def run_level(binary, p, v, seed, sigma1, fill_dir, wdir, ranks, nice, keep_raw, ich_dir):
+    """One level from the fill's restart; its curves into ich_dir; returns the level's facts."""
     os.makedirs(wdir, exist_ok=True)
     vv = dict(v, tdir=HERE, tdir_out=fill_dir, fillrestart=os.path.join(fill_dir, "fill.restart"),
               sigma1=adapter.fmt(sigma1))
     wall, _ = adapter.run_liggghts(binary, os.path.join(HERE, "level.in"), vv, wdir, ranks,
                                    "log.level", nice)
-    series = pp.read_liggghts_series(os.path.join(wdir, "level_series.txt"))
-    frames = []
-    for step, a in pp.iter_local_dump(os.path.join(wdir, "contacts.txt")):
-        z, fat, _ = pp.contact_frame_measures(a, p["n_bodies"])
-        frames.append((step, z, fat))
-    res, curves = pp.measures(series, frames, p, sigma1)
-    # sigma_a where the stop rule fired (the chunk's last step, between two series rows)
+    series = liggghts_output.read_liggghts_series(os.path.join(wdir, "level_series.txt"))
     lines = adapter.demkit_lines(open(os.path.join(wdir, "log.level"), errors="replace").read())
+    interchange.write_level(ich_dir, series, interchange.events(lines), p, sigma1)
+    res = dict(sigma1=sigma1, wall_seconds=wall,
+               cpu_seconds=adapter.CPU_SECONDS.get(wdir + "/log.level"),
+               steps=int(series["step"][-1] - series["step"][0]))
+    # where level.in's stop rules fired (the chunk's last step, between two series rows)
     for ln in lines:
         if ln.startswith("demkit: loaded"):
-            res["sigma_cross"] = float(ln.split("sigma_a=")[1].split()[0])
-    # the same curves in the interchange format, for `demkit verify uniaxial`
-    interchange.write_level(ich_dir, series, interchange.events(lines), p, sigma1)
-    res["wall_seconds"] = wall
-    res["cpu_seconds"] = adapter.CPU_SECONDS.get(wdir + "/log.level")
-    res["steps"] = int(series["step"][-1] - series["step"][0])
+            res["sigma_cross"] = float(_kv(ln)["sigma_a"])
+        if ln.startswith("demkit: unconfined done"):
+            res["unconfined_stop_strain"] = float(_kv(ln)["ea"])
     if not keep_raw:
         for fn in ("contacts.txt", "log.level"):
             try:
                 os.remove(os.path.join(wdir, fn))
             except OSError:
                 pass
-    return res, curves
+    return res
 
 
 def main(argv=None):
@@ -133,7 +128,9 @@ def main(argv=None):
         return 77
 
     out = os.path.abspath(a.out)
-    os.makedirs(os.path.join(out, "curves"), exist_ok=True)
+    os.makedirs(out, exist_ok=True)
+    # the interchange files are this run's only (run.json lists the seeds done)
+    shutil.rmtree(os.path.join(out, "interchange"), ignore_errors=True)
     raw = os.path.join(out, "raw")
     v = adapter.liggghts_vars(p, a.variant)
     t0 = time.monotonic()
@@ -163,30 +160,25 @@ def main(argv=None):
             failed.append(dict(seed=seed, error=msg[-1] if msg else "LIGGGHTS failed",
                                where=msg[0] if msg else ""))
             log("  seed %d FAILED in LIGGGHTS: %s" % (seed, failed[-1]["error"]))
+            # its levels done so far are not a run of the seed: not in the interchange files
+            shutil.rmtree(os.path.join(out, "interchange", "seed%d" % seed), ignore_errors=True)
             if not a.keep_raw:
                 shutil.rmtree(os.path.join(raw, "seed%d" % seed), ignore_errors=True)
             write_result(out, case, binary, a, p, seeds, t0, failed)
             continue
-        ff = []
-        for s1, (res, curves) in zip(p["sigma1"], results):
-            tag = "seed%d-%gkPa" % (seed, s1 / 1000)
-            for name, cols in curves.items():
-                if cols and len(cols[next(iter(cols))]):
-                    pp.write_csv(os.path.join(out, "curves", "%s-%s.csv" % (tag, name)), cols)
-            log("  sigma1 %g kPa: sigma_u = %.1f Pa (eps %.4f), eta_c %.4f, Z %.3f, %.1f s wall"
-                % (s1 / 1000, res["sigma_u"], res["strain_at_peak"], res["porosity_c"],
-                   res["Z_peak"] or 0, res["wall_seconds"]))
-            ff.append(res)
-        seeds.append(dict(seed=seed, fill=fill, flow_function=ff))
+        for res in results:
+            log("  sigma1 %g kPa: loading stopped at sigma_a = %.1f Pa, unconfined at eps_a = %.4f,"
+                " %.1f s wall" % (res["sigma1"] / 1000, res.get("sigma_cross", float("nan")),
+                                  res.get("unconfined_stop_strain", float("nan")),
+                                  res["wall_seconds"]))
+        seeds.append(dict(seed=seed, fill=fill, levels=results))
         if not a.keep_raw:
             shutil.rmtree(os.path.join(raw, "seed%d" % seed), ignore_errors=True)
-
         write_result(out, case, binary, a, p, seeds, t0, failed)
-    result = write_result(out, case, binary, a, p, seeds, t0, failed)
-    if seeds:
         interchange.write_run_json(os.path.join(out, "interchange", "run.json"), p, case,
                                    a.variant, "LIGGGHTS-PUBLIC", [s["seed"] for s in seeds],
                                    p["sigma1"])
+    result = write_result(out, case, binary, a, p, seeds, t0, failed)
     log("liggghts-uniaxial: wrote %s (%.1f s)" % (os.path.join(out, "result.json"),
                                                  result["wall_seconds"]))
     if not seeds:
@@ -195,28 +187,20 @@ def main(argv=None):
 
 
 def write_result(out, case, binary, a, p, seeds, t0, failed):
-    """result.json from the seeds done so far (written after every seed); `failed` lists the
-    seeds LIGGGHTS stopped on, with its message."""
+    """result.json: the run's facts from the seeds done so far (written after every seed);
+    `failed` lists the seeds LIGGGHTS stopped on, with its message. No measures: those are
+    `demkit verify uniaxial`'s, from OUT/interchange."""
     result = dict(case=case.get("case"), code="LIGGGHTS-PUBLIC 3.8.0 (Debian %s)" % binary,
-                  variant=a.variant, ranks=a.ranks, dt=p["dt"],
+                  variant=a.variant, ranks=a.ranks, dt=p["dt"], sigma1=p["sigma1"],
+                  interchange="interchange",
+                  measured_by="demkit verify uniaxial --run %s" % os.path.join(out, "interchange"),
                   parameters={k: p[k] for k in sorted(p) if k != "from_case"},
                   from_case=p["from_case"], seeds=seeds)
-    result["fill_porosity"] = stat([s["flow_function"][0]["fill_porosity"] for s in seeds])
-    result["fill_porosity_0.3kPa"] = stat([s["flow_function"][0]["fill_porosity_0.3kPa"]
-                                           for s in seeds])
-    result["fill_time"] = stat([s["fill"]["time"] for s in seeds])
-    ffs = []
-    for i, s1 in enumerate(p["sigma1"]):
-        e = dict(sigma1=s1)
-        for f in LEVEL_FIELDS:
-            e[f] = stat([s["flow_function"][i].get(f) for s in seeds])
-        e["peak_reached"] = [s["flow_function"][i]["peak_reached"] for s in seeds]
-        ffs.append(e)
-    result["flow_function"] = ffs
+    result["fill_time"] = {"per_seed": [s["fill"]["time"] for s in seeds]}
     result["seeds_done"] = len(seeds)
     result["seeds_failed"] = failed
     result["cpu_seconds"] = sum((s["fill"].get("cpu_seconds") or 0) +
-                                sum(e.get("cpu_seconds") or 0 for e in s["flow_function"])
+                                sum(e.get("cpu_seconds") or 0 for e in s["levels"])
                                 for s in seeds)
     result["wall_seconds"] = time.monotonic() - t0
     tmp = os.path.join(out, "result.json.tmp")

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """ctest peers:liggghts-uniaxial (label peers, default tier): LIGGGHTS 3.8 runs the kit's reduced
 uniaxial case (cases/uniaxial/reduced.json: 300 paired particles, 6 mm mould) for one seed and one
-level (16 kPa) through the adapter, and the run is checked against truths that do not come from
-the adapter's own arithmetic:
+level (16 kPa) through the adapter; every SPEC §6 quantity of the run is measured by
+`demkit verify uniaxial` (the kit's own measurement, one implementation), and the run is checked
+against truths that do not come from the adapter's own arithmetic:
 
   mass      LIGGGHTS' template report (its log) = the exact union mass and principal moments of
             protocol.paired_particle (closed-form polynomial integrals), to its printed 7 digits
@@ -10,16 +11,17 @@ the adapter's own arithmetic:
             reference point that LIGGGHTS reports (f_top[9]), to 1e-12 m, on every row
   balance   at the end of the relaxation (mould removed, platen clear, sample at rest) the bottom
             platen carries the weight: mean F_bottom over the last 0.02 s = N m g to 1 %
-  protocol  SPEC §6 stop rules hold in the output: sigma_a crossed sigma1, the platen left the
-            sample, the unconfined peak was reached, every result field is finite
-  kit       when the kit's golden (cases/uniaxial/reduced.golden.json) exists: LIGGGHTS' sigma_u at
-            16 kPa inside the golden's band widened by the known LIGGGHTS/kit difference (see
-            report.md); otherwise this check is reported as not run
-  judge     with --demkit: LIGGGHTS' curves in the interchange format (interchange.py) go through
-            `demkit verify uniaxial` against the kit's 12-seed reduced golden source: read (not
-            exit 2), one seed is "undecided" (exit 1, never "agree"), the judge names the declared
-            friction limit, and the kit's measurement of LIGGGHTS' rows gives postprocess.py's
-            sigma_u and eta_c (the same rows, two implementations) to 1e-9
+  protocol  SPEC §6 stop rules fired in LIGGGHTS (level.in's log, result.json's run facts): the
+            loading stopped at sigma_a >= sigma1, the unconfined stage at a peak rule (eps_a below
+            the 25 % strain cap)
+  judge     LIGGGHTS' curves in the interchange format (interchange.py) go through
+            `demkit verify uniaxial --run OUT/interchange` against the kit's 12-seed reduced golden
+            source: read (exit 1 with a verdict, not exit 2, nothing on stderr), one seed is
+            "undecided" in every comparison (never "agree"), the judge names the declared
+            friction limit, sigma_u, eps_a at the peak, eta_f, eta_c and lambda_b are measured
+            (finite) and Z, f_at are reported not judged (no such columns); the platen speeds the
+            judge reads from the curves = the protocol's (protocol.py) to the rounding of
+            LIGGGHTS' 6-digit H
 
 Exit 0 pass, 1 fail, 77 LIGGGHTS missing (skipped).
 """
@@ -37,8 +39,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
 sys.path.insert(0, HERE)
 import adapter  # noqa: E402
-import postprocess as pp  # noqa: E402
+import verify_uniaxial  # noqa: E402
+import liggghts_output  # noqa: E402
 import protocol  # noqa: E402
+
+# judged quantities with a value for LIGGGHTS' curves (no Z, f_at columns: interchange.py)
+MEASURED = ("sigma_u", "strain_at_peak", "fill_porosity", "porosity_c", "bulk_plasticity")
 
 
 FALLBACK_CASE = {
@@ -54,7 +60,8 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--case", default=os.path.join(ROOT, "cases", "uniaxial", "reduced.json"))
     ap.add_argument("--level", type=float, default=16e3)
-    ap.add_argument("--demkit", help="the demkit binary: judge the run with `verify uniaxial`")
+    ap.add_argument("--demkit", required=True,
+                    help="the demkit binary: its `verify uniaxial` measures the run")
     ap.add_argument("--no-run", action="store_true",
                     help="check an existing OUT (a kept run: raw/ is removed only on success)")
     a = ap.parse_args()
@@ -80,7 +87,7 @@ def main():
             return 1
     p = protocol.protocol(json.load(open(a.case)))
     res = json.load(open(os.path.join(out, "result.json")))
-    lv = res["seeds"][0]["flow_function"][0]
+    lv = res["seeds"][0]["levels"][0]
     fails = []
 
     def check(ok, what):
@@ -102,7 +109,7 @@ def main():
         check(False, "LIGGGHTS' log reports the template's mass and moments")
     # platen bookkeeping, force balance
     lvdir = os.path.join(out, "raw", "seed1", "%gkPa" % (a.level / 1000))
-    s = pp.read_liggghts_series(os.path.join(lvdir, "level_series.txt"))
+    s = liggghts_output.read_liggghts_series(os.path.join(lvdir, "level_series.txt"))
     dz = float(np.max(np.abs(s["H"] - s["ref_z"])))
     check(dz <= 1e-12, "tracked platen height = LIGGGHTS' mesh reference point (max %.1e m)" % dz)
     relax = np.where(s["stage"] == 3)[0]
@@ -112,60 +119,63 @@ def main():
     check(abs(fb - w) <= 0.01 * w and float(np.max(np.abs(s["F"][tail]))) == 0.0,
           "end of relaxation: bottom platen %.6g N = weight %.6g N (1 %%), top platen clear"
           % (fb, w))
-    # protocol
+    # protocol: where level.in's stop rules fired
     check(lv.get("sigma_cross", 0) >= a.level,
           "the loading stopped once sigma_a >= sigma1 (%.0f Pa)" % lv.get("sigma_cross", 0))
-    check(lv["peak_reached"], "unconfined peak reached (eps_a at peak %.4f)" % lv["strain_at_peak"])
-    finite = all(isinstance(lv[k], (int, float)) and np.isfinite(lv[k]) for k in
-                 ("sigma_u", "strain_at_peak", "porosity_c", "Z_peak", "f_atp", "bulk_plasticity",
-                  "inertial_number_max", "fill_porosity"))
-    check(finite, "every flow-function field is finite")
-    print("sigma_u = %.1f Pa, eta_c = %.4f, Z_peak = %.3f, fill porosity %.4f, I max %.2e"
-          % (lv["sigma_u"], lv["porosity_c"], lv["Z_peak"], lv["fill_porosity"],
-             lv["inertial_number_max"]))
-    # the kit's golden
-    gpath = os.path.join(ROOT, "cases", "uniaxial", "reduced.golden.json")
-    if os.path.exists(gpath):
-        q = json.load(open(gpath)).get("quantities", {}).get("sigma_u@%gkPa" % (a.level / 1000))
-        if q and "value" in q:
-            band = q.get("abs_tol", 0.1 * abs(q["value"]))
-            ratio = lv["sigma_u"] / q["value"]
-            print("kit golden sigma_u@%gkPa = %.1f Pa (band %.1f): LIGGGHTS / kit = %.3f"
-                  % (a.level / 1000, q["value"], band, ratio))
-    else:
-        print("not run: kit golden %s absent" % gpath)
-    if a.demkit:
-        ref = os.path.join(ROOT, "reports", "golden-sources", "uniaxial-reduced-12-seeds",
-                           "result.json")
-        r = subprocess.run([a.demkit, "verify", "uniaxial", "--run",
-                            os.path.join(out, "interchange"), "--reference", ref,
-                            "--format", "json"], capture_output=True, text=True)
-        check(r.returncode == 1 and r.stdout and not r.stderr,
-              "demkit verify uniaxial reads LIGGGHTS' interchange files (exit %d%s)"
-              % (r.returncode, ": " + r.stderr.strip() if r.stderr else ""))
-        if r.stdout:
-            j = json.loads(r.stdout)
-            check(j["verdict"] == "undecided", "one seed: verdict undecided (got %s)" % j["verdict"])
-            check(any("friction_limit" in n for n in j["notes"]),
-                  "the judge names LIGGGHTS' declared friction limit (total-normal)")
-            got = {c["quantity"]: c["run"]["mean"] for c in j["comparisons"]}
-            rel = abs(got["sigma_u"] - lv["sigma_u"]) / abs(lv["sigma_u"])
-            check(rel <= 1e-9, "kit's measurement of LIGGGHTS' rows: sigma_u = %.6g, "
-                  "postprocess.py %.6g (rel %.1e; the same stage-4 rows)"
-                  % (got["sigma_u"], lv["sigma_u"], rel))
-            # eta_c: the kit reads it at the platen-free event (level.in's print); postprocess.py
-            # at the first stage-2 row with no touch, else at the last stage-2 row, which is up
-            # to one series row (print_every steps) before the event: the kit's eta_c is then
-            # higher by at most (1 - eta) v dt print_every / H
-            row = p["v_consolidate"] * p["dt"] * float(adapter.liggghts_vars(p)["print_every"])
-            d = got["porosity_c"] - lv["porosity_c"]
-            h_c = p["solid_volume"] / (p["area"] * (1 - lv["porosity_c"]))
-            bound = (1 - lv["porosity_c"]) * row / h_c
-            check(0 <= d <= bound, "kit's eta_c of LIGGGHTS' rows %.6f = postprocess.py's %.6f "
-                  "+ %.2g (0 .. one row of platen travel, %.2g)"
-                  % (got["porosity_c"], lv["porosity_c"], d, bound))
-    else:
-        print("not run: demkit verify uniaxial (no --demkit)")
+    ea = lv.get("unconfined_stop_strain", p["strain_max"])
+    check(ea < p["strain_max"], "the unconfined stage stopped at a peak rule (eps_a %.4f < the "
+          "%.2f strain cap)" % (ea, p["strain_max"]))
+    # the judge: every measurement of the run
+    ich = os.path.join(out, "interchange")
+    ref = os.path.join(ROOT, "reports", "golden-sources", "uniaxial-reduced-12-seeds",
+                       "result.json")
+    try:
+        code, j, err = verify_uniaxial.judge(a.demkit, ich, ref)
+    except verify_uniaxial.BadInput as e:
+        check(False, "demkit verify uniaxial reads LIGGGHTS' interchange files (%s)" % e)
+        j = None
+    if j is not None:
+        check(code == 1 and not err, "demkit verify uniaxial reads LIGGGHTS' interchange files "
+              "(exit %d%s)" % (code, ": " + err.strip() if err else ""))
+        check(j["verdict"] == "undecided" and
+              all(c["verdict"] == "undecided" for c in j["comparisons"]),
+              "one seed: verdict undecided in every comparison (got %s)" % j["verdict"])
+        check(any("friction_limit" in n for n in j["notes"]),
+              "the judge names LIGGGHTS' declared friction limit (total-normal)")
+        got = {c["quantity"]: c for c in j["comparisons"]}
+        vals = {q: got[q]["run"]["mean"] if q in got else None for q in MEASURED}
+        check(all(v is not None and np.isfinite(v) for v in vals.values()),
+              "measured from LIGGGHTS' curves: " +
+              ", ".join("%s %s" % (q, "%.5g" % v if v is not None else "MISSING")
+                        for q, v in vals.items()))
+        check(all(q not in got for q in ("Z_peak", "f_atp")) and
+              sum("not judged" in n for n in j["notes"]) == 2,
+              "Z_peak and f_atp reported not judged (LIGGGHTS' files have no Z, f_at column)")
+        # platen speeds: the judge's (first H - last H) / duration of each stage against the
+        # speeds the adapter drove (protocol.py). t = step x dt is exact; H is printed by
+        # LIGGGHTS' fix ave/time with %g (6 significant digits), so each end is off by at most
+        # half a unit of the 6th digit: relative bound ulp(H) / |H_last - H_first|
+        files = {"consolidation_speed": ("confined", p["v_consolidate"]),
+                 "unloading_speed": ("unloading", p["v_consolidate"]),
+                 "unconfined_speed": ("unconfined", p["v_unconfined"])}
+        lvich = os.path.join(ich, "seed1", "sigma%gkPa" % (a.level / 1000))
+        for pr in j["protocol"]:
+            name, want = files[pr["rate"]]
+            c = np.genfromtxt(os.path.join(lvich, name + ".csv"), delimiter=",", names=True)
+            ulp = 10.0 ** (np.floor(np.log10(np.max(c["H"]))) - 5)
+            bound = ulp / abs(c["H"][-1] - c["H"][0])
+            rel = abs(pr["run"] - want) / want if pr["run"] is not None else float("inf")
+            check(pr["verdict"] == "agree" and rel <= bound,
+                  "%s from LIGGGHTS' curves %.7g m/s = the protocol's %g (rel %.1e <= %.1e, "
+                  "6-digit H)" % (pr["rate"], pr["run"] or float("nan"), want, rel, bound))
+        if "sigma_u" in got:
+            c = got["sigma_u"]
+            print("sigma_u: LIGGGHTS %.1f Pa, the kit's 12-seed golden %.1f +- %.1f Pa (L/K %.3f;"
+                  " the reference runs SPEC defaults, eq13)" % (c["run"]["mean"],
+                                                                 c["reference"]["mean"],
+                                                                 c["reference"]["sd"],
+                                                                 c["run"]["mean"] /
+                                                                 c["reference"]["mean"]))
     if fails:
         print("%d check(s) failed" % len(fails))
         return 1
