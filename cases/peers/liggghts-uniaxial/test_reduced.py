@@ -18,10 +18,10 @@ against truths that do not come from the adapter's own arithmetic:
             `demkit verify uniaxial --run OUT/interchange` against the kit's 12-seed reduced golden
             source: read (exit 1 with a verdict, not exit 2, nothing on stderr), one seed is
             "undecided" in every comparison (never "agree"), the judge names the declared
-            friction limit, sigma_u, eps_a at the peak, eta_f, eta_c and lambda_b are measured
-            (finite) and Z, f_at are reported not judged (no such columns); the platen speeds the
-            judge reads from the curves = the protocol's (protocol.py) to the rounding of
-            LIGGGHTS' 6-digit H
+            friction limit and kt = k1 (against the golden's eq13 and 2/7 k1), sigma_u, eps_a
+            at the peak, eta_f, eta_c and lambda_b are measured (finite) and Z, f_at are
+            reported not judged (no such columns); the platen speeds the judge reads from the
+            curves = the protocol's (protocol.py) to the rounding of LIGGGHTS' 6-digit H
 
 Exit 0 pass, 1 fail, 77 LIGGGHTS missing (skipped).
 """
@@ -140,8 +140,10 @@ def main():
         check(j["verdict"] == "undecided" and
               all(c["verdict"] == "undecided" for c in j["comparisons"]),
               "one seed: verdict undecided in every comparison (got %s)" % j["verdict"])
-        check(any("friction_limit" in n for n in j["notes"]),
-              "the judge names LIGGGHTS' declared friction limit (total-normal)")
+        check(any("friction_limit" in n for n in j["notes"]) and
+              any(n.startswith("law.kt: the run declares %g" % p["k1"]) for n in j["notes"]),
+              "the judge names LIGGGHTS' declared friction limit (total-normal) and kt = k1 "
+              "(edinburgh: kt = kn; README.md, difference 2)")
         got = {c["quantity"]: c for c in j["comparisons"]}
         vals = {q: got[q]["run"]["mean"] if q in got else None for q in MEASURED}
         check(all(v is not None and np.isfinite(v) for v in vals.values()),
