@@ -6,6 +6,7 @@ add_library(demkit_cases STATIC
   lib/oblique_truth.cpp lib/scene_golden.cpp
   lib/uniaxial_case.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp
   bulk/bulk_run.cpp bulk/bulk_measure.cpp bulk/welch.cpp bulk/bulk_judge.cpp
+  bulk/bulk_variants.cpp bulk/bulk_diagnose.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp)
 # build_id.cpp: the commit of the build (cases/lib/build_id.hpp), rewritten at every build only
 # when it changes.

@@ -60,15 +60,14 @@ int check(const std::vector<std::string>& files) {
   return all ? 0 : 1;
 }
 
-// --jobs and --quiet, for a subcommand that may run uniaxial cases.
+}  // namespace
+
 void add_uniaxial_options(CLI::App* sub) {
   sub->add_option("--jobs", cases::uniaxial_settings().jobs,
                   "uniaxial cases: processes at a time (default: cores)");
   sub->add_flag("--quiet", cases::uniaxial_settings().quiet,
                 "uniaxial cases: no progress on stderr");
 }
-
-}  // namespace
 
 void add_case_commands(CLI::App& app, Action& action) {
   static std::vector<std::string> files;

@@ -7,11 +7,16 @@
 // demkit verify plugin    LIB.so --params P.json --replay PATH.csv [--trace-out FILE] ...
 //                         (both plugin forms also take --require-branches)
 // demkit verify path      --print [--params P.json] [--delta-scale D]   (the standard path CSV)
-// demkit verify uniaxial  --run DIR --reference DIR|RESULT.json [--format text|json]
+// demkit verify uniaxial  --run DIR --reference DIR|RESULT.json|CASE.json [--format text|json]
+//                         [--diagnose [--variant KEY=VALUE]...] [--seeds LIST] [--out DIR]
+//                         [--jobs N] [--quiet]
 //                         (another code's uniaxial run, interchange format; exit 1 also when
-//                         undecided)
+//                         undecided; --diagnose does not change the exit code)
 // Judge another implementation against the oracles (docs/validating-your-code.md).
 // Exit 0 pass, 1 fail, 2 bad input (one stderr line, nothing on stdout, no file written).
+#include <stdlib.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +24,9 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "cases/bulk/bulk_diagnose.hpp"
 #include "cases/bulk/bulk_judge.hpp"
 #include "cli/commands.hpp"
 #include "input/input_error.hpp"
@@ -39,7 +46,9 @@ namespace {
 
 struct VerifyArgs {
   std::string params, trace, format = "text", lib, replay, trace_out, counterexample;
-  std::string run, reference;
+  std::string run, reference, seeds, out;
+  std::vector<std::string> variants;
+  bool diagnose = false;
   double rtol = verify::Tolerance{}.rtol, atol = verify::Tolerance{}.atol_rel;
   double v0 = NAN, restitution = NAN, contact_time = NAN, max_overlap = NAN, dt = NAN;
   double delta_scale = NAN;
@@ -227,35 +236,168 @@ int run_path() {
   return 0;
 }
 
-// The other code's run (interchange format) against a kit result.json or another run, both
-// measured by the kit's measurement; exit 0 agree, 1 deviate or undecided.
+// --seeds "13,14,15": distinct non-negative integers.
+std::vector<std::uint64_t> seed_list(const std::string& text) {
+  std::vector<std::uint64_t> v;
+  std::size_t at = 0;
+  const std::string rule = "--seeds: must be a comma-separated list of distinct non-negative "
+                           "integers (got '" +
+                           text + "')";
+  while (at <= text.size()) {
+    const std::size_t end = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, end - at);
+    if (item.empty() || item.size() > 18 ||
+        item.find_first_not_of("0123456789") != std::string::npos)
+      throw input::InputError(rule);
+    const std::uint64_t x = std::stoull(item);
+    if (std::find(v.begin(), v.end(), x) != v.end()) throw input::InputError(rule);
+    v.push_back(x);
+    at = end + 1;
+  }
+  return v;
+}
+
+// A folder the kit runs' outputs go to: created when missing (its parent must exist).
+void check_output_dir(const std::string& path, const char* option) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path p = fs::absolute(path, ec);
+  const std::string cannot = std::string(option) + ": cannot write " + path + ": ";
+  if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+    throw input::InputError(cannot + "not a folder");
+  if (!fs::exists(p, ec) && !fs::is_directory(p.parent_path(), ec))
+    throw input::InputError(cannot + "the folder " + p.parent_path().string() +
+                            " does not exist (create it first)");
+}
+
+// A temporary folder removed at the end (the kit runs' case files when --out is not given).
+struct TempDir {
+  std::string path;
+  TempDir() {
+    std::string t = (std::filesystem::temp_directory_path() / "demkit-diagnose-XXXXXX").string();
+    if (!mkdtemp(t.data())) throw std::runtime_error("cannot create a temporary folder");
+    path = t;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+// The other code's run (interchange format) against a kit result.json, a kit case it runs, or
+// another run, all measured by the kit's measurement; exit 0 agree, 1 deviate or undecided.
+// --diagnose: where it deviates, the kit case in the run's declared variants (information: the
+// exit code stays the reference comparison's).
 int run_uniaxial() {
   namespace bk = cases::bulk;
   namespace fs = std::filesystem;
-  const bk::BulkRun run = bk::read_bulk_run(args().run);
-  const std::string& ref = args().reference;
+  const auto& a = args();
+  const bk::BulkRun run = bk::read_bulk_run(a.run);
+  const std::string& ref = a.reference;
   std::error_code ec;
-  bk::Side theirs, ours;
+  enum { other_run, result_file, case_file } kind = result_file;
+  std::string file = ref;
+  nlohmann::json ref_json;
   if (fs::is_directory(ref, ec) && fs::exists(fs::path(ref) / "run.json")) {
-    const bk::BulkRun other = bk::read_bulk_run(ref);
-    ours = bk::side_from_run(other, bk::MeasureSettings{});
-    theirs = bk::side_from_run(run, bk::MeasureSettings{});
+    kind = other_run;
   } else {
-    const std::string file =
-        fs::is_directory(ref, ec) ? (fs::path(ref) / "result.json").string() : ref;
+    if (fs::is_directory(ref, ec)) file = (fs::path(ref) / "result.json").string();
     if (!fs::exists(file, ec))
       throw input::InputError("--reference: " + file +
-                              ": missing (a kit result.json, or a folder with run.json or "
-                              "result.json)");
-    const nlohmann::json result = input::load_json_file(file);
-    ours = bk::side_from_result(result, file);
-    theirs = bk::side_from_run(run, bk::settings_from_result(result));
+                              ": missing (a kit result.json, a kit case file, or a folder with "
+                              "run.json or result.json)");
+    ref_json = input::load_json_file(file);
+    if (ref_json.is_object() && ref_json.contains("kind")) kind = case_file;
+  }
+  const bool diagnose = a.diagnose;
+  if (diagnose && kind == other_run)
+    throw input::InputError("--diagnose: --reference " + ref +
+                            " is a run in the interchange format, not a kit case: the kit has "
+                            "nothing to run the variants from (give a kit case file or a kit "
+                            "result.json)");
+  const bool kit_runs = diagnose || kind == case_file;
+  require(a.variants.empty() || diagnose, "--variant: needs --diagnose");
+  require(a.seeds.empty() || kit_runs,
+          "--seeds: only for kit runs (--diagnose, or a --reference case file)");
+  require(a.out.empty() || kit_runs,
+          "--out: only for kit runs (--diagnose, or a --reference case file)");
+  if (!kit_runs) {
+    bk::Side theirs, ours;
+    if (kind == other_run) {
+      ours = bk::side_from_run(bk::read_bulk_run(ref), bk::MeasureSettings{});
+      theirs = bk::side_from_run(run, bk::MeasureSettings{});
+    } else {
+      ours = bk::side_from_result(ref_json, file);
+      theirs = bk::side_from_run(run, bk::settings_from_result(ref_json));
+    }
+    const bk::Judgement j = bk::judge(theirs, ours);
+    if (a.format == "json")
+      std::cout << bk::judgement_json(j).dump(1) << "\n";
+    else
+      std::cout << bk::judgement_text(j);
+    return j.verdict == "agree" ? 0 : 1;
+  }
+
+  // Kit runs: every case file written and checked before anything runs.
+  const bk::ReferenceCase rc = kind == case_file ? bk::reference_case_from_file(file)
+                                                 : bk::reference_case_from_result(ref_json, file);
+  const std::vector<std::uint64_t> seeds = a.seeds.empty() ? run.seeds : seed_list(a.seeds);
+  bk::Diagnosis d;
+  d.seeds = seeds;
+  d.sigma1 = run.sigma1;
+  d.reference_case = rc.id + " (" + rc.source + ")";
+  if (diagnose) {
+    d.differences = bk::declared_differences(run.law, rc.law);
+    for (const auto& v : a.variants)
+      d.differences.push_back(bk::parse_variant(v, rc.law));
+  }
+  if (!a.out.empty()) check_output_dir(a.out, "--out");
+  std::optional<TempDir> tmp;
+  if (a.out.empty()) tmp.emplace();
+  const std::string dir = a.out.empty() ? tmp->path : a.out;
+  if (!a.out.empty()) fs::create_directories(dir);
+  d.out = a.out;
+  std::vector<bk::KitRun> runs =
+      bk::plan_kit_runs(rc, diagnose ? bk::variants_of(d.differences) : std::vector<bk::Variant>{},
+                        kind == case_file, dir, !a.out.empty(), seeds, run.sigma1);
+  auto label = [](const bk::KitRun& k) {
+    return k.out.empty() ? "kit run " + k.variant.name : k.out + "/result.json";
+  };
+  bk::Side theirs, ours;
+  if (kind == case_file) {
+    bk::KitRun& r = runs.front();
+    bk::run_kit_case(r, false);  // the reference itself: its failure is the command's
+    ours = bk::side_from_result(r.result, label(r));
+    theirs = bk::side_from_run(run, bk::settings_from_result(r.result));
+    runs.erase(runs.begin());
+  } else {
+    ours = bk::side_from_result(ref_json, file);
+    theirs = bk::side_from_run(run, bk::settings_from_result(ref_json));
   }
   const bk::Judgement j = bk::judge(theirs, ours);
-  if (args().format == "json")
-    std::cout << bk::judgement_json(j).dump(1) << "\n";
-  else
-    std::cout << bk::judgement_text(j);
+  if (diagnose) {
+    d.deviating = bk::deviating(j);
+    if (d.deviating.empty()) {
+      for (const auto& k : runs)  // planned, never run: only their case files
+        fs::remove_all(fs::path(k.case_file).parent_path(), ec);
+      runs.clear();
+    }
+    for (auto& k : runs) {
+      bk::run_kit_case(k, true);
+      if (k.ran) k.j = bk::judge(theirs, bk::side_from_result(k.result, label(k)));
+    }
+    d.runs = std::move(runs);
+    bk::conclude(d);
+  }
+  if (a.format == "json") {
+    nlohmann::json out = bk::judgement_json(j);
+    if (diagnose) out["diagnosis"] = bk::diagnosis_json(d);
+    std::cout << out.dump(1) << "\n";
+  } else {
+    std::cout << bk::judgement_text(j) << (diagnose ? bk::diagnosis_text(d, j) : "");
+  }
   return j.verdict == "agree" ? 0 : 1;
 }
 
@@ -327,10 +469,20 @@ void add_verify_commands(CLI::App& app, Action& action) {
   uni->add_option("--run", a.run, "folder of the run: run.json + seed<S>/sigma<K>kPa/*.csv")
       ->required();
   uni->add_option("--reference", a.reference,
-                  "a kit result.json (or its folder), or another run's folder")
+                  "a kit result.json (or its folder), a kit uniaxial case file (the kit runs "
+                  "it), or another run's folder")
       ->required();
   uni->add_option("--format", a.format, "text (default) or json")
       ->check(CLI::IsMember({"text", "json"}));
+  uni->add_flag("--diagnose", a.diagnose,
+                "where the verdict is deviate: run the kit case in the run's declared variants "
+                "and say which removes the deviation");
+  uni->add_option("--variant", a.variants,
+                  "with --diagnose: a variant to try besides the declared ones, KEY=VALUE (SPEC "
+                  "§9 law key; repeatable)");
+  uni->add_option("--seeds", a.seeds, "kit runs: seeds, comma-separated (default: the run's)");
+  uni->add_option("--out", a.out, "kit runs: keep their cases and outputs in DIR/<variant>/");
+  add_uniaxial_options(uni);
   uni->callback([&action] { action = run_uniaxial; });
 }
 

@@ -17,5 +17,7 @@ void add_case_commands(CLI::App& app, Action& action);
 void add_verify_commands(CLI::App& app, Action& action);
 void add_bench_commands(CLI::App& app, Action& action);
 void add_uniaxial_commands(CLI::App& app, Action& action);
+// --jobs and --quiet, for a subcommand that may run uniaxial cases (cases::uniaxial_settings()).
+void add_uniaxial_options(CLI::App* sub);
 
 }  // namespace demkit::cli
