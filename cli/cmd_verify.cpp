@@ -357,11 +357,18 @@ int run_uniaxial() {
   std::optional<TempDir> tmp;
   if (a.out.empty()) tmp.emplace();
   const std::string dir = a.out.empty() ? tmp->path : a.out;
+  const bool made_out = !a.out.empty() && !fs::exists(a.out, ec);
   if (!a.out.empty()) fs::create_directories(dir);
   d.out = a.out;
-  std::vector<bk::KitRun> runs =
-      bk::plan_kit_runs(rc, diagnose ? bk::variants_of(d.differences) : std::vector<bk::Variant>{},
-                        kind == case_file, dir, !a.out.empty(), seeds, run.sigma1);
+  std::vector<bk::KitRun> runs;
+  try {
+    runs = bk::plan_kit_runs(rc,
+                             diagnose ? bk::variants_of(d.differences) : std::vector<bk::Variant>{},
+                             kind == case_file, dir, !a.out.empty(), seeds, run.sigma1);
+  } catch (const input::InputError&) {  // a case the kit refuses: nothing left behind
+    if (made_out) fs::remove_all(a.out, ec);
+    throw;
+  }
   auto label = [](const bk::KitRun& k) {
     return k.out.empty() ? "kit run " + k.variant.name : k.out + "/result.json";
   };

@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""ctest verify:bulk-diagnose: `demkit verify uniaxial --diagnose` (issue 24 item 3) against the
+12-seed reduced golden source (SPEC defaults, friction_limit eq13; its case.json beside it):
+
+  total-normal-seeds-13-15      the kit's curves run with friction_limit total-normal, declared so
+                                in run.json: deviate (eta_f, eta_c, Z), exit 1 (the diagnosis does
+                                not change it); one kit run, friction_limit=total-normal, at the
+                                run's seeds 13-15 and 16 kPa (about 20 CPU-s), removes every
+                                deviation: removed_by names it, the run agrees with it, and its
+                                eta_c is the run's own (same seeds, same code) to 1e-4
+  the same curves, undeclared   run.json without friction_limit: deviate, no declared difference,
+                                no kit run, "no declared variant"
+  kit-seeds-13-15 + --variant   agree, exit 0: nothing to diagnose, the planned variant not run
+                                and nothing left below --out
+  against the variant's --out   the folder (case.json + result.json) is itself a reference: the
+                                total-normal curves agree with it, text output
+
+Usage: diagnose_test.py DEMKIT WORK
+"""
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, "..", "..", ".."))
+REF = os.path.join(ROOT, "reports", "golden-sources", "uniaxial-reduced-12-seeds")
+fails = []
+
+
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what)
+    if not ok:
+        fails.append(what)
+
+
+def judge(demkit, run, ref, *extra, fmt="json"):
+    p = subprocess.run([demkit, "verify", "uniaxial", "--run", run, "--reference", ref,
+                        "--format", fmt, "--quiet", "--jobs", "2", *extra],
+                       capture_output=True, text=True)
+    if fmt == "json":
+        return p.returncode, (json.loads(p.stdout) if p.stdout else None), p.stderr
+    return p.returncode, p.stdout, p.stderr
+
+
+def row(judgement, quantity):
+    return next(c for c in judgement["comparisons"] if c["quantity"] == quantity)
+
+
+def main():
+    demkit, work = sys.argv[1], sys.argv[2]
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    tn = os.path.join(HERE, "total-normal-seeds-13-15")
+
+    # 1. the declared variant found and run
+    out = os.path.join(work, "diag")
+    rc, j, err = judge(demkit, tn, REF, "--diagnose", "--out", out)
+    check(rc == 1 and j and j["verdict"] == "deviate",
+          "total-normal: deviate, exit 1 with --diagnose (got %d %s)" % (rc, err.strip()[-300:]))
+    d = j["diagnosis"]
+    check([(x["key"], x["run"], x["reference"]) for x in d["differences"]] ==
+          [("friction_limit", "total-normal", "eq13")],
+          "total-normal: the one declared difference is friction_limit (got %s)" % d["differences"])
+    check(set(d["deviating"]) >= {"fill_porosity@16kPa", "porosity_c@16kPa", "Z_peak@16kPa"},
+          "total-normal: eta_f, eta_c, Z deviate against the reference (got %s)" % d["deviating"])
+    check(d["kit_runs"]["seeds"] == [13, 14, 15] and d["kit_runs"]["sigma1"] == [16000.0],
+          "total-normal: the kit runs use the run's seeds and level")
+    v = d["variants"]
+    check(len(v) == 1 and v[0]["name"] == "friction_limit=total-normal" and v[0]["ran"],
+          "total-normal: one variant run, friction_limit=total-normal (got %s)"
+          % [(x["name"], x["error"]) for x in v])
+    check(d["removed_by"] == "friction_limit=total-normal" and
+          sorted(v[0]["removes"]) == sorted(d["deviating"]) and v[0]["not_removed"] == [] and
+          v[0]["verdict"] == "agree",
+          "total-normal: friction_limit=total-normal removes every deviation (got %s)"
+          % d["conclusion"])
+    check(d["conclusion"].startswith("the deviation of ") and
+          "is removed by friction_limit=total-normal" in d["conclusion"],
+          "total-normal: the conclusion names the variant (%s)" % d["conclusion"])
+    # the same seeds through the same code: eta_c (read where the platen leaves the sample, the
+    # unloading's last row, kept by the thinning) is the run's own up to the 9 printed digits of
+    # H; 1e-4 is 1/50 of the reference's seed sd (0.0047) and 1/200 of what the variant moves
+    # (-0.022), so an eq13 run (or any other physics) cannot pass it
+    diff = row(v[0]["judgement"], "porosity_c")["difference"]
+    check(abs(diff) < 1e-4, "total-normal: the variant's eta_c is the run's (difference %.3g)" % diff)
+    case = json.load(open(os.path.join(out, "friction_limit=total-normal", "case.json")))
+    check(case["material"]["friction_limit"] == "total-normal" and case["seeds"] == [13, 14, 15]
+          and case["sigma1"] == [16000.0] and case["material"]["kt"] == 1000 * 2 / 7,
+          "total-normal: the variant's case.json switches friction_limit only (kt explicit)")
+    check(os.path.exists(os.path.join(out, "friction_limit=total-normal", "result.json")),
+          "total-normal: the variant's result.json kept below --out")
+
+    # 2. a run that declares no difference
+    und = os.path.join(work, "undeclared")
+    shutil.copytree(tn, und)
+    meta = json.load(open(os.path.join(und, "run.json")))
+    del meta["law"]["friction_limit"]
+    json.dump(meta, open(os.path.join(und, "run.json"), "w"), indent=1)
+    rc, j, err = judge(demkit, und, REF, "--diagnose")
+    d = j and j["diagnosis"]
+    check(rc == 1 and j["verdict"] == "deviate" and d["differences"] == [] and
+          d["variants"] == [] and d["removed_by"] is None and
+          d["conclusion"].startswith("no declared variant"),
+          "undeclared: deviate, no declared difference, no kit run, 'no declared variant' (got %d %s)"
+          % (rc, d and d["conclusion"]))
+    rc, text, err = judge(demkit, und, REF, "--diagnose", fmt="text")
+    check(rc == 1 and "declared differences: none" in text and
+          "conclusion: no declared variant" in text, "undeclared: the text says so")
+
+    # 3. nothing deviates: nothing run, nothing left
+    agree = os.path.join(work, "agree")
+    rc, j, err = judge(demkit, os.path.join(HERE, "kit-seeds-13-15"), REF, "--diagnose",
+                       "--variant", "friction_limit=total-normal", "--out", agree)
+    d = j and j["diagnosis"]
+    check(rc == 0 and j["verdict"] == "agree" and d["variants"] == [] and
+          d["conclusion"].startswith("nothing to diagnose") and os.listdir(agree) == [],
+          "kit seeds 13-15: agree, exit 0, nothing run or left below --out (got %d %s)"
+          % (rc, d and d["conclusion"]))
+
+    # 4. the variant's folder as a reference (case.json + result.json)
+    rc, text, err = judge(demkit, tn, os.path.join(out, "friction_limit=total-normal"),
+                          "--diagnose", fmt="text")
+    check(rc == 0 and text.startswith("bulk verdict: agree") and
+          "conclusion: nothing to diagnose" in text,
+          "the variant's --out folder as a reference: agree (got %d %s)" % (rc, err.strip()))
+
+    print("%d check(s) failed" % len(fails) if fails else "all checks passed")
+    return 1 if fails else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
