@@ -24,7 +24,7 @@ add_subdirectory(hard)
 
 # cases/bulk (demkit verify uniaxial): Welch's test against GSL, the measurement of interchange
 # curves against closed forms and against the kit's own values (verify/tests/bulk/).
-add_executable(demkit_bulk_tests bulk/tests/test_bulk.cpp)
+add_executable(demkit_bulk_tests bulk/tests/test_bulk.cpp bulk/tests/test_bulk_diagnose.cpp)
 target_link_libraries(demkit_bulk_tests PRIVATE demkit_cases GSL::gsl GTest::gtest_main)
 target_compile_definitions(demkit_bulk_tests PRIVATE
   DEMKIT_BULK_DIR="${PROJECT_SOURCE_DIR}/verify/tests/bulk")
