@@ -8,7 +8,8 @@
 //                         (both plugin forms also take --require-branches)
 // demkit verify path      --print [--params P.json] [--delta-scale D]   (the standard path CSV)
 // demkit verify uniaxial  --run DIR --reference DIR|RESULT.json|CASE.json [--format text|json]
-//                         [--diagnose [--variant KEY=VALUE]...] [--seeds LIST] [--out DIR]
+//                         [--diagnose [--variant KEY=VALUE]... [--contact-verdict V.json]...]
+//                         [--seeds LIST] [--out DIR]
 //                         [--jobs N] [--quiet]
 //                         (another code's uniaxial run, interchange format; exit 1 also when
 //                         undecided; --diagnose does not change the exit code)
@@ -47,7 +48,7 @@ namespace {
 struct VerifyArgs {
   std::string params, trace, format = "text", lib, replay, trace_out, counterexample;
   std::string run, reference, seeds, out;
-  std::vector<std::string> variants;
+  std::vector<std::string> variants, contact_verdicts;
   bool diagnose = false;
   double rtol = verify::Tolerance{}.rtol, atol = verify::Tolerance{}.atol_rel;
   double v0 = NAN, restitution = NAN, contact_time = NAN, max_overlap = NAN, dt = NAN;
@@ -319,6 +320,7 @@ int run_uniaxial() {
                             "result.json)");
   const bool kit_runs = diagnose || kind == case_file;
   require(a.variants.empty() || diagnose, "--variant: needs --diagnose");
+  require(a.contact_verdicts.empty() || diagnose, "--contact-verdict: needs --diagnose");
   require(a.seeds.empty() || kit_runs,
           "--seeds: only for kit runs (--diagnose, or a --reference case file)");
   require(a.out.empty() || kit_runs,
@@ -352,6 +354,16 @@ int run_uniaxial() {
     d.differences = bk::declared_differences(run.law, rc.law);
     for (const auto& v : a.variants)
       d.differences.push_back(bk::parse_variant(v, rc.law));
+    for (const auto& f : a.contact_verdicts) {
+      const auto cv = bk::contact_variants(input::load_json_file(f), f, run.law, rc.law);
+      for (const auto& x : cv.differences) {
+        bool dup = false;  // already declared or named
+        for (const auto& y : d.differences)
+          dup = dup || (y.key == x.key && y.run == x.run);
+        if (!dup) d.differences.push_back(x);
+      }
+      d.notes.insert(d.notes.end(), cv.notes.begin(), cv.notes.end());
+    }
   }
   if (!a.out.empty()) check_output_dir(a.out, "--out");
   std::optional<TempDir> tmp;
@@ -487,6 +499,9 @@ void add_verify_commands(CLI::App& app, Action& action) {
   uni->add_option("--variant", a.variants,
                   "with --diagnose: a variant to try besides the declared ones, KEY=VALUE (SPEC "
                   "§9 law key; repeatable)");
+  uni->add_option("--contact-verdict", a.contact_verdicts,
+                  "with --diagnose: a contact-level verdict (verify trace|plugin --format json) "
+                  "whose cause gives variants to try (repeatable)");
   uni->add_option("--seeds", a.seeds, "kit runs: seeds, comma-separated (default: the run's)");
   uni->add_option("--out", a.out, "kit runs: keep their cases and outputs in DIR/<variant>/");
   add_uniaxial_options(uni);

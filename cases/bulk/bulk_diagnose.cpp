@@ -262,7 +262,7 @@ std::string diagnosis_text(const Diagnosis& d, const Judgement& reference) {
       "diagnosis: the run's declared law against the reference case " + d.reference_case + "\n";
   if (d.differences.empty()) o += "  declared differences: none\n";
   for (const auto& x : d.differences)
-    o += "  " + std::string(x.source == "run.json" ? "declared difference: " : "--variant: ") +
+    o += "  " + (x.source == "run.json" ? std::string("declared difference") : x.source) + ": " +
          x.key + ": the run " + show(x.run) + ", the reference " + show(x.reference) + "\n";
   o +=
       "  deviating against the reference: " + (d.deviating.empty() ? "none" : joined(d.deviating)) +
@@ -333,6 +333,8 @@ std::string diagnosis_text(const Diagnosis& d, const Judgement& reference) {
         row(k.variant.name, k.ran ? &k.j : nullptr, "not run: " + k.error);
     }
   }
+  for (const auto& n : d.notes)
+    o += "  note: " + n + "\n";
   o += "  conclusion: " + d.conclusion + "\n";
   return o;
 }

@@ -61,7 +61,7 @@ std::vector<KitRun> plan_kit_runs(const ReferenceCase& ref, const std::vector<Va
 void run_kit_case(KitRun& k, bool catch_failure);
 
 struct Diagnosis {
-  std::vector<Difference> differences;  // declared by run.json, then --variant
+  std::vector<Difference> differences;  // declared by run.json, then --variant, --contact-verdict
   std::vector<std::string> deviating;   // of the reference comparison
   std::vector<std::uint64_t> seeds;
   std::vector<double> sigma1;
@@ -69,7 +69,8 @@ struct Diagnosis {
   std::vector<KitRun> runs;  // the variants run (none when nothing deviates)
   int best = -1;             // index in runs of the variant that removes the most
   std::string conclusion;
-  std::string out;  // --out, "" when nothing is kept
+  std::string out;                 // --out, "" when nothing is kept
+  std::vector<std::string> notes;  // what a contact-level verdict gave no variant for
 };
 
 // The deviating comparisons of a judgement, "quantity@<K>kPa" (and "protocol:<rate>").

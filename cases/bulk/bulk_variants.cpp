@@ -1,5 +1,6 @@
 #include "cases/bulk/bulk_variants.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -100,15 +101,87 @@ Difference parse_variant(const std::string& text, const input::LawBlock& ref) {
       throw InputError("--variant: " + key + ": must be a finite number (got '" + value + "')");
     v = x;
   }
+  return make_variant(key, v, ref, "--variant");
+}
+
+Difference make_variant(const std::string& key, const json& value, const input::LawBlock& ref,
+                        const std::string& source) {
   // the reference's law with this key switched must be a valid SPEC §9 block (its ranges)
   json m = law_values(ref);
-  m[key] = v;
-  input::ObjectReader r(m, "--variant");
+  m[key] = value;
+  input::ObjectReader r(m, source);
   (void)input::read_law(r);
-  if (same(v, law_values(ref)[key]))
-    throw InputError("--variant: " + key + "=" + value +
+  if (same(value, law_values(ref)[key]))
+    throw InputError(source + ": " + key + "=" + show(value) +
                      ": the reference case already runs this value (nothing to switch)");
-  return {key, v, law_values(ref)[key], "--variant"};
+  return {key, value, law_values(ref)[key], source};
+}
+
+ContactVariants contact_variants(const json& v, const std::string& file, const input::LawBlock& run,
+                                 const input::LawBlock& ref) {
+  if (!v.is_object() || !v.contains("verdict") || !v.contains("cause") ||
+      !(v["verdict"] == "pass" || v["verdict"] == "fail") ||
+      !(v["cause"].is_null() || v["cause"].is_string()))
+    throw InputError(file +
+                     ": not a contact-level verdict (the --format json of demkit verify trace or "
+                     "plugin: \"verdict\" pass|fail and \"cause\")");
+  ContactVariants out;
+  const std::string src = "--contact-verdict " + file;
+  if (v["verdict"] == "pass") {
+    out.notes.push_back(src + ": the contact law passes: no variant from it");
+    return out;
+  }
+  auto add = [&](const std::string& why, const std::string& key, const json& value) {
+    if (same(value, law_values(ref)[key])) {
+      out.notes.push_back(src + ": " + why + " stands for " + key + "=" + show(value) +
+                          ", the reference's already");
+      return;
+    }
+    out.differences.push_back(make_variant(key, value, ref, src + " (" + why + ")"));
+  };
+  const std::string cause = v["cause"].is_string() ? v["cause"].get<std::string>() : "";
+  if (!cause.empty() && cause != "trace-precision") {
+    for (std::size_t at = 0; at <= cause.size();) {
+      const std::size_t end = std::min(cause.find('+', at), cause.size());
+      const std::string f = cause.substr(at, end - at);
+      at = end + 1;
+      // faults of verify/faults.cpp that a parameter of the law reproduces in the kit
+      if (f == "limit-force-default-on")
+        add(f, "limit_force", true);
+      else if (f == "limit-force-missing")
+        add(f, "limit_force", false);
+      else if (f == "f0-missing")
+        add(f, "f0", 0.0);
+      else if (f == "kadh-missing")
+        add(f, "kadh", 0.0);
+      else if (f == "k2-as-ratio")
+        add(f, "k2", run.k1 * run.k2);
+      else if (f == "kadh-as-ratio")
+        add(f, "kadh", run.k1 * run.kadh);
+      else if (f == "damping-missing")
+        add(f, "e", 1.0);
+      else if (f == "unload-on-k1")
+        add(f, "k2", run.k1);
+      else if (f == "chi-ignored")
+        add(f, "chi", run.n);
+      else
+        out.notes.push_back(src + ": cause " + f +
+                            ": no law variant reproduces it (a fault of the code, not a "
+                            "parameter): not run");
+    }
+  }
+  // a tangential failure (the random paths' counterexample, or a replay's ramp): the kit's
+  // tangential law variant is the other friction limit
+  const json* m = nullptr;
+  if (v.contains("counterexample") && v["counterexample"].is_object())
+    m = &v["counterexample"]["mismatch"];
+  else if (v.contains("tangential_ramp") && v["tangential_ramp"].is_object())
+    m = &v["tangential_ramp"];
+  if (m && m->is_object() && m->value("force", std::string()) == "f_t")
+    add("a tangential failure", "friction_limit", run.total_normal_limit ? "eq13" : "total-normal");
+  if (out.differences.empty() && out.notes.empty())
+    out.notes.push_back(src + ": the failure names no cause a law variant reproduces");
+  return out;
 }
 
 std::string variant_name(const std::vector<Difference>& switched) {

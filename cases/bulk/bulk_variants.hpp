@@ -42,6 +42,24 @@ std::vector<Difference> declared_differences(const input::LawBlock& run,
 // (a key not of variant_keys(), a value the law block refuses, a value equal to the reference's).
 Difference parse_variant(const std::string& text, const input::LawBlock& ref);
 
+// `key` set to `value` against the reference's law: InputError prefixed by `source` when the
+// switched block is no valid SPEC §9 block or the value is the reference's.
+Difference make_variant(const std::string& key, const nlohmann::json& value,
+                        const input::LawBlock& ref, const std::string& source);
+
+// What a contact-level verdict found (the --format json of `demkit verify trace|plugin`), as the
+// law variants that reproduce it in the kit: its cause's faults that a parameter stands for
+// (limit-force-default-on: limit_force=true; k2-as-ratio: k2 = k1 k2 of the run's law;
+// kadh-as-ratio, f0-missing, kadh-missing, damping-missing: e=1, unload-on-k1: k2 = k1,
+// chi-ignored, limit-force-missing), and for a tangential failure the other friction limit.
+// `notes` says what gives none. InputError when the file is not such a verdict.
+struct ContactVariants {
+  std::vector<Difference> differences;
+  std::vector<std::string> notes;
+};
+ContactVariants contact_variants(const nlohmann::json& verdict, const std::string& file,
+                                 const input::LawBlock& run, const input::LawBlock& ref);
+
 // Each difference alone, then all together (when there are several); a --variant difference of a
 // key the run also declares replaces nothing: both are tried.
 std::vector<Variant> variants_of(const std::vector<Difference>& d);

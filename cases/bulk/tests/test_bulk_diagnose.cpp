@@ -93,6 +93,43 @@ TEST(BulkDiagnose, VariantCaseSwitchesOnlyItsKeys) {
   EXPECT_EQ(c["dt_factor"], 0.2);
 }
 
+TEST(BulkDiagnose, ContactVerdictCausesAsLawVariants) {
+  json run = kSpec;
+  run["kadh"] = 0.1;
+  const auto r = law(run), ref = law(kSpec);
+  // a cause of two faults that parameters stand for, and one that none does
+  const json v = {{"verdict", "fail"}, {"cause", "k2-as-ratio+kadh-as-ratio+no-history-reset"}};
+  const auto cv = contact_variants(v, "V.json", r, ref);
+  ASSERT_EQ(cv.differences.size(), 2u);
+  EXPECT_EQ(cv.differences[0].key, "k2");
+  EXPECT_EQ(cv.differences[0].run, 1000.0 * 3500);  // the code multiplied k2 by k1
+  EXPECT_EQ(cv.differences[1].key, "kadh");
+  EXPECT_EQ(cv.differences[1].run, 1000.0 * 0.1);
+  ASSERT_EQ(cv.notes.size(), 1u);
+  EXPECT_NE(cv.notes[0].find("no-history-reset: no law variant reproduces it"), std::string::npos);
+  // a tangential failure of the random paths: the other friction limit
+  const json t = {{"verdict", "fail"},
+                  {"cause", nullptr},
+                  {"counterexample", {{"mismatch", {{"force", "f_t"}}}}}};
+  const auto ct = contact_variants(t, "T.json", ref, ref);
+  ASSERT_EQ(ct.differences.size(), 1u);
+  EXPECT_EQ(ct.differences[0].key, "friction_limit");
+  EXPECT_EQ(ct.differences[0].run, "total-normal");
+  // limit-force-default-on where the reference already clamps: a note, no variant
+  json clamp = kSpec;
+  clamp["limit_force"] = true;
+  const auto cl = contact_variants({{"verdict", "fail"}, {"cause", "limit-force-default-on"}},
+                                   "L.json", law(clamp), law(clamp));
+  EXPECT_TRUE(cl.differences.empty());
+  ASSERT_EQ(cl.notes.size(), 1u);
+  EXPECT_NE(cl.notes[0].find("the reference's already"), std::string::npos);
+  // a pass gives nothing; a file that is no verdict is refused
+  EXPECT_TRUE(contact_variants({{"verdict", "pass"}, {"cause", nullptr}}, "P.json", r, ref)
+                  .differences.empty());
+  EXPECT_THROW(contact_variants({{"verdict", "agree"}}, "X.json", r, ref), input::InputError);
+  EXPECT_THROW(contact_variants(json::array(), "X.json", r, ref), input::InputError);
+}
+
 Judgement judgement(const std::vector<std::pair<std::string, std::string>>& verdicts) {
   Judgement j;
   for (const auto& [q, v] : verdicts) {

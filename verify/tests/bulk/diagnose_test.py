@@ -10,8 +10,13 @@
                                 eta_c is the run's own (same seeds, same code) to 1e-4
   the same curves, undeclared   run.json without friction_limit: deviate, no declared difference,
                                 no kit run, "no declared variant"
-  kit-seeds-13-15 + --variant   agree, exit 0: nothing to diagnose, the planned variant not run
-                                and nothing left below --out
+  the same, --contact-verdict   verify plugin's JSON verdict of the plug-in mutant
+                                friction-total-normal as the source (a tangential failure: the
+                                other friction limit); one kit run at seeds 13, 14 (--seeds); the
+                                friction limit removes the deviation
+  kit-seeds-13-15 + --variant   agree, exit 0: nothing to diagnose, the planned variants not run
+  and --contact-verdict         and nothing left below --out; k2-as-ratio's verdict listed as
+                                k2 = k1 k2
   against the variant's --out   the folder (case.json + result.json) is itself a reference: the
                                 total-normal curves agree with it, text output
 
@@ -109,15 +114,39 @@ def main():
     check(rc == 1 and "declared differences: none" in text and
           "conclusion: no declared variant" in text, "undeclared: the text says so")
 
+    # 2b. the same run with a contact-level verdict as the source of variants: the plug-in mutant
+    # friction-total-normal fails `verify plugin` tangentially, which stands for the other
+    # friction limit; two seeds of the kit (--seeds) to keep the test cheap (about 13 CPU-s)
+    cv = os.path.join(HERE, "contact-verdicts")
+    rc, j, err = judge(demkit, und, REF, "--diagnose", "--seeds", "13,14", "--contact-verdict",
+                       os.path.join(cv, "friction-total-normal.json"))
+    d = j and j["diagnosis"]
+    names = d and [v["name"] for v in d["variants"]]
+    check(rc == 1 and names == ["friction_limit=total-normal"] and
+          d["kit_runs"]["seeds"] == [13, 14],
+          "contact verdict: the variant friction_limit=total-normal (a tangential failure), seeds "
+          "13, 14 (got %s %s)" % (names, err.strip()[-300:]))
+    check(d and d["removed_by"] == "friction_limit=total-normal",
+          "contact verdict: friction_limit=total-normal removes the deviation (got %s)"
+          % (d and d["conclusion"]))
+
     # 3. nothing deviates: nothing run, nothing left
     agree = os.path.join(work, "agree")
     rc, j, err = judge(demkit, os.path.join(HERE, "kit-seeds-13-15"), REF, "--diagnose",
-                       "--variant", "friction_limit=total-normal", "--out", agree)
+                       "--variant", "mu=0.3", "--out", agree, "--contact-verdict",
+                       os.path.join(cv, "k2-as-ratio.json"), "--contact-verdict",
+                       os.path.join(cv, "friction-total-normal.json"))
     d = j and j["diagnosis"]
     check(rc == 0 and j["verdict"] == "agree" and d["variants"] == [] and
           d["conclusion"].startswith("nothing to diagnose") and os.listdir(agree) == [],
           "kit seeds 13-15: agree, exit 0, nothing run or left below --out (got %d %s)"
           % (rc, d and d["conclusion"]))
+    # k2-as-ratio: the code used k1 k2 = 1000 x 3500 N/m (a run of it would take a 31x smaller
+    # dt: listed here, not run)
+    check([(x["key"], x["run"]) for x in d["differences"]] ==
+          [("mu", 0.3), ("k2", 3.5e6), ("friction_limit", "total-normal")],
+          "contact verdicts: --variant, then k2-as-ratio as k2 = k1 k2, then the tangential "
+          "failure as the other friction limit (got %s)" % d["differences"])
 
     # 4. the variant's folder as a reference (case.json + result.json)
     rc, text, err = judge(demkit, tn, os.path.join(out, "friction_limit=total-normal"),
