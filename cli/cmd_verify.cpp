@@ -29,6 +29,7 @@
 
 #include "cases/bulk/bulk_diagnose.hpp"
 #include "cases/bulk/bulk_judge.hpp"
+#include "cases/lib/uniaxial_case.hpp"
 #include "cli/commands.hpp"
 #include "input/input_error.hpp"
 #include "input/json_reader.hpp"
@@ -365,6 +366,8 @@ int run_uniaxial() {
       d.notes.insert(d.notes.end(), cv.notes.begin(), cv.notes.end());
     }
   }
+  const std::vector<bk::Variant> variants =
+      diagnose ? bk::variants_of(d.differences) : std::vector<bk::Variant>{};
   if (!a.out.empty()) check_output_dir(a.out, "--out");
   std::optional<TempDir> tmp;
   if (a.out.empty()) tmp.emplace();
@@ -374,21 +377,26 @@ int run_uniaxial() {
   d.out = a.out;
   std::vector<bk::KitRun> runs;
   try {
-    runs = bk::plan_kit_runs(rc,
-                             diagnose ? bk::variants_of(d.differences) : std::vector<bk::Variant>{},
-                             kind == case_file, dir, !a.out.empty(), seeds, run.sigma1);
+    runs =
+        bk::plan_kit_runs(rc, variants, kind == case_file, dir, !a.out.empty(), seeds, run.sigma1);
   } catch (const input::InputError&) {  // a case the kit refuses: nothing left behind
     if (made_out) fs::remove_all(a.out, ec);
     throw;
   }
   auto label = [](const bk::KitRun& k) {
-    return k.out.empty() ? "kit run " + k.variant.name : k.out + "/result.json";
+    return k.out.empty() ? "kit run (not kept)" : k.out + "/result.json";
+  };
+  // a kit run's side, named by the reference case and the variant (its file says "<folder>/case")
+  auto kit_side = [&](const bk::KitRun& k) {
+    nlohmann::json r = k.result;
+    r["case"] = k.variant.switched.empty() ? rc.id : rc.id + " with " + k.variant.name;
+    return bk::side_from_result(r, label(k));
   };
   bk::Side theirs, ours;
   if (kind == case_file) {
     bk::KitRun& r = runs.front();
     bk::run_kit_case(r, false);  // the reference itself: its failure is the command's
-    ours = bk::side_from_result(r.result, label(r));
+    ours = kit_side(r);
     theirs = bk::side_from_run(run, bk::settings_from_result(r.result));
     runs.erase(runs.begin());
   } else {
@@ -403,9 +411,17 @@ int run_uniaxial() {
         fs::remove_all(fs::path(k.case_file).parent_path(), ec);
       runs.clear();
     }
-    for (auto& k : runs) {
+    if (!runs.empty())
+      for (const auto& c : bk::cost_notes(rc, variants))
+        d.notes.push_back(c);
+    const std::size_t n = runs.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      bk::KitRun& k = runs[i];
+      if (!cases::uniaxial_settings().quiet)
+        std::cerr << "demkit: diagnosis: kit run " << i + 1 << "/" << n << ": " << k.variant.name
+                  << "\n";
       bk::run_kit_case(k, true);
-      if (k.ran) k.j = bk::judge(theirs, bk::side_from_result(k.result, label(k)));
+      if (k.ran) k.j = bk::judge(theirs, kit_side(k));
     }
     d.runs = std::move(runs);
     bk::conclude(d);

@@ -125,6 +125,21 @@ std::vector<KitRun> plan_kit_runs(const ReferenceCase& ref, const std::vector<Va
   return runs;
 }
 
+std::vector<std::string> cost_notes(const ReferenceCase& ref,
+                                    const std::vector<Variant>& variants) {
+  std::vector<std::string> n;
+  if (ref.base.contains("dt")) return n;  // a fixed time step: k2 does not move it
+  for (const auto& v : variants)
+    for (const auto& d : v.switched)
+      if (d.key == "k2") {
+        const double r = std::sqrt(d.run.get<double>() / ref.law.k2);
+        n.push_back(v.name + ": the time step dt_factor sqrt(m/k2) is " + g(r, 3) + "x " +
+                    (r >= 1 ? "smaller" : "larger") + " than the reference case's: about " +
+                    g(r, 3) + "x its steps");
+      }
+  return n;
+}
+
 void run_kit_case(KitRun& k, bool catch_failure) {
   const Case c = load_case(k.case_file);
   RunOptions o;

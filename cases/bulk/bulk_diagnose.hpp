@@ -56,6 +56,11 @@ std::vector<KitRun> plan_kit_runs(const ReferenceCase& ref, const std::vector<Va
                                   const std::vector<std::uint64_t>& seeds,
                                   const std::vector<double>& sigma1);
 
+// What a variant costs beyond the reference's run, where it is known beforehand: a variant of k2
+// moves the time step dt_factor sqrt(m/k2) (not a case with a fixed "dt"), so the steps by
+// sqrt(k2 / k2_reference).
+std::vector<std::string> cost_notes(const ReferenceCase& ref, const std::vector<Variant>& variants);
+
 // Runs one (the runner of `demkit run`: uniaxial_settings()'s jobs and binary). A failure of the
 // run (a stop rule, a task that failed) is recorded in `error` when `catch_failure`, else thrown.
 void run_kit_case(KitRun& k, bool catch_failure);

@@ -7,7 +7,8 @@
                                 not change it); one kit run, friction_limit=total-normal, at the
                                 run's seeds 13-15 and 16 kPa (about 20 CPU-s), removes every
                                 deviation: removed_by names it, the run agrees with it, and its
-                                eta_c is the run's own (same seeds, same code) to 1e-4
+                                eta_c is the run's (same seeds and build: 2.3e-10; asserted to
+                                half the variant's effect)
   the same curves, undeclared   run.json without friction_limit: deviate, no declared difference,
                                 no kit run, "no declared variant"
   the same, --contact-verdict   verify plugin's JSON verdict of the plug-in mutant
@@ -17,6 +18,8 @@
   kit-seeds-13-15 + --variant   agree, exit 0: nothing to diagnose, the planned variants not run
   and --contact-verdict         and nothing left below --out; k2-as-ratio's verdict listed as
                                 k2 = k1 k2
+  selftest-kit.json --seeds 13  a kit case file as the reference: the kit runs it (one seed:
+                                undecided, nothing diagnosed; its eta_c the SPEC defaults')
   against the variant's --out   the folder (case.json + result.json) is itself a reference: the
                                 total-normal curves agree with it, text output
 
@@ -84,12 +87,14 @@ def main():
     check(d["conclusion"].startswith("the deviation of ") and
           "is removed by friction_limit=total-normal" in d["conclusion"],
           "total-normal: the conclusion names the variant (%s)" % d["conclusion"])
-    # the same seeds through the same code: eta_c (read where the platen leaves the sample, the
-    # unloading's last row, kept by the thinning) is the run's own up to the 9 printed digits of
-    # H; 1e-4 is 1/50 of the reference's seed sd (0.0047) and 1/200 of what the variant moves
-    # (-0.022), so an eq13 run (or any other physics) cannot pass it
+    # the variant ran the run's physics: its eta_c mean within half of what the variant moves
+    # (-0.022 against eq13) of the run's. The same seeds through the same build reproduce the run
+    # (measured 2.3e-10: the 9 printed digits of H); a solver change that reshuffles the packings
+    # moves a 3-seed difference by sd ~0.0025 (seed sds 0.0031 and ~0.003), 4.4 of them to 0.011,
+    # while an eq13 run sits 0.022 away
     diff = row(v[0]["judgement"], "porosity_c")["difference"]
-    check(abs(diff) < 1e-4, "total-normal: the variant's eta_c is the run's (difference %.3g)" % diff)
+    check(abs(diff) < 0.011, "total-normal: the variant's eta_c is the run's (difference %.3g)"
+          % diff)
     case = json.load(open(os.path.join(out, "friction_limit=total-normal", "case.json")))
     check(case["material"]["friction_limit"] == "total-normal" and case["seeds"] == [13, 14, 15]
           and case["sigma1"] == [16000.0] and case["material"]["kt"] == 1000 * 2 / 7,
@@ -147,6 +152,22 @@ def main():
           [("mu", 0.3), ("k2", 3.5e6), ("friction_limit", "total-normal")],
           "contact verdicts: --variant, then k2-as-ratio as k2 = k1 k2, then the tangential "
           "failure as the other friction limit (got %s)" % d["differences"])
+
+    # 4b. a kit case file as the reference: the kit runs it (one seed, --seeds 13: about 9 CPU-s)
+    # and the comparison is undecided (one seed on the kit's side), so nothing is diagnosed
+    rc, j, err = judge(demkit, os.path.join(HERE, "kit-seeds-13-15"),
+                       os.path.join(HERE, "uniaxial", "selftest-kit.json"), "--diagnose",
+                       "--seeds", "13")
+    c = j and row(j, "porosity_c")
+    check(rc == 1 and j["verdict"] == "undecided" and c["reference"]["seeds"] == 1 and
+          "demkit uniaxial/selftest-kit" in j["reference"] and
+          j["diagnosis"]["variants"] == [],
+          "case reference: the kit runs it, one seed: undecided, exit 1 (got %d %s)"
+          % (rc, err.strip()[-300:]))
+    # it ran SPEC's defaults (eq13): within 4 seed sds (0.0047) of the 12-seed golden source's
+    # eta_c mean 0.4964; total-normal's 0.474 is 4.7 sds away
+    check(c and abs(c["reference"]["mean"] - 0.4964) < 4 * 0.0047,
+          "case reference: its eta_c %.4g is the SPEC-default physics'" % c["reference"]["mean"])
 
     # 4. the variant's folder as a reference (case.json + result.json)
     rc, text, err = judge(demkit, tn, os.path.join(out, "friction_limit=total-normal"),
