@@ -151,7 +151,11 @@ void run_kit_case(KitRun& k, bool catch_failure) {
     throw;
   } catch (const std::exception& e) {
     if (!catch_failure) throw;
-    k.error = e.what();
+    k.error = e.what();  // one line for the table: the failed tasks joined by "; "
+    for (std::size_t i = k.error.find('\n'); i != std::string::npos; i = k.error.find('\n'))
+      k.error.replace(i, 1, "; ");
+    while (!k.error.empty() && (k.error.back() == ' ' || k.error.back() == ';'))
+      k.error.pop_back();
   }
 }
 
