@@ -133,8 +133,8 @@ std::vector<std::string> cost_notes(const ReferenceCase& ref,
     for (const auto& d : v.switched)
       if (d.key == "k2") {
         const double r = std::sqrt(d.run.get<double>() / ref.law.k2);
-        n.push_back(v.name + ": the time step dt_factor sqrt(m/k2) is " + g(r, 3) + "x " +
-                    (r >= 1 ? "smaller" : "larger") + " than the reference case's: about " +
+        n.push_back(v.name + ": the time step dt_factor sqrt(m/k2) is " + g(r >= 1 ? r : 1 / r, 3) +
+                    "x " + (r >= 1 ? "smaller" : "larger") + " than the reference case's: about " +
                     g(r, 3) + "x its steps");
       }
   return n;
@@ -160,18 +160,12 @@ void run_kit_case(KitRun& k, bool catch_failure) {
 }
 
 std::vector<std::string> deviating(const Judgement& j) {
-  std::vector<std::string> d;
-  for (const auto& [name, verdict] : verdicts(j))
-    if (verdict == "deviate") d.push_back(name);
-  // in the judgement's order (quantities, then the protocol)
-  std::vector<std::string> ordered;
-  for (const auto& r : j.rows) {
-    const std::string n = r.quantity + "@" + kpa(r.sigma1);
-    if (std::find(d.begin(), d.end(), n) != d.end()) ordered.push_back(n);
-  }
+  std::vector<std::string> d;  // in the judgement's order: quantities, then the protocol
+  for (const auto& r : j.rows)
+    if (r.c.verdict == "deviate") d.push_back(r.quantity + "@" + kpa(r.sigma1));
   for (const auto& p : j.protocol)
-    if (!p.ok) ordered.push_back("protocol:" + p.rate);
-  return ordered;
+    if (!p.ok) d.push_back("protocol:" + p.rate);
+  return d;
 }
 
 void conclude(Diagnosis& d) {
