@@ -110,7 +110,7 @@ set_tests_properties(verify:bulk-self-test PROPERTIES LABELS unit)
 # golden source; a kit run of the reduced case (friction_limit=total-normal, seeds 13-15,
 # 16 kPa: about 16 CPU-s) must remove the deviation; a run declaring no difference gets "no
 # declared variant"; a contact-level verdict as the source (2 seeds) and a case file as the
-# reference (1 seed): about 40 CPU-s in all (verify/tests/bulk/diagnose_test.py).
+# reference (1 seed): 46 CPU-s in all, measured (verify/tests/bulk/diagnose_test.py).
 add_test(NAME verify:bulk-diagnose
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tests/bulk/diagnose_test.py
           $<TARGET_FILE:demkit> ${CMAKE_CURRENT_BINARY_DIR}/bulk_diagnose)
