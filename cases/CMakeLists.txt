@@ -6,6 +6,7 @@ add_library(demkit_cases STATIC
   lib/oblique_truth.cpp lib/scene_golden.cpp
   lib/uniaxial_case.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp
   bulk/bulk_run.cpp bulk/bulk_measure.cpp bulk/welch.cpp bulk/bulk_judge.cpp
+  bulk/bulk_variants.cpp bulk/bulk_diagnose.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp)
 # build_id.cpp: the commit of the build (cases/lib/build_id.hpp), rewritten at every build only
 # when it changes.
@@ -23,7 +24,7 @@ add_subdirectory(hard)
 
 # cases/bulk (demkit verify uniaxial): Welch's test against GSL, the measurement of interchange
 # curves against closed forms and against the kit's own values (verify/tests/bulk/).
-add_executable(demkit_bulk_tests bulk/tests/test_bulk.cpp)
+add_executable(demkit_bulk_tests bulk/tests/test_bulk.cpp bulk/tests/test_bulk_diagnose.cpp)
 target_link_libraries(demkit_bulk_tests PRIVATE demkit_cases GSL::gsl GTest::gtest_main)
 target_compile_definitions(demkit_bulk_tests PRIVATE
   DEMKIT_BULK_DIR="${PROJECT_SOURCE_DIR}/verify/tests/bulk")
