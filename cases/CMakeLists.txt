@@ -4,7 +4,7 @@ add_library(demkit_cases STATIC
   lib/case_file.cpp lib/runner.cpp lib/golden.cpp lib/report.cpp
   lib/scene_case.cpp lib/scene_view.cpp lib/probes.cpp lib/truths.cpp lib/truth_collision.cpp
   lib/oblique_truth.cpp lib/scene_golden.cpp
-  lib/uniaxial_case.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp
+  lib/uniaxial_spec.cpp lib/uniaxial_run.cpp lib/uniaxial_golden.cpp lib/uniaxial_tasks.cpp lib/uniaxial_jobs.cpp
   bulk/bulk_run.cpp bulk/bulk_measure.cpp bulk/welch.cpp bulk/bulk_judge.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/build_id.cpp)
 # build_id.cpp: the commit of the build (cases/lib/build_id.hpp), rewritten at every build only

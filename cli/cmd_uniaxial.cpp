@@ -67,8 +67,7 @@ void add_uniaxial_commands(CLI::App& app, Action& action) {
       const auto* s = std::get_if<cases::UniaxialSpec>(&c.spec);
       if (!s)
         throw input::InputError(stamp_file + ": kind: uniaxial-stamp needs a \"uniaxial\" case");
-      // The same object run_uniaxial_case writes and compares (cases/lib/uniaxial_case.cpp).
-      const nlohmann::json stamp = {{"case", c.id}, {"parameters", s->resolved}};
+      const nlohmann::json stamp = cases::uniaxial_stamp(c, *s);  // what run_uniaxial_case compares
       std::filesystem::create_directories(stamp_work);
       ref::io::write_file_atomically((std::filesystem::path(stamp_work) / "case.json").string(),
                                      stamp.dump(1) + "\n");

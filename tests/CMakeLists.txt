@@ -123,3 +123,11 @@ add_subdirectory(mutation)
 add_test(NAME kit:run COMMAND ${PROJECT_SOURCE_DIR}/tests/kit_run.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                               ${CMAKE_CURRENT_BINARY_DIR}/kit_run)
 set_tests_properties(kit:run PROPERTIES LABELS "unit" PROCESSORS 2)
+
+# reports/flow-function.md is what make_report.py makes of the committed runs and of the report's
+# data (studies/paper/figures.json, key flow_function_report); the paper's numbers come from that
+# file and a bad one is refused (reports/flow-function/test_report.py). ~15 s.
+add_test(NAME report:flow-function
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/reports/flow-function/test_report.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/report_flow_function)
+set_tests_properties(report:flow-function PROPERTIES LABELS "unit" SKIP_RETURN_CODE 77)

@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "cases/lib/uniaxial_case.hpp"
+#include "cases/lib/uniaxial_spec.hpp"
 
 namespace demkit::cases::uniaxial {
 

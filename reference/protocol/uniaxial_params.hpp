@@ -1,6 +1,6 @@
 // Parameters of the uniaxial flow-function test (SPEC §6, the paper's sec. 4 and Table 1). Every
 // default is SPEC's; the names of the contact law are SPEC §9's. Plain data, no JSON: the case
-// file reader (cases/lib/uniaxial_case) fills it.
+// file reader (cases/lib/uniaxial_spec) fills it.
 #pragma once
 
 #include <cstdint>

@@ -111,7 +111,7 @@ Placement rain_placement(const UniaxialParams& p, std::uint64_t seed, double rai
   return out;
 }
 
-DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, UniaxialLayout& L) {
+UniaxialLayout uniaxial_layout(const UniaxialParams& p) {
   const auto& g = p.geometry;
   require(p.particles > 0, "particles: must be > 0");
   require(p.particle_diameter > 0 && p.centre_distance >= 0 &&
@@ -122,6 +122,7 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
   require(g.rain_solid_fraction > 0 && g.rain_solid_fraction < 0.4,
           "geometry.rain_solid_fraction: must be in (0, 0.4)");
   require(g.platen_radius >= g.mould_radius, "geometry.platen_radius: must be >= mould_radius");
+  UniaxialLayout L;
   const Clump pair = paired_particle(p.particle_diameter, p.centre_distance, p.density);
   const double Rr = g.mould_radius - g.rain_margin;
   L.body_volume = pair.volume;
@@ -133,30 +134,44 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
   L.mould_top = L.rain_top + g.mould_above_rain;
   L.park_height = L.mould_top + 5e-3;
   L.weight = p.particles * pair.mass * p.gravity;
+  L.spheres = static_cast<std::size_t>(p.particles) * pair.size();
 
   // Time step (SPEC §5) and what it is for the walls.
   auto& D = L.dt;
   const double m = pair.mass, r = 0.5 * p.particle_diameter;
   require(p.law.n == 1.0, "law.n: the uniaxial protocol's time-step rule needs n = 1 (the paper)");
+  require(p.law.chi == 1.0,
+          "law.chi: the uniaxial protocol's time-step rule needs chi = 1 (the paper): kadh is then "
+          "the adhesive branch's stiffness");
+  // [choice] the stiffest branch: SPEC §5 names k2 only, but with n = chi = 1 the law's branches
+  // have the stiffnesses k1 (loading), k2 (unloading) and kadh (the adhesive branch, beyond the
+  // pull-off), and a pair of bodies of mass m on a branch of stiffness k (reduced mass
+  // m* = m/2) is stable for dt < sqrt(2 m*/k) = sqrt(m/k). So the rule takes
+  // k_pair = max(k2, kadh) (k1 <= k2; kt = 2/7 k1 < k2): dt = dt_factor sqrt(m/k_pair), which is
+  // SPEC's sqrt(m/k2) for every set with kadh <= k2 (the paper's calibrated set and scans).
+  D.k_pair = std::max(p.law.k2, p.law.kadh);
   D.pair_scale = std::sqrt(m / p.law.k2);
+  D.stiff_scale = std::sqrt(m / D.k_pair);
   D.v_impact = std::sqrt(2 * p.gravity * L.mould_top);
   for (const auto* w : {&p.bottom, &p.mould, &p.top})
     D.k_wall = std::max(D.k_wall, hertz_wall_stiffness(*w, m, r, std::max(D.v_impact, 1e-3)));
   D.wall_scale = std::sqrt(m / D.k_wall);
-  D.dt = p.dt ? *p.dt : p.dt_factor * D.pair_scale;
-  D.wall_rule_dt = p.dt_factor * std::sqrt(m / std::max(p.law.k2, D.k_wall));
+  D.dt = p.dt ? *p.dt : p.dt_factor * D.stiff_scale;
+  D.wall_rule_dt = p.dt_factor * std::sqrt(m / std::max(D.k_pair, D.k_wall));
+  const char* const branch = p.law.kadh > p.law.k2 ? "kadh" : "k2";
   std::ostringstream w;
   w.precision(3);
   require(D.dt > 0, "dt: must be > 0");
-  if (D.dt > std::sqrt(2 * 0.5 * m / p.law.k2) || D.dt > std::sqrt(2 * m / D.k_wall)) {
-    w << (p.dt ? "dt" : "dt_factor") << ": dt = " << D.dt
-      << " s is unstable (limit sqrt(m/k2) = " << std::sqrt(m / p.law.k2)
-      << " s for the pairs, sqrt(2 m/k_wall) = " << std::sqrt(2 * m / D.k_wall)
-      << " s for the Hertz walls)";
+  if (D.dt > D.stiff_scale || D.dt > std::sqrt(2 * m / D.k_wall)) {
+    w << (p.dt ? "dt" : "dt_factor") << ": dt = " << D.dt << " s is unstable (limit sqrt(m/"
+      << branch << ") = " << D.stiff_scale << " s for the pairs"
+      << (p.law.kadh > p.law.k2 ? "' adhesive branch, kadh > k2" : "")
+      << ", sqrt(2 m/k_wall) = " << std::sqrt(2 * m / D.k_wall) << " s for the Hertz walls)";
     throw std::invalid_argument(w.str());
   }
-  if (D.dt > 0.3 * D.pair_scale) {
-    w << "dt = " << D.dt << " s is " << D.dt / D.pair_scale << " sqrt(m/k2) (> 0.3)";
+  if (D.dt > 0.3 * D.stiff_scale) {
+    w << "dt = " << D.dt << " s is " << D.dt / D.stiff_scale << " sqrt(m/" << branch << ") (> 0.3"
+      << (p.law.kadh > p.law.k2 ? "; kadh > k2: the adhesive branch is the stiffest)" : ")");
     D.warnings.push_back(w.str());
     w.str("");
   }
@@ -165,20 +180,27 @@ DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, Uni
       << " sqrt(m/k_wall) for the Hertz–Mindlin walls (k_wall = " << D.k_wall
       << " N/m at the rain's impact speed " << D.v_impact
       << " m/s); a largest-stiffness rule would take " << D.wall_rule_dt
-      << " s. Kept: " << D.dt / D.pair_scale << " sqrt(m/k2) from the pairs' k2 alone"
+      << " s. Kept: " << D.dt / D.stiff_scale << " sqrt(m/" << branch << ") from the pairs' "
+      << branch << " alone"
       << (p.dt ? " (the case's dt)" : " (the case's dt_factor; SPEC §5's default is 0.1)")
       << (D.dt > 0.3 * D.wall_scale ? ", ABOVE 0.3 sqrt(m/k_wall)" : ", below 0.3 sqrt(m/k_wall)");
     D.warnings.push_back(w.str());
   }
+  return L;
+}
 
+DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed, UniaxialLayout& L) {
+  L = uniaxial_layout(p);
+  const auto& g = p.geometry;
+  const Clump pair = paired_particle(p.particle_diameter, p.centre_distance, p.density);
   DemSystem s;
   set_uniform_law(s, p.law);
   s.gravity = V3(0, 0, -p.gravity);
-  s.dt = D.dt;
+  s.dt = L.dt.dt;
   const Placement pl = rain_placement(p, seed, L.rain_top, L.mould_top);
   for (std::size_t i = 0; i < pl.centre.size(); ++i)
     add_clump_body(s, pair, pl.centre[i], pl.orientation[i]);
-  L.spheres = s.spheres.size();
+  if (s.spheres.size() != L.spheres) throw std::logic_error("uniaxial: sphere count");
   L.bottom = add_wall(s, WallGeometry::plane(V3::Zero(), V3::UnitZ()), p.bottom, "bottom");
   L.mould = add_wall(
       s, WallGeometry::cylinder_inside(V3::Zero(), V3::UnitZ(), g.mould_radius, 0.0, L.mould_top),

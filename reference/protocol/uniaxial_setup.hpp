@@ -16,12 +16,17 @@
 // radius platen_radius, normal -z, parked above the mould (z_top + 5 mm: no contact during the
 // fill) until UniaxialTest places it. Every wall is Hertz–Mindlin with its own block.
 //
-// Time step (SPEC §5): dt = dt_factor sqrt(m/k2), m the body mass (or the given dt). The
+// Time step (SPEC §5) [choice: the stiffest branch]: dt = dt_factor sqrt(m/k_pair), m the body
+// mass and k_pair = max(k2, kadh) the stiffest branch of the pair law (n = chi = 1; the given dt
+// otherwise). SPEC §5 names k2 only, which is the same for kadh <= k2 (every set of the paper but
+// its kadh > 10 kN/m fill points); with kadh > k2 the adhesive branch is the stiffest and the pair
+// limit sqrt(2 m*/k) = sqrt(m/k) (m* = m/2) is sqrt(m/kadh). The warning (dt > 0.3
+// sqrt(m/k_pair)) and the refusal (dt > sqrt(m/k_pair)) look at the same branch. The
 // Hertz–Mindlin walls have a larger effective stiffness at the impact speed of the rain
 // (k_wall = 2 E* sqrt(r d), d the Hertz peak overlap at v = sqrt(2 g z_top)); the rule does NOT
 // shrink dt for them (the scene loader's rule would): dt_report says what dt is in units of
 // sqrt(m/k_wall), a warning is issued above 0.3 sqrt(m/k_wall) and dt is refused above
-// sqrt(2 m / k) for the pair law (k = k2) or the walls.
+// sqrt(2 m / k_wall).
 #pragma once
 
 #include <Eigen/Geometry>
@@ -37,10 +42,12 @@ namespace demkit::ref::protocol {
 struct DtReport {
   double dt = 0;            // s
   double pair_scale = 0;    // sqrt(m/k2)
+  double k_pair = 0;        // N/m: max(k2, kadh), the pair law's stiffest branch
+  double stiff_scale = 0;   // sqrt(m/k_pair): the unit of dt_factor
   double wall_scale = 0;    // sqrt(m/k_wall)
   double k_wall = 0;        // N/m, at the rain's impact speed
   double v_impact = 0;      // m/s
-  double wall_rule_dt = 0;  // dt_factor sqrt(m/max(k2, k_wall)): what a max-stiffness rule gives
+  double wall_rule_dt = 0;  // dt_factor sqrt(m/max(k_pair, k_wall)): a max-stiffness rule's dt
   std::vector<std::string> warnings;
 };
 
@@ -58,8 +65,13 @@ struct UniaxialLayout {
   DtReport dt;
 };
 
+// The layout of a case's system, known without building it (no rain): the same for every seed.
 // Throws std::invalid_argument naming the parameter for an impossible set (rain region outside
-// the mould, a dt above the stability limit, placement that does not converge).
+// the mould, a dt above the stability limit).
+UniaxialLayout uniaxial_layout(const UniaxialParams& p);
+
+// The starting system of a seed, and its layout (uniaxial_layout(p) with the wall indices).
+// Throws as uniaxial_layout, and for a placement that does not converge.
 DemSystem build_uniaxial_system(const UniaxialParams& p, std::uint64_t seed,
                                 UniaxialLayout& layout);
 

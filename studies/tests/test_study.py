@@ -21,6 +21,7 @@ must agree except in its wall-clock fields (keys with "second" in their name, an
 """
 import glob
 import json
+import math
 import os
 import re
 import shutil
@@ -38,6 +39,11 @@ TOP = os.path.dirname(STUDIES)
 RUN = os.path.join(STUDIES, "run_study.sh")
 SMALL = os.path.join(STUDIES, "small", "figures.json")
 PAPER = os.path.join(STUDIES, "paper", "figures.json")
+# The paper's particle (SPEC §5, the case reader's default "particle"): two spheres of d = 1 mm,
+# centres c = 0.5 mm apart, rho = 1e4 kg/m^3; the exact union's mass in closed form (two spheres
+# minus the lens pi (4r + c)(2r - c)^2 / 12 counted twice): 8.8357e-6 kg.
+BODY_MASS = 1e4 * (2 * 4 / 3 * math.pi * 0.5e-3 ** 3
+                   - math.pi * (4 * 0.5e-3 + 0.5e-3) * (2 * 0.5e-3 - 0.5e-3) ** 2 / 12)
 failures = []
 
 
@@ -353,14 +359,25 @@ def data(demkit, work):
         fail(f"a data file with a 'kind' key was read: {r.stderr}")
     else:
         ok("a data file with a case's key is refused")
+    kadh_dt = []
     for c in load(PAPER)["cases"]:
         cf = load(os.path.join(TOP, "cases", "paper", c["name"] + ".json"))
         if cf["case"] != "paper/" + c["name"] or "Fig" not in cf["description"]:
             fail(f"cases/paper/{c['name']}.json: case id or description")
         m = cf["material"]
-        if max(m["kadh"], m["k2"]) > m["k2"] and "dt" not in cf:
-            fail(f"{c['name']}: kadh > k2 without a dt from the stiffest branch")
-    ok("case ids, descriptions and the stiffest-branch dt of the paper cases")
+        if m["kadh"] > m["k2"] and "dt" in cf and "particle" not in cf:
+            # The case reader's rule (reference/protocol/uniaxial_setup.hpp) is dt_factor
+            # sqrt(m/max(k2, kadh)); a case that sets dt where kadh > k2 sets that rule's value
+            # at dt_factor 0.1, written to 4 significant digits (relative 5e-4).
+            want = 0.1 * math.sqrt(BODY_MASS / max(m["k2"], m["kadh"]))
+            if abs(cf["dt"] / want - 1) > 5e-4:
+                fail(f"{c['name']}: dt {cf['dt']} is not the stiffest-branch rule's {want:.4g} s")
+            else:
+                kadh_dt.append(c["name"])
+    if not kadh_dt:
+        fail("no paper case with kadh > k2 and an explicit dt (fill-kadh-30kN, fill-kadh-100kN)")
+    ok("case ids, descriptions; the explicit dt of " + ", ".join(kadh_dt) +
+       " is the reader's stiffest-branch rule 0.1 sqrt(m/max(k2, kadh))")
 
 
 def main():

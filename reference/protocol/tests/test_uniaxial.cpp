@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <sstream>
 
 #include "reference/body/clump.hpp"
@@ -76,7 +77,8 @@ TEST(UniaxialRain, EverySphereClearOfWallsAndOthers) {
   ASSERT_EQ(s.bodies.size(), 2200u);
   // the rain region's height: solid fraction 0.15 in r <= 6.75 mm from z = 0.75 mm
   const double V = paired_particle().volume;
-  EXPECT_NEAR(2200 * V / (M_PI * 6.75e-3 * 6.75e-3 * (L.rain_top - 0.75e-3)), 0.15, 1e-12);
+  EXPECT_NEAR(2200 * V / (std::numbers::pi * 6.75e-3 * 6.75e-3 * (L.rain_top - 0.75e-3)), 0.15,
+              1e-12);
   // sphere centres of the bodies (the solver is not built: compute from orientation)
   const Clump c = paired_particle();
   std::vector<Eigen::Vector3d> x;
@@ -105,6 +107,97 @@ TEST(UniaxialRain, TimeStepIsThePapersRuleAndTheWallRuleWarns) {
   EXPECT_NE(L.dt.warnings[0].find("sqrt(m/k_wall)"), std::string::npos);
   p.dt_factor = 1.5;
   EXPECT_THROW((void)build_uniaxial_system(p, 1, L), std::invalid_argument);
+}
+
+namespace {
+
+// The paper's particle's mass in closed form: two spheres of radius r, centres c apart, minus
+// the lens counted twice, pi (4r + c)(2r - c)^2 / 12 (the exact union; independent of the kit's
+// clump integration).
+double paired_mass_closed_form(double d, double c, double rho) {
+  const double r = 0.5 * d;
+  return rho * (2 * 4.0 / 3.0 * std::numbers::pi * r * r * r -
+                std::numbers::pi * (4 * r + c) * (2 * r - c) * (2 * r - c) / 12);
+}
+
+bool has_warning(const UniaxialLayout& L, const std::string& what) {
+  for (const auto& w : L.dt.warnings)
+    if (w.find(what) != std::string::npos) return true;
+  return false;
+}
+
+}  // namespace
+
+// [choice] dt from the stiffest branch: with kadh > k2 the adhesive branch sets dt, its 0.3
+// warning and its refusal (the pair limit sqrt(2 m*/kadh) = sqrt(m/kadh), m* = m/2); with
+// kadh <= k2 it is SPEC §5's sqrt(m/k2) as before. Table 1's largest kadh: 100 kN/m at
+// k2 = 10 kN/m (Fig. 16's kadh axis).
+TEST(UniaxialRain, TimeStepTakesTheStiffestBranchWhereKadhExceedsK2) {
+  UniaxialParams p;
+  p.law.k2 = 1e4;
+  p.law.kadh = 1e5;
+  p.law.f0 = 0;
+  const double m = paired_mass_closed_form(1e-3, 0.5e-3, 1e4);
+  const UniaxialLayout L = uniaxial_layout(p);
+  // 1e-12: the closed-form mass and the clump integration agree to round-off
+  EXPECT_NEAR(L.body_mass / m, 1.0, 1e-12);
+  EXPECT_NEAR(L.dt.dt / (0.1 * std::sqrt(m / 1e5)), 1.0, 1e-12);  // 9.40e-7 s, not 2.97e-6 s
+  EXPECT_EQ(L.dt.k_pair, 1e5);
+  EXPECT_NEAR(L.dt.pair_scale / std::sqrt(m / 1e4), 1.0, 1e-12);  // still reported in k2 units
+  EXPECT_FALSE(has_warning(L, "(> 0.3"));
+  // kadh <= k2: SPEC's rule exactly (the same bits as before the stiffest-branch rule)
+  p.law.kadh = 1e4;
+  EXPECT_EQ(uniaxial_layout(p).dt.dt, p.dt_factor * std::sqrt(L.body_mass / 1e4));
+  p.law.kadh = 1e5;
+  // the 0.3 warning at 0.3 sqrt(m/kadh) (= 0.095 sqrt(m/k2): the k2 rule never warned here)
+  p.dt = 0.31 * std::sqrt(m / 1e5);
+  UniaxialLayout W = uniaxial_layout(p);
+  EXPECT_TRUE(has_warning(W, "sqrt(m/kadh) (> 0.3; kadh > k2"));
+  p.dt = 0.29 * std::sqrt(m / 1e5);
+  EXPECT_FALSE(has_warning(uniaxial_layout(p), "(> 0.3"));
+  // the refusal at sqrt(m/kadh) (= 0.316 sqrt(m/k2), which the k2 rule ran without a word)
+  p.dt = 0.99 * std::sqrt(m / 1e5);
+  ASSERT_LT(*p.dt, std::sqrt(2 * m / W.dt.k_wall));  // the walls' limit is not the one tested
+  EXPECT_NO_THROW((void)uniaxial_layout(p));
+  p.dt = 1.01 * std::sqrt(m / 1e5);
+  try {
+    (void)uniaxial_layout(p);
+    ADD_FAILURE() << "dt = 1.01 sqrt(m/kadh) was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sqrt(m/kadh)"), std::string::npos) << e.what();
+  }
+  // the same through dt_factor
+  p.dt.reset();
+  p.dt_factor = 1.01;
+  EXPECT_THROW((void)uniaxial_layout(p), std::invalid_argument);
+  // chi != 1: kadh is no stiffness, the rule refuses
+  p.dt_factor = 0.1;
+  p.law.chi = 1.5;
+  EXPECT_THROW((void)uniaxial_layout(p), std::invalid_argument);
+}
+
+// The layout without a system is the built system's (the case reader and the assembly of a
+// run's results read it so; the build adds only the bodies and the walls).
+TEST(UniaxialRain, LayoutWithoutRainIsTheBuiltSystems) {
+  const UniaxialParams p = small_params();
+  UniaxialLayout built;
+  const DemSystem s = build_uniaxial_system(p, 5, built);
+  const UniaxialLayout L = uniaxial_layout(p);
+  EXPECT_EQ(L.spheres, s.spheres.size());
+  EXPECT_EQ(L.spheres, built.spheres);
+  for (auto [a, b] : {std::pair{L.area, built.area},
+                      {L.rain_top, built.rain_top},
+                      {L.mould_top, built.mould_top},
+                      {L.solid_volume, built.solid_volume},
+                      {L.body_mass, built.body_mass},
+                      {L.weight, built.weight},
+                      {L.dt.dt, built.dt.dt},
+                      {L.dt.k_wall, built.dt.k_wall}})
+    EXPECT_EQ(a, b);
+  EXPECT_EQ(L.dt.warnings, built.dt.warnings);
+  EXPECT_EQ(L.bottom, built.bottom);
+  EXPECT_EQ(L.mould, built.mould);
+  EXPECT_EQ(L.top, built.top);
 }
 
 TEST(Uniaxial, BranchFromCheckpointEqualsSeparateRunBitwise) {
