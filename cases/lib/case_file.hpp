@@ -3,7 +3,7 @@
 //   { "case": "single/<name>", "description": "...", "labels": ["single", ...],
 //     "kind": "collision" | "capture" | "path" | "tangential" | "rolling" | "hertz_impact"
 //           | "scene" (multi-body; cases/lib/scene_case.hpp)
-//           | "uniaxial" (SPEC §6 flow function; cases/lib/uniaxial_case.hpp),
+//           | "uniaxial" (SPEC §6 flow function; cases/lib/uniaxial_spec.hpp),
 //     "law": { SPEC §9 contact-law block + mass_star | m1, m2 [+ radius] },     (EEPA kinds)
 //     ...kind keys (see the structs below) }
 #pragma once

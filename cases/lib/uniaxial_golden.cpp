@@ -1,3 +1,5 @@
+// A uniaxial case's golden (uniaxial_case.hpp): regression values over the seeds with the
+// seeds' scatter, from a run or from an earlier run's result.json.
 #include <cmath>
 #include <cstdio>
 

@@ -1,3 +1,5 @@
+// A uniaxial case's run (uniaxial_case.hpp): the work folder (stamp, --resume), the tasks
+// (uniaxial_jobs.hpp), and result.json assembled from the tasks' results and the spec's layout.
 #include <unistd.h>
 
 #include <chrono>
@@ -156,6 +158,8 @@ CaseResult run_uniaxial_case(const Case& c, const UniaxialSpec& s, const RunOpti
   result["parameters"] = s.resolved;
   result["dt"] = L.dt.dt;
   result["dt_report"] = {{"pair_scale_sqrt_m_over_k2", L.dt.pair_scale},
+                         {"k_pair", L.dt.k_pair},  // max(k2, kadh): dt_factor's branch
+                         {"pair_scale_sqrt_m_over_k_pair", L.dt.stiff_scale},
                          {"wall_scale_sqrt_m_over_k_wall", L.dt.wall_scale},
                          {"k_wall", L.dt.k_wall},
                          {"v_impact", L.dt.v_impact},

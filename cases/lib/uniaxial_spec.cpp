@@ -1,3 +1,4 @@
+// The uniaxial case file's reader (uniaxial_spec.hpp).
 #include "cases/lib/uniaxial_spec.hpp"
 
 #include <cmath>
@@ -107,6 +108,10 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
     const auto b = input::read_law(r);
     r.finish();
     if (b.n != 1.0) r.fail("n", "the uniaxial protocol runs n = 1 (the paper)");
+    if (b.chi != 1.0)
+      r.fail("chi",
+             "the uniaxial protocol runs chi = 1 (the paper): its time step takes kadh as the "
+             "adhesive branch's stiffness");
     p.law = ref::scene::eepa_params(b);
     echo["material"] = mat;
     echo["material"]["kt"] = b.kt;
