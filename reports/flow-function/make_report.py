@@ -31,6 +31,7 @@ def main():
                     "script, where the report's links point)")
     a = ap.parse_args()
     data = load_data(a.data)
+    os.makedirs(a.plots, exist_ok=True)
     runs = load_runs(a.runs)
     partial = load_partial(a.runs)
     write_report(a.out, report_lines(runs, partial, data, a.runs, a.plots))
