@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "reference/contact/params.hpp"
 
@@ -74,28 +75,92 @@ inline double eepa_hysteretic(const EepaCoeffs& c, NormalState& s, double delta,
   return h.f_hys;
 }
 
-// Full normal force. beta_n = c.damping_n * sqrt(m*). delta_dot > 0 while approaching.
-// delta <= 0 ends the contact: forces are zero and the history is reset.
-inline NormalForce eepa_normal(const EepaCoeffs& c, double beta_n, NormalState& s, double delta,
-                               double delta_dot) {
-  NormalForce r;
-  if (!(delta > 0.0)) {
-    s = NormalState{};
-    return r;
+// ---- The EEPA law of one contact, written once for every caller -------------------------------
+// The kernels below are the only copy of the normal force, its dashpot, the tension clamp and the
+// Coulomb limit: the scalar contact_force() (law.hpp; the solver's scalar pair kernel, the walls'
+// general path, the two-body drivers) and the solver's batched pair and wall passes (which run
+// them across SIMD lanes) call them. They are written as selections (no data-dependent jump), so
+// one form serves a lane loop and a scalar caller with the same bits.
+
+// delta^n and delta^chi. Linear (n = chi = 1 known at compile time, the batched passes): delta
+// itself, no test.
+struct Powers {
+  double dn;  // delta^n
+  double dc;  // delta^chi
+};
+template <bool Linear = false>
+[[gnu::always_inline]] inline Powers eepa_powers(const EepaCoeffs& c, double delta) {
+  if constexpr (Linear) {
+    return {delta, delta};
+  } else {
+    const double dn = pow_n(delta, c.n, c.n_is_one);
+    return {dn, c.chi_is_n ? dn : std::pow(delta, c.chi)};
   }
-  r.f_hys = eepa_hysteretic(c, s, delta, r.branch);
-  r.f_nd = beta_n * delta_dot;
-  r.f_n = r.f_hys + r.f_nd;
-  if (c.clamp_tension && r.f_n < 0.0) r.f_n = 0.0;
-  return r;
+}
+
+// The dashpot coefficients of a contact of effective mass m* (sqrt_m = sqrt(m*)).
+[[gnu::always_inline]] inline double eepa_beta_n(const EepaCoeffs& c, double sqrt_m) {
+  return c.damping_n * sqrt_m;
+}
+[[gnu::always_inline]] inline double eepa_beta_t(const EepaCoeffs& c, double sqrt_m) {
+  return c.damping_t * sqrt_m;
+}
+
+// limit_force (and a Hertz–Mindlin wall's clamp_tension): f_n = max(f_n, 0), written as
+// "f_n < floor ? 0 : f_n" with floor = 0 when clamped and -inf (never clamps) otherwise.
+[[gnu::always_inline]] inline double tension_floor(bool clamp) {
+  return clamp ? 0.0 : -std::numeric_limits<double>::infinity();
+}
+[[gnu::always_inline]] inline double clamp_tension(double f_n, double floor) {
+  return f_n < floor ? 0.0 : f_n;
+}
+
+// One step of the normal force: hysteretic spring (eepa_branches), dashpot beta_n * delta_dot,
+// their sum clamped by c.clamp_tension. dpn: the plastic history delta_p^n before the step;
+// p: eepa_powers(c, delta). delta <= 0 ends the contact: zero forces, history back to 0 (SPEC §1
+// "all its history is lost").
+struct NormalStep {
+  double f_hys;      // hysteretic spring force (0 when apart)
+  double f_nd;       // dashpot force (0 when apart)
+  double f_n;        // total, clamped
+  double delta_p_n;  // the new history
+  Branch branch;
+};
+[[gnu::always_inline]] inline NormalStep eepa_normal_step(const EepaCoeffs& c, double beta_n,
+                                                          double dpn, double delta, const Powers& p,
+                                                          double delta_dot) {
+  const bool inside = delta > 0.0;
+  const Hysteresis h = eepa_branches(c, dpn, p.dn, p.dc);
+  const double f_hys = inside ? h.f_hys : 0.0;
+  const double f_nd = inside ? beta_n * delta_dot : 0.0;
+  const double f_sum = f_hys + f_nd;
+  const double f_n = clamp_tension(f_sum, tension_floor(c.clamp_tension));
+  return {f_hys, f_nd, f_n, inside ? h.delta_p_n : 0.0, inside ? h.branch : Branch::free};
 }
 
 // Coulomb limit of the tangential force (SPEC §2): eq13 = mu |f_hys + kadh delta^chi - f0|,
-// total-normal = mu |f_n|.
+// total-normal = mu |f_n|. dc = delta^chi (eepa_powers).
+[[gnu::always_inline]] inline double coulomb_limit(const EepaCoeffs& c, bool total_normal,
+                                                   double f_n, double f_hys, double dc) {
+  if (total_normal) return c.mu * std::abs(f_n);
+  return c.mu * std::abs(f_hys + c.kadh * dc - c.f0);
+}
+
+// Full normal force of one contact (eepa_normal_step on a NormalState). beta_n = c.damping_n *
+// sqrt(m*). delta_dot > 0 while approaching. delta <= 0 ends the contact: forces are zero and the
+// history is reset.
+inline NormalForce eepa_normal(const EepaCoeffs& c, double beta_n, NormalState& s, double delta,
+                               double delta_dot) {
+  const NormalStep r =
+      eepa_normal_step(c, beta_n, s.delta_p_n, delta, eepa_powers(c, delta), delta_dot);
+  s.delta_p_n = r.delta_p_n;
+  return {r.f_hys, r.f_nd, r.f_n, r.branch};
+}
+
+// coulomb_limit() of a NormalForce at overlap delta (the law's own friction_limit choice).
 inline double friction_limit(const EepaCoeffs& c, const NormalForce& f, double delta) {
-  if (c.friction_limit == FrictionLimit::total_normal) return c.mu * std::abs(f.f_n);
-  const double dc = c.chi_is_n ? pow_n(delta, c.n, c.n_is_one) : std::pow(delta, c.chi);
-  return c.mu * std::abs(f.f_hys + c.kadh * dc - c.f0);
+  const bool total = c.friction_limit == FrictionLimit::total_normal;
+  return coulomb_limit(c, total, f.f_n, f.f_hys, total ? 0.0 : eepa_powers(c, delta).dc);
 }
 
 }  // namespace demkit::ref

@@ -80,6 +80,38 @@ struct ContactForce {
   bool sliding = false;
 };
 
+// The EEPA force of one contact: eepa_normal_step() (normal spring, dashpot, clamp),
+// coulomb_limit() and tangential_step() in the one order every path uses, over Vec3 (the solver's
+// kernels, Lanes = true across SIMD lanes) or Eigen (one contact at a time). n: unit normal
+// towards body i; v_rel: velocity of body i relative to the other at the contact point; sqrt_m:
+// sqrt(m*); dpn: the plastic history delta_p^n; spring: the tangential spring, replaced by the new
+// one (not read or written unless Tangential). Linear: n = chi = 1 known at compile time.
+template <class V> struct EepaContact {
+  V force;  // on body i
+  V f_t;    // its tangential part (0 unless Tangential)
+  NormalStep normal;
+  bool sliding;
+};
+template <bool Lanes, bool Tangential, bool Linear = false, class V>
+[[gnu::always_inline]] inline EepaContact<V>
+eepa_contact(const EepaCoeffs& c, bool total_normal, const V& n, const V& v_rel, double delta,
+             double sqrt_m, double dpn, V& spring, double dt) {
+  const double vn = dot(v_rel, n);
+  const Powers p = eepa_powers<Linear>(c, delta);
+  const NormalStep s = eepa_normal_step(c, eepa_beta_n(c, sqrt_m), dpn, delta, p, -vn);
+  const V f_normal = s.f_n * n;
+  if constexpr (!Tangential) {
+    return {f_normal, V(V::Zero()), s, false};
+  } else {
+    const double fct = coulomb_limit(c, total_normal, s.f_n, s.f_hys, p.dc);
+    const V v_t = v_rel - vn * n;
+    V f_t;
+    const bool slide =
+        tangential_step<Lanes>(c.kt, eepa_beta_t(c, sqrt_m), fct, spring, n, v_t, dt, f_t);
+    return {f_normal + f_t, f_t, s, slide};
+  }
+}
+
 // Normal + tangential force of one touching contact (delta > 0). `normal` holds the plastic
 // history (EEPA), `tangential` the spring; both are updated. Tangential = false: the scene has no
 // tangential force anywhere and `tangential` is not touched.
@@ -90,12 +122,12 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
   static_assert(Eepa || Hertz, "contact_force: no law kind compiled");
   ContactForce r;
   const Eigen::Vector3d& n = k.normal;
-  const double vn = k.v_rel.dot(n);
   const bool hertz = Hertz && (!Eepa || law.kind == LawKind::hertz_mindlin);
   if (hertz) {
+    const double vn = k.v_rel.dot(n);
     const HertzNormal hn = hertz_normal(law.hm, k.R_star, k.m_star, k.delta, -vn);
     r.f_hys = hn.f_elastic;
-    r.f_n = law.clamp_tension ? std::max(hn.f_n, 0.0) : hn.f_n;
+    r.f_n = clamp_tension(hn.f_n, tension_floor(law.clamp_tension));
     r.force = r.f_n * n;
     if constexpr (Tangential) {
       if (law.tangential) {
@@ -110,21 +142,22 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
   }
   if constexpr (Eepa) {
     const EepaCoeffs& c = law.eepa;
-    const NormalForce nf = eepa_normal(c, c.damping_n * k.sqrt_m_star, normal, k.delta, -vn);
-    r.f_n = nf.f_n;
-    r.f_hys = nf.f_hys;
-    r.branch = nf.branch;
-    r.force = nf.f_n * n;
-    if constexpr (Tangential) {
-      if (law.tangential) {
-        const double fct = friction_limit(c, nf, k.delta);
-        const TangentialForce tf = tangential_force(c.kt, c.damping_t * k.sqrt_m_star, fct,
-                                                    tangential, n, k.v_rel - vn * n, k.dt);
-        r.f_t = tf.f_t;
-        r.sliding = tf.sliding;
-        r.force += tf.f_t;
-      }
-    }
+    const bool total = c.friction_limit == FrictionLimit::total_normal;
+    const auto assign = [&](const EepaContact<Eigen::Vector3d>& e) {
+      r.force = e.force;
+      r.f_t = e.f_t;
+      r.f_n = e.normal.f_n;
+      r.f_hys = e.normal.f_hys;
+      r.branch = e.normal.branch;
+      r.sliding = e.sliding;
+      normal.delta_p_n = e.normal.delta_p_n;
+    };
+    if (Tangential && law.tangential)
+      assign(eepa_contact<false, Tangential>(c, total, n, k.v_rel, k.delta, k.sqrt_m_star,
+                                             normal.delta_p_n, tangential.f_ts, k.dt));
+    else
+      assign(eepa_contact<false, false>(c, total, n, k.v_rel, k.delta, k.sqrt_m_star,
+                                        normal.delta_p_n, tangential.f_ts, k.dt));
   }
   return r;
 }

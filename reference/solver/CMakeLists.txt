@@ -6,7 +6,7 @@ set_source_files_properties(pair_batch.cpp sphere_pass.cpp rigid_pass.cpp wall_b
 
 add_executable(test_solver tests/test_solver.cpp tests/test_bed_checksum.cpp tests/test_wall_rolling.cpp
                            tests/test_solver_faults.cpp tests/test_finite_check.cpp
-                           tests/test_balance.cpp)
+                           tests/test_balance.cpp tests/test_polydisperse.cpp)
 target_link_libraries(test_solver PRIVATE demkit_reference GTest::gtest_main)
 # The shared bed of `demkit bench bed`: ../shared beside the checkout (or beside the worktree
 # folder when the checkout is a git worktree one level down); the test skips when absent.

@@ -27,6 +27,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/contact/kinematics.hpp"
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
@@ -114,61 +115,38 @@ struct BatchIn {
 static_assert(sizeof(NormalState) == sizeof(double));
 static_assert(sizeof(TangentialState) == 3 * sizeof(double));
 
-// One pair of pass B: the arithmetic of pair_forces() / contact_force() with selections. Every
-// Vec3 is initialised once (the vectoriser cannot take a reassigned aggregate), and what depends
-// on the law is a template parameter or a value, not a branch.
+// One pair of pass B: the kinematics (kinematics.hpp) and the law (law.hpp, eepa_contact) that
+// pair_forces() calls too, here across lanes. Every Vec3 is initialised once (the vectoriser
+// cannot take a reassigned aggregate), and what depends on the law is a template parameter or a
+// value, not a branch.
 template <bool Clumps, bool Tangential, bool TotalNormal>
 [[gnu::always_inline]] inline void law_lanes(const BatchIn& in) {
   const EepaCoeffs c = *in.c;
   const double dt = in.dt;
-  // limit_force: f_n = max(f_n, 0) as "f_n < floor ? 0 : f_n"; -inf never clamps.
-  const double floor = c.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
   double* const o = in.out;
   const std::size_t cap = in.cap;
   const double* const r = in.rows;
 #pragma omp simd
   for (std::size_t t = 0; t < in.count; ++t) {
-    const Vec3 d = row3(r, cap, Dx, t);
-    const double dist2 = norm2(d);
-    const double ri = r[Ri * cap + t], rj = r[Rj * cap + t], rs = ri + rj;
-    const double dist = std::sqrt(dist2);
-    const Vec3 n = d * (1.0 / dist);
-    const double delta = rs - dist;
+    const double ri = r[Ri * cap + t], rj = r[Rj * cap + t];
     // Spheres: the Vix rows hold vi - vj (pack_block), the Vjx rows are not written.
-    const Vec3 vi = row3(r, cap, Vix, t);
-    const Vec3 vj = Clumps ? row3(r, cap, Vjx, t) : Vec3{};
     const Vec3 wi = row3(r, cap, Wix, t);
     const Vec3 wj = row3(r, cap, Wjx, t);
-    // Levers: clumps from the contact point (the middle of the overlap) to each body centre;
-    // spheres fold both spin terms into one cross product with -ai n and +aj n.
-    const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
-    const Vec3 cp = Clumps ? row3(r, cap, Pjx, t) + (rj - 0.5 * delta) * n : Vec3{};
-    const Vec3 li = Clumps ? cp - row3(r, cap, Bix, t) : Vec3{};
-    const Vec3 lj = Clumps ? cp - row3(r, cap, Bjx, t) : Vec3{};
-    const Vec3 vrel =
-        Clumps ? (vi + cross(wi, li)) - (vj + cross(wj, lj)) : vi - cross(ai * wi + aj * wj, n);
+    const PairContact pc =
+        Clumps ? pair_contact<true>(row3(r, cap, Dx, t), ri, rj, row3(r, cap, Vix, t),
+                                    row3(r, cap, Vjx, t), wi, wj, row3(r, cap, Pjx, t),
+                                    row3(r, cap, Bix, t), row3(r, cap, Bjx, t))
+               : pair_contact<false>(row3(r, cap, Dx, t), ri, rj, row3(r, cap, Vix, t), Vec3{}, wi,
+                                     wj, Vec3{}, Vec3{}, Vec3{});
     const double sqrt_m = r[SqM * cap + t];
-    const double vn = dot(vrel, n);
-    // eepa_normal() with n = chi = 1 (eepa.hpp); delta <= 0 (a rounding case) ends the contact.
-    const bool inside = delta > 0.0;
-    const Hysteresis h = eepa_branches(c, r[Dp0 * cap + t], delta, delta);
-    const double beta_n = c.damping_n * sqrt_m;
-    const double f_hys = inside ? h.f_hys : 0.0;
-    const double f_nd = inside ? beta_n * -vn : 0.0;
-    const double dpn_new = inside ? h.delta_p_n : 0.0;
-    const double f_sum = f_hys + f_nd;
-    const double f_n = f_sum < floor ? 0.0 : f_sum;
-    const Vec3 Fnormal = f_n * n;
-    // friction_limit() and tangential_step() (tangential.hpp)
-    const double fct =
-        TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
+    // The law (law.hpp: eepa_contact, n = chi = 1); delta <= 0 (a rounding case) ends the contact.
     Vec3 spring = Tangential ? row3(r, cap, S0x, t) : Vec3{};
-    Vec3 ft;
-    tangential_step<true>(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt, ft);
-    const Vec3 F = Tangential ? Fnormal + ft : Fnormal;
-    const Vec3 cn = cross(n, F);
-    const Vec3 ti = Clumps ? cross(li, F) : (-ai) * cn;
-    const Vec3 tj = Clumps ? -cross(lj, F) : (-aj) * cn;
+    const EepaContact<Vec3> e = eepa_contact<true, Tangential, true>(
+        c, TotalNormal, pc.n, pc.v_rel, pc.delta, sqrt_m, r[Dp0 * cap + t], spring, dt);
+    const Vec3 F = e.force;
+    const PairTorques tq = pair_torques<Clumps>(pc, F);
+    const double f_n = e.normal.f_n, f_hys = e.normal.f_hys, dpn_new = e.normal.delta_p_n;
+    const Vec3 ti = tq.ti, tj = tq.tj;
     put_row3(o, cap, Fx, t, F);
     put_row3(o, cap, Tix, t, ti);
     put_row3(o, cap, Tjx, t, tj);
@@ -178,8 +156,8 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     if constexpr (Tangential) {
       put_row3(o, cap, Sx, t, spring);
     }
-    o[ArmI * cap + t] = Clumps ? std::sqrt(norm2(li)) : ai;
-    o[ArmJ * cap + t] = Clumps ? std::sqrt(norm2(lj)) : aj;
+    o[ArmI * cap + t] = rolling_arm_i<Clumps>(pc);
+    o[ArmJ * cap + t] = rolling_arm_j<Clumps>(pc);
   }
 }
 
@@ -388,11 +366,11 @@ void Solver::pair_batch() {
           if (law.mu_r > 0) {
             const double f_hys = o[Fhys * kBlock + t];
             if (own_i)
-              ti = ti + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmI * kBlock + t], bodies.omega[bi],
-                                            roll_stop_[bi]));
+              ti = ti + rolling_torque(law.mu_r, f_hys, o[ArmI * kBlock + t],
+                                       load(bodies.omega[bi]), roll_stop_[bi]);
             if (own_j)
-              tj = tj + Vec3(rolling_torque(law.mu_r, f_hys, o[ArmJ * kBlock + t], bodies.omega[bj],
-                                            roll_stop_[bj]));
+              tj = tj + rolling_torque(law.mu_r, f_hys, o[ArmJ * kBlock + t],
+                                       load(bodies.omega[bj]), roll_stop_[bj]);
           }
         }
         if constexpr (Fused || Owner) {  // owner: each body's pairs in pair order, as fused

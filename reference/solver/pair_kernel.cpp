@@ -6,8 +6,10 @@
 #include <cmath>
 #include <utility>
 
+#include "reference/contact/kinematics.hpp"
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
+#include "reference/contact/vec3.hpp"
 #include "reference/solver/share.hpp"
 #include "reference/solver/solver.hpp"
 
@@ -120,29 +122,20 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
       continue;
     }
     touching[k] = 1;
-    const double dist = std::sqrt(dist2);
-    const V3 n = d * (1.0 / dist);  // from j to i
-    const double delta = rs - dist;
     const std::uint32_t bi = Clumps ? body[i] : i, bj = Clumps ? body[j] : j;
-    // Levers from the body centres to the contact point (the middle of the overlap). For
-    // spheres they are -ai n and +aj n, which folds both spin terms into one cross product.
-    V3 li, lj, vrel;
-    double ai = 0, aj = 0;
-    if constexpr (Clumps) {
-      const V3 c = pos[j] + (rj - 0.5 * delta) * n;
-      li = c - bodies.position[bi];
-      lj = c - bodies.position[bj];
-      vrel = (vpred[bi] + wpred[bi].cross(li)) - (vpred[bj] + wpred[bj].cross(lj));
-    } else {
-      ai = ri - 0.5 * delta;
-      aj = rj - 0.5 * delta;
-      vrel = (vpred[bi] - vpred[bj]) - (ai * wpred[bi] + aj * wpred[bj]).cross(n);
-    }
+    // Normal, overlap, levers and relative velocity (kinematics.hpp, as the batched pass).
+    const Vec3 vi = load(vpred[bi]), vj = load(vpred[bj]);
+    const PairContact pc =
+        Clumps
+            ? pair_contact<true>(Vec3(d), ri, rj, vi, vj, load(wpred[bi]), load(wpred[bj]),
+                                 load(pos[j]), load(bodies.position[bi]), load(bodies.position[bj]))
+            : pair_contact<false>(Vec3(d), ri, rj, vi - vj, Vec3{}, load(wpred[bi]),
+                                  load(wpred[bj]), Vec3{}, Vec3{}, Vec3{});
     const PairLaw& law = only_law ? *only_law : sys_.law(S.type[i], S.type[j]);
     ContactKinematics kin;
-    kin.normal = n;
-    kin.v_rel = vrel;
-    kin.delta = delta;
+    kin.normal = pc.n.eigen();
+    kin.v_rel = pc.v_rel.eigen();
+    kin.delta = pc.delta;
     kin.sqrt_m_star = sqrt_mstar[k];
     if constexpr (HertzMindlin) {  // SPEC §4 between two particles: R* and m* of this pair
       kin.m_star = kin.sqrt_m_star * kin.sqrt_m_star;
@@ -152,34 +145,28 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
     TangentialState no_spring;
     const ContactForce cf = contact_force<Tangential, true, HertzMindlin>(
         law, kin, pn[k], Tangential ? pt[k] : no_spring);
-    const V3& F = cf.force;
-    V3 ti, tj;
-    if constexpr (Clumps) {
-      ti = li.cross(F);
-      tj = -lj.cross(F);
-    } else {
-      const V3 c = n.cross(F);
-      ti = -ai * c;
-      tj = -aj * c;
-    }
+    const Vec3 F(cf.force);
+    const PairTorques tq = pair_torques<Clumps>(pc, F);
+    Vec3 ti = tq.ti, tj = tq.tj;
     if constexpr (Rolling) {
       if (law.mu_r > 0) {
-        const double Ri = Clumps ? li.norm() : ai, Rj = Clumps ? lj.norm() : aj;
-        ti += rolling_couple(law, cf, Ri, bodies.omega[bi], roll_stop_[bi]);
-        tj += rolling_couple(law, cf, Rj, bodies.omega[bj], roll_stop_[bj]);
+        ti = ti + rolling_torque(law.mu_r, cf.f_hys, rolling_arm_i<Clumps>(pc),
+                                 load(bodies.omega[bi]), roll_stop_[bi]);
+        tj = tj + rolling_torque(law.mu_r, cf.f_hys, rolling_arm_j<Clumps>(pc),
+                                 load(bodies.omega[bj]), roll_stop_[bj]);
       }
     }
     pfn[k] = cf.f_n;
     pfhys[k] = cf.f_hys;
     if constexpr (Fused) {
-      force[bi] += F;
-      force[bj] -= F;
-      torque[bi] += ti;
-      torque[bj] += tj;
+      add_to(force[bi], F);
+      sub_from(force[bj], F);
+      add_to(torque[bi], ti);
+      add_to(torque[bj], tj);
     } else {
-      pf[k] = F;
-      pti[k] = ti;
-      ptj[k] = tj;
+      store(pf[k], F);
+      store(pti[k], ti);
+      store(ptj[k], tj);
     }
   }
 }

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
 #include "reference/integrate/free_rotor.hpp"
 #include "reference/solver/body_rows.hpp"
@@ -117,12 +118,8 @@ template <bool Rolling> [[gnu::always_inline]] inline void rigid_lanes(const Rig
     const bool finite = std::abs(m) < inf;  // std::isfinite(m)
     put3(F, b, select(finite, m * g, Vec3{}));
     put3(T, b, Vec3{});
-    if constexpr (Rolling) {  // rolling_stop_torque_rigid(I^-1 L, I^-1, dt)
-      const double w2 = norm2(wbody);
-      const double d =
-          dot(Vec3{wbody.x * wbody.x, wbody.y * wbody.y, wbody.z * wbody.z}, Vec3{i0, i1, i2});
-      roll_stop[b] = w2 == 0.0 ? 0.0 : w2 * std::sqrt(w2) / (dt * d);
-    }
+    if constexpr (Rolling)
+      roll_stop[b] = rolling_stop_torque_rigid<true>(wbody, Vec3{i0, i1, i2}, dt);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <limits>
 #include <utility>
 
+#include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
 #include "reference/solver/body_rows.hpp"
 #include "reference/solver/simd_dispatch.hpp"
@@ -69,7 +70,8 @@ template <bool Rolling, bool Check, bool KickFirst>
     put3(wp, b, wpb);
     put3(F, b, select(finite, fg, Vec3{}));
     put3(T, b, Vec3{});
-    if constexpr (Rolling) roll_stop[b] = inertia[3 * b] * std::sqrt(norm2(wb)) / dt;
+    if constexpr (Rolling)
+      roll_stop[b] = rolling_stop_torque(inertia[3 * b], std::sqrt(norm2(wb)), dt);
     put3(xs, b, xb);
     if constexpr (Check) {
       const Vec3 d = xb - at3(ref, b);

@@ -5,9 +5,9 @@
 //
 //   1. the candidates' input is gathered into rows in candidate order (scalar loads and stores);
 //   2. geometry and law for every lane of the block (`omp simd`, the width of the pair kernel),
-//      with the wall_contact() / wall_contact_force() / contact_force() arithmetic written as
-//      selections; a lane off the cylinder's axial range (an end-circle contact) is marked for
-//      the scalar path;
+//      the wall_contact() geometry written as selections, then the kinematics and the law that
+//      the scalar path calls too (kinematics.hpp, law.hpp: eepa_contact); a lane off the cylinder's
+//      axial range (an end-circle contact) is marked for the scalar path;
 //   3. in candidate order: the results into the wall slots (wall_forces' slots), the history of
 //      a contact that ended reset, the marked lanes through the scalar path.
 //
@@ -18,8 +18,8 @@
 #include <cmath>
 #include <limits>
 
-#include "reference/contact/eepa.hpp"
-#include "reference/contact/tangential.hpp"
+#include "reference/contact/kinematics.hpp"
+#include "reference/contact/law.hpp"
 #include "reference/contact/vec3.hpp"
 #include "reference/solver/share.hpp"
 #include "reference/solver/simd_dispatch.hpp"
@@ -61,8 +61,6 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
   const double gR = g.radius, zmin = g.zmin, zmax = g.zmax;
   const Vec3 vw = in.vw;
   const double dt = in.dt;
-  // eepa_normal's clamp as "f_n < floor ? 0 : f_n"; -inf never clamps.
-  const double floor = c.clamp_tension ? 0.0 : -std::numeric_limits<double>::infinity();
   const double* const r = in.rows;
   double* const o = in.out;
 #pragma omp simd
@@ -94,29 +92,18 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
       n = gn;
     }
     // wall_contact_force(): the sphere centre's velocity, the arm, the relative velocity
+    // (kinematics.hpp), then the law with a fresh normal state (the linear law keeps none)
     const Vec3 lever = x - row3(r, kBlock, Bx, t);
     const Vec3 wb = row3(r, kBlock, Wx, t);
-    const Vec3 v_centre = row3(r, kBlock, Vx, t) + cross(wb, lever);
-    const Vec3 arm = (-(rad - delta)) * n;
-    const Vec3 vrel = (v_centre + cross(wb, arm)) - vw;
+    const Vec3 v_centre = point_velocity(row3(r, kBlock, Vx, t), wb, lever);
+    const Vec3 arm = wall_arm(rad, delta, n);
+    const Vec3 vrel = wall_relative_velocity(v_centre, wb, arm, vw);
     const double sqrt_m = std::sqrt(r[M * kBlock + t]);
-    // contact_force(), EEPA branch with a fresh normal state (the linear law keeps none)
-    const double vn = dot(vrel, n);
-    const bool inside = delta > 0.0;
-    const Hysteresis h = eepa_branches(c, 0.0, delta, delta);
-    const double beta_n = c.damping_n * sqrt_m;
-    const double f_hys = inside ? h.f_hys : 0.0;
-    const double f_sum = f_hys + beta_n * -vn;
-    const double f_n = inside ? (f_sum < floor ? 0.0 : f_sum) : 0.0;
-    Vec3 F = f_n * n;
     Vec3 spring = Tangential ? row3(r, kBlock, S0x, t) : Vec3{};
-    if constexpr (Tangential) {
-      const double fct =
-          TotalNormal ? c.mu * std::abs(f_n) : c.mu * std::abs(f_hys + c.kadh * delta - c.f0);
-      Vec3 ft;
-      tangential_step<true>(c.kt, c.damping_t * sqrt_m, fct, spring, n, vrel - vn * n, dt, ft);
-      F = F + ft;
-    }
+    const EepaContact<Vec3> e = eepa_contact<true, Tangential, true>(c, TotalNormal, n, vrel, delta,
+                                                                     sqrt_m, 0.0, spring, dt);
+    const Vec3 F = e.force;
+    const double f_n = e.normal.f_n;
     const Vec3 q = cross(arm, F) + cross(lever, F);
     o[Mode * kBlock + t] = mode;
     put_row3(o, kBlock, Fx, t, F);

@@ -3,6 +3,8 @@
 // loads.
 #include <algorithm>
 
+#include "reference/contact/kinematics.hpp"
+#include "reference/contact/vec3.hpp"
 #include "reference/solver/share.hpp"
 #include "reference/solver/solver.hpp"
 #include "reference/walls/wall_force.hpp"
@@ -94,19 +96,18 @@ void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
     return;
   }
   wtouch_[slot] = 1;
-  const V3 lever = S.position[s] - bodies.position[b];
-  const V3 v_centre = vpred_[b] + wpred_[b].cross(lever);
+  const Vec3 lever = load(S.position[s]) - load(bodies.position[b]);
+  const V3 v_centre = point_velocity(load(vpred_[b]), load(wpred_[b]), lever).eigen();
   // Rolling: the arm is the distance from the contact point to the body's centre of mass
   // (r - delta for a lone sphere), the cap the torque that stops the body's spin in one step.
-  double arm = 0;
-  if (law.mu_r > 0)
-    arm =
-        feat_.clumps ? (lever - (S.radius[s] - c.delta) * c.normal).norm() : S.radius[s] - c.delta;
+  const double arm =
+      law.mu_r > 0 ? wall_rolling_arm(feat_.clumps, lever, S.radius[s], c.delta, Vec3(c.normal))
+                   : 0.0;
   const WallForce f =
       wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b], wt_[slot],
                          sys_.dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b], &bodies.omega[b]);
   wf_[slot] = f.force;
-  wtq_[slot] = f.torque + lever.cross(f.force);
+  wtq_[slot] = (Vec3(f.torque) + cross(lever, Vec3(f.force))).eigen();
   wfn_[slot] = f.f_n;
 }
 

@@ -37,6 +37,7 @@
 #include <cmath>
 #include <limits>
 
+#include "reference/contact/kinematics.hpp"
 #include "reference/contact/law.hpp"
 #include "reference/walls/wall_geometry.hpp"
 
@@ -65,10 +66,12 @@ wall_contact_force(const WallLaw& law, double mass, double radius, const WallCon
     return out;
   }
   const Eigen::Vector3d& n = g.normal;
-  const Eigen::Vector3d arm = -(radius - g.delta) * n;
+  const Vec3 arm3 = wall_arm(radius, g.delta, Vec3(n));
+  const Eigen::Vector3d arm = arm3.eigen();
   ContactKinematics k;
   k.normal = n;
-  k.v_rel = v_centre + omega.cross(arm) - g.wall_velocity;
+  k.v_rel =
+      wall_relative_velocity(Vec3(v_centre), Vec3(omega), arm3, Vec3(g.wall_velocity)).eigen();
   k.delta = g.delta;
   k.m_star = mass;
   k.sqrt_m_star = Eepa ? std::sqrt(mass) : 0.0;
