@@ -20,12 +20,19 @@
 
 namespace demkit::ref {
 
+// Members are plain doubles, read through the Vec3 accessors: a kernel's result inside an `omp
+// simd` loop must not hold aggregates (GCC's vectoriser refuses the aggregate copies).
 struct PairContact {
-  Vec3 n;         // unit normal, from sphere j to sphere i
-  double delta;   // overlap (> 0 when touching; a rounding case may give <= 0)
-  double ai, aj;  // lone spheres: distances from the contact point to each centre
-  Vec3 li, lj;    // clumps: levers from each body's centre of mass to the contact point
-  Vec3 v_rel;     // velocity of body i relative to body j at the contact point
+  double nx, ny, nz;     // unit normal, from sphere j to sphere i
+  double delta;          // overlap (> 0 when touching; a rounding case may give <= 0)
+  double ai, aj;         // lone spheres: distances from the contact point to each centre
+  double lix, liy, liz;  // clumps: lever from body i's centre of mass to the contact point
+  double ljx, ljy, ljz;  // and from body j's
+  double vx, vy, vz;     // velocity of body i relative to body j at the contact point
+  Vec3 n() const { return {nx, ny, nz}; }
+  Vec3 li() const { return {lix, liy, liz}; }
+  Vec3 lj() const { return {ljx, ljy, ljz}; }
+  Vec3 v_rel() const { return {vx, vy, vz}; }
 };
 
 // Clumps = false: `vi` is v_i - v_j and vj, xj, ci, cj are not read. Otherwise vi, vj, wi, wj
@@ -41,32 +48,38 @@ pair_contact(const Vec3& d, double ri, double rj, const Vec3& vi, const Vec3& vj
   if constexpr (Clumps) {
     const Vec3 point = xj + (rj - 0.5 * delta) * n;
     const Vec3 li = point - ci, lj = point - cj;
-    return {n, delta, ai, aj, li, lj, (vi + cross(wi, li)) - (vj + cross(wj, lj))};
+    const Vec3 v = (vi + cross(wi, li)) - (vj + cross(wj, lj));
+    return {n.x, n.y, n.z, delta, ai, aj, li.x, li.y, li.z, lj.x, lj.y, lj.z, v.x, v.y, v.z};
   } else {
-    return {n, delta, ai, aj, Vec3{}, Vec3{}, vi - cross(ai * wi + aj * wj, n)};
+    const Vec3 v = vi - cross(ai * wi + aj * wj, n);
+    return {n.x, n.y, n.z, delta, ai, aj, 0, 0, 0, 0, 0, 0, v.x, v.y, v.z};
   }
 }
 
 // Torques of the force F on body i (and -F on body j) about their centres of mass.
 struct PairTorques {
-  Vec3 ti, tj;
+  double ix, iy, iz, jx, jy, jz;
+  Vec3 ti() const { return {ix, iy, iz}; }
+  Vec3 tj() const { return {jx, jy, jz}; }
 };
 template <bool Clumps>
 [[gnu::always_inline]] inline PairTorques pair_torques(const PairContact& c, const Vec3& F) {
   if constexpr (Clumps) {
-    return {cross(c.li, F), -cross(c.lj, F)};
+    const Vec3 ti = cross(c.li(), F), tj = -cross(c.lj(), F);
+    return {ti.x, ti.y, ti.z, tj.x, tj.y, tj.z};
   } else {
-    const Vec3 cn = cross(c.n, F);
-    return {(-c.ai) * cn, (-c.aj) * cn};
+    const Vec3 cn = cross(c.n(), F);
+    const Vec3 ti = (-c.ai) * cn, tj = (-c.aj) * cn;
+    return {ti.x, ti.y, ti.z, tj.x, tj.y, tj.z};
   }
 }
 
 // Rolling arms (SPEC §3): the distance from the contact point to each body's centre of mass.
 template <bool Clumps> [[gnu::always_inline]] inline double rolling_arm_i(const PairContact& c) {
-  return Clumps ? std::sqrt(norm2(c.li)) : c.ai;
+  return Clumps ? std::sqrt(norm2(c.li())) : c.ai;
 }
 template <bool Clumps> [[gnu::always_inline]] inline double rolling_arm_j(const PairContact& c) {
-  return Clumps ? std::sqrt(norm2(c.lj)) : c.aj;
+  return Clumps ? std::sqrt(norm2(c.lj())) : c.aj;
 }
 
 // Wall contact. The velocity of the body's material point at lever l from its centre.

@@ -33,6 +33,7 @@
 #include "reference/contact/params.hpp"
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/tangential.hpp"
+#include "reference/contact/vec3.hpp"
 
 namespace demkit::ref {
 
@@ -81,34 +82,38 @@ struct ContactForce {
 };
 
 // The EEPA force of one contact: eepa_normal_step() (normal spring, dashpot, clamp),
-// coulomb_limit() and tangential_step() in the one order every path uses, over Vec3 (the solver's
-// kernels, Lanes = true across SIMD lanes) or Eigen (one contact at a time). n: unit normal
+// coulomb_limit() and tangential_step() in the one order every path uses (Lanes = true: across
+// SIMD lanes, the batched passes; false: one contact at a time, contact_force()). n: unit normal
 // towards body i; v_rel: velocity of body i relative to the other at the contact point; sqrt_m:
 // sqrt(m*); dpn: the plastic history delta_p^n; spring: the tangential spring, replaced by the new
-// one (not read or written unless Tangential). Linear: n = chi = 1 known at compile time.
-template <class V> struct EepaContact {
-  V force;  // on body i
-  V f_t;    // its tangential part (0 unless Tangential)
+// one (not read or written unless Tangential). Linear: n = chi = 1 known at compile time. The
+// result holds plain doubles (see PairContact, kinematics.hpp).
+struct EepaContact {
+  double fx, fy, fz;  // force on body i
+  double tx, ty, tz;  // its tangential part (0 unless Tangential)
   NormalStep normal;
   bool sliding;
+  Vec3 force() const { return {fx, fy, fz}; }
+  Vec3 f_t() const { return {tx, ty, tz}; }
 };
-template <bool Lanes, bool Tangential, bool Linear = false, class V>
-[[gnu::always_inline]] inline EepaContact<V>
-eepa_contact(const EepaCoeffs& c, bool total_normal, const V& n, const V& v_rel, double delta,
-             double sqrt_m, double dpn, V& spring, double dt) {
+template <bool Lanes, bool Tangential, bool Linear = false>
+[[gnu::always_inline]] inline EepaContact
+eepa_contact(const EepaCoeffs& c, bool total_normal, const Vec3& n, const Vec3& v_rel, double delta,
+             double sqrt_m, double dpn, Vec3& spring, double dt) {
   const double vn = dot(v_rel, n);
   const Powers p = eepa_powers<Linear>(c, delta);
   const NormalStep s = eepa_normal_step(c, eepa_beta_n(c, sqrt_m), dpn, delta, p, -vn);
-  const V f_normal = s.f_n * n;
+  const Vec3 f_normal = s.f_n * n;
   if constexpr (!Tangential) {
-    return {f_normal, V(V::Zero()), s, false};
+    return {f_normal.x, f_normal.y, f_normal.z, 0, 0, 0, s, false};
   } else {
     const double fct = coulomb_limit(c, total_normal, s.f_n, s.f_hys, p.dc);
-    const V v_t = v_rel - vn * n;
-    V f_t;
+    const Vec3 v_t = v_rel - vn * n;
+    Vec3 f_t;
     const bool slide =
         tangential_step<Lanes>(c.kt, eepa_beta_t(c, sqrt_m), fct, spring, n, v_t, dt, f_t);
-    return {f_normal + f_t, f_t, s, slide};
+    const Vec3 f = f_normal + f_t;
+    return {f.x, f.y, f.z, f_t.x, f_t.y, f_t.z, s, slide};
   }
 }
 
@@ -143,21 +148,26 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
   if constexpr (Eepa) {
     const EepaCoeffs& c = law.eepa;
     const bool total = c.friction_limit == FrictionLimit::total_normal;
-    const auto assign = [&](const EepaContact<Eigen::Vector3d>& e) {
-      r.force = e.force;
-      r.f_t = e.f_t;
+    const auto assign = [&](const EepaContact& e) {
+      r.force = e.force().eigen();
+      r.f_t = e.f_t().eigen();
       r.f_n = e.normal.f_n;
       r.f_hys = e.normal.f_hys;
       r.branch = e.normal.branch;
       r.sliding = e.sliding;
       normal.delta_p_n = e.normal.delta_p_n;
     };
-    if (Tangential && law.tangential)
-      assign(eepa_contact<false, Tangential>(c, total, n, k.v_rel, k.delta, k.sqrt_m_star,
-                                             normal.delta_p_n, tangential.f_ts, k.dt));
-    else
-      assign(eepa_contact<false, false>(c, total, n, k.v_rel, k.delta, k.sqrt_m_star,
-                                        normal.delta_p_n, tangential.f_ts, k.dt));
+    const Vec3 n3(n), v3(k.v_rel);
+    if (Tangential && law.tangential) {
+      Vec3 spring(tangential.f_ts);
+      assign(eepa_contact<false, true>(c, total, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
+                                       spring, k.dt));
+      tangential.f_ts = spring.eigen();
+    } else {
+      Vec3 unused;
+      assign(eepa_contact<false, false>(c, total, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
+                                        unused, k.dt));
+    }
   }
   return r;
 }

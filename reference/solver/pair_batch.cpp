@@ -141,12 +141,12 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     const double sqrt_m = r[SqM * cap + t];
     // The law (law.hpp: eepa_contact, n = chi = 1); delta <= 0 (a rounding case) ends the contact.
     Vec3 spring = Tangential ? row3(r, cap, S0x, t) : Vec3{};
-    const EepaContact<Vec3> e = eepa_contact<true, Tangential, true>(
-        c, TotalNormal, pc.n, pc.v_rel, pc.delta, sqrt_m, r[Dp0 * cap + t], spring, dt);
-    const Vec3 F = e.force;
+    const EepaContact e = eepa_contact<true, Tangential, true>(
+        c, TotalNormal, pc.n(), pc.v_rel(), pc.delta, sqrt_m, r[Dp0 * cap + t], spring, dt);
+    const Vec3 F = e.force();
     const PairTorques tq = pair_torques<Clumps>(pc, F);
+    const Vec3 ti = tq.ti(), tj = tq.tj();
     const double f_n = e.normal.f_n, f_hys = e.normal.f_hys, dpn_new = e.normal.delta_p_n;
-    const Vec3 ti = tq.ti, tj = tq.tj;
     put_row3(o, cap, Fx, t, F);
     put_row3(o, cap, Tix, t, ti);
     put_row3(o, cap, Tjx, t, tj);

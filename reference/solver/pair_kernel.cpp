@@ -133,8 +133,8 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
                                   load(wpred[bj]), Vec3{}, Vec3{}, Vec3{});
     const PairLaw& law = only_law ? *only_law : sys_.law(S.type[i], S.type[j]);
     ContactKinematics kin;
-    kin.normal = pc.n.eigen();
-    kin.v_rel = pc.v_rel.eigen();
+    kin.normal = pc.n().eigen();
+    kin.v_rel = pc.v_rel().eigen();
     kin.delta = pc.delta;
     kin.sqrt_m_star = sqrt_mstar[k];
     if constexpr (HertzMindlin) {  // SPEC §4 between two particles: R* and m* of this pair
@@ -147,7 +147,7 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
         law, kin, pn[k], Tangential ? pt[k] : no_spring);
     const Vec3 F(cf.force);
     const PairTorques tq = pair_torques<Clumps>(pc, F);
-    Vec3 ti = tq.ti, tj = tq.tj;
+    Vec3 ti = tq.ti(), tj = tq.tj();
     if constexpr (Rolling) {
       if (law.mu_r > 0) {
         ti = ti + rolling_torque(law.mu_r, cf.f_hys, rolling_arm_i<Clumps>(pc),

@@ -100,9 +100,9 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
     const Vec3 vrel = wall_relative_velocity(v_centre, wb, arm, vw);
     const double sqrt_m = std::sqrt(r[M * kBlock + t]);
     Vec3 spring = Tangential ? row3(r, kBlock, S0x, t) : Vec3{};
-    const EepaContact<Vec3> e = eepa_contact<true, Tangential, true>(c, TotalNormal, n, vrel, delta,
-                                                                     sqrt_m, 0.0, spring, dt);
-    const Vec3 F = e.force;
+    const EepaContact e = eepa_contact<true, Tangential, true>(c, TotalNormal, n, vrel, delta,
+                                                               sqrt_m, 0.0, spring, dt);
+    const Vec3 F = e.force();
     const double f_n = e.normal.f_n;
     const Vec3 q = cross(arm, F) + cross(lever, F);
     o[Mode * kBlock + t] = mode;
