@@ -101,12 +101,8 @@ template <bool C> struct State {
   Ref<std::uint64_t, C> steps;
   Ref<BodyArrays, C> bodies;
   Ref<std::vector<V3>, C> force, torque, ref;
-  Ref<std::vector<NormalState>, C> pn;
-  Ref<std::vector<TangentialState>, C> pt;
-  Ref<std::vector<double>, C> pfn, pfhys;
-  Ref<std::vector<std::uint8_t>, C> touching;
-  Ref<std::vector<TangentialState>, C> wt;
-  Ref<std::vector<std::uint8_t>, C> wtouch;
+  Ref<PairHistory, C> pairs;
+  Ref<WallHistory, C> wall_contacts;
   Ref<std::vector<V3>, C> points;
   Ref<WallSet, C> walls;
 };
@@ -115,7 +111,7 @@ template <bool C> struct State {
 // reading).
 constexpr std::size_t kListed = static_cast<std::size_t>(-1);
 struct Lengths {
-  std::size_t bodies, force, torque, spheres, wt, wtouch, walls;
+  std::size_t bodies, force, torque, spheres, wall_slots, walls;
 };
 
 // The payload in order, one list for writing and reading so that the two cannot drift apart:
@@ -132,13 +128,10 @@ void visit_payload(Archive& ar, const State<C>& s, const Lengths& n) {
   ar(s.force, n.force);
   ar(s.torque, n.torque);
   ar(s.ref, n.spheres);
-  ar(s.pn, kListed);
-  ar(s.pt, kListed);
-  ar(s.pfn, kListed);
-  ar(s.pfhys, kListed);
-  ar(s.touching, kListed);
-  ar(s.wt, n.wt);
-  ar(s.wtouch, n.wtouch);
+  // The contact history, field by field in declaration order (history_record.hpp): the pairs'
+  // as long as the rebuilt list (checked after reading), the wall slots' one per sphere and wall.
+  s.pairs.for_each_field([&](auto& v) { ar(v, kListed); });
+  s.wall_contacts.for_each_field([&](auto& v) { ar(v, n.wall_slots); });
   ar(s.points, n.walls);
   ar(s.walls.velocity, n.walls);
   ar(s.walls.active, n.walls);
@@ -215,13 +208,8 @@ void Solver::save_checkpoint(std::ostream& out) const {
                       .force = force_,
                       .torque = torque_,
                       .ref = ref,
-                      .pn = pn_,
-                      .pt = pt_,
-                      .pfn = pfn_,
-                      .pfhys = pfhys_,
-                      .touching = touching_,
-                      .wt = wt_,
-                      .wtouch = wtouch_,
+                      .pairs = pair_history_,
+                      .wall_contacts = wall_history_,
                       .points = points,
                       .walls = sys_.walls};
   std::ostringstream o;
@@ -288,10 +276,8 @@ void Solver::load_checkpoint(std::istream& in) {
   std::uint64_t steps = 0;
   BodyArrays B = b;
   std::vector<V3> force, torque, ref, points;
-  std::vector<NormalState> pn;
-  std::vector<TangentialState> pt, wt;
-  std::vector<double> pfn, pfhys;
-  std::vector<std::uint8_t> touching, wtouch;
+  PairHistory pairs = pair_history_;  // which fields are on
+  WallHistory wall_contacts = wall_history_;
   WallSet W = sys_.walls;
   Reader r{p};
   visit_payload(r,
@@ -301,21 +287,15 @@ void Solver::load_checkpoint(std::istream& in) {
                              .force = force,
                              .torque = torque,
                              .ref = ref,
-                             .pn = pn,
-                             .pt = pt,
-                             .pfn = pfn,
-                             .pfhys = pfhys,
-                             .touching = touching,
-                             .wt = wt,
-                             .wtouch = wtouch,
+                             .pairs = pairs,
+                             .wall_contacts = wall_contacts,
                              .points = points,
                              .walls = W},
                 Lengths{.bodies = nbody,
                         .force = force_.size(),
                         .torque = torque_.size(),
                         .spheres = sys_.spheres.size(),
-                        .wt = wt_.size(),
-                        .wtouch = wtouch_.size(),
+                        .wall_slots = sys_.spheres.size() * nwall,
                         .walls = nwall});
   if (p.peek() != std::char_traits<char>::eof()) throw fail("corrupt (bytes after the state)");
   for (std::size_t i = 0; i < nbody; ++i)
@@ -336,10 +316,7 @@ void Solver::load_checkpoint(std::istream& in) {
   NeighborList list = nlist_;
   list.build(ref, S.radius, S.body);
   const std::size_t np = list.size();
-  if (pn.size() != np || ((feat_.tangential || opt_.generic_kernel) && pt.size() != np))
-    throw fail("corrupt (contact history does not match the rebuilt list)");
-  if (pfn.size() != np || pfhys.size() != np || touching.size() != np)
-    throw fail("corrupt (contact forces do not match the rebuilt list)");
+  if (!pairs.sized(np)) throw fail("corrupt (contact history does not match the rebuilt list)");
   // Every check passed: only now the state changes.
   time_ = time;
   steps_ = steps;
@@ -347,14 +324,9 @@ void Solver::load_checkpoint(std::istream& in) {
   force_ = std::move(force);
   torque_ = std::move(torque);
   sys_.walls = std::move(W);
-  pfn_ = std::move(pfn);
-  pfhys_ = std::move(pfhys);
-  touching_ = std::move(touching);
-  wt_ = std::move(wt);
-  wtouch_ = std::move(wtouch);
+  wall_history_ = std::move(wall_contacts);
   nlist_ = std::move(list);
-  pn_ = std::move(pn);
-  pt_ = std::move(pt);
+  pair_history_ = std::move(pairs);
   after_neighbor_build();
   refresh_positions(0, S.size());
   build_wall_candidates();

@@ -34,19 +34,22 @@ void Solver::check_finite() {
   // A contact of that body: a non-finite one first, else any touching one.
   const auto& S = sys_.spheres;
   const auto first = nlist_.first(), second = nlist_.second();
+  const auto& touching = pair_history_.get<history::Touching>();
+  const auto& pfn = pair_history_.get<history::NormalForce>();
   std::size_t pick = nlist_.size();
   for (std::size_t k = 0; k < nlist_.size(); ++k) {
-    if (!touching_[k] || (S.body[first[k]] != bad && S.body[second[k]] != bad)) continue;
-    if (pick == nlist_.size() || !std::isfinite(pfn_[k])) pick = k;
-    if (!std::isfinite(pfn_[k])) break;
+    if (!touching[k] || (S.body[first[k]] != bad && S.body[second[k]] != bad)) continue;
+    if (pick == nlist_.size() || !std::isfinite(pfn[k])) pick = k;
+    if (!std::isfinite(pfn[k])) break;
   }
   if (pick < nlist_.size()) {
     m << "; contact: spheres " << first[pick] << " and " << second[pick] << " (bodies "
-      << S.body[first[pick]] << ", " << S.body[second[pick]] << "), f_n = " << pfn_[pick] << " N";
+      << S.body[first[pick]] << ", " << S.body[second[pick]] << "), f_n = " << pfn[pick] << " N";
   } else {
     const std::size_t nw = sys_.walls.size();
-    for (std::size_t slot = 0; slot < wtouch_.size(); ++slot)
-      if (wtouch_[slot] && S.body[slot / nw] == bad) {
+    const auto& wtouch = wall_history_.get<history::Touching>();
+    for (std::size_t slot = 0; slot < wtouch.size(); ++slot)
+      if (wtouch[slot] && S.body[slot / nw] == bad) {
         m << "; contact: sphere " << slot / nw << " with wall " << slot % nw << " ("
           << sys_.walls.name[slot % nw] << "), f_n = " << wfn_[slot] << " N";
         pick = 0;

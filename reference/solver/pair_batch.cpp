@@ -267,8 +267,8 @@ void Solver::pair_batch() {
   const Eigen::Vector3d* const pos = S.position.data();
   const double* const rad = S.radius.data();
   const double* const rs2 = pair_rs2_.data();  // (ri + rj)^2 per pair
-  double* const pfn = pfn_.data();
-  double* const pfhys = pfhys_.data();
+  double* const pfn = pair_history_.data<history::NormalForce>();
+  double* const pfhys = pair_history_.data<history::HysteresisForce>();
   const double* const o = scratch.out.data();
   Eigen::Vector3d* const force = force_.data();
   Eigen::Vector3d* const torque = torque_.data();
@@ -281,17 +281,14 @@ void Solver::pair_batch() {
   // this thread's copy (mirror index m0 + e - begin) and only the second body is summed.
   const auto run = [&]<bool Shared>(std::size_t begin, std::size_t end, std::size_t base,
                                     std::uint32_t m0) {
-    std::uint8_t* const touching = Shared ? scratch.mirror_touching.data() : touching_.data();
-    NormalState* const pn = Shared ? scratch.mirror_pn.data() : pn_.data();
-    TangentialState* const pt = Shared ? scratch.mirror_pt.data() : pt_.data();
+    // The pairs' history, or this thread's copy of the shared pairs' (its mirrored fields).
+    PairHistory& hist = Shared ? scratch.mirror : pair_history_;
+    std::uint8_t* const touching = hist.data<history::Touching>();
+    NormalState* const pn = hist.data<history::Normal>();
+    TangentialState* const pt = hist.data<history::Spring>();
     // A pair that has just separated (rare): the contact and its history end.
     const auto separate = [&](std::uint32_t k, std::uint32_t h) {
-      pn[h] = NormalState{};
-      if constexpr (Tangential) pt[h] = TangentialState{};
-      if constexpr (!Shared) {
-        pfn[k] = 0;
-        pfhys[k] = 0;
-      }
+      hist.reset(h);
       if constexpr (Sum == PairSum::stored) {  // slots back to +0 (gather_contacts)
         pf_[k].setZero();
         pti_[k].setZero();
@@ -447,9 +444,8 @@ void Solver::build_owner_lists() {
     PairScratch& sc = pair_scratch_[t];
     sc.own.clear();
     sc.runs.clear();
-    sc.mirror_pn.clear();
-    sc.mirror_pt.clear();
-    sc.mirror_touching.clear();
+    sc.mirror.enable_mirrored_of(pair_history_);
+    sc.mirror.clear();
     const auto [lo, hi] = body_share({t, nt});  // the thread's bodies, as in every phase
     std::uint32_t shared_count = 0;
     for (std::size_t k = 0; k < np; ++k) {
@@ -464,9 +460,7 @@ void Solver::build_owner_lists() {
       sc.runs.back().end = e + 1;
       shared_count += shared;
     }
-    sc.mirror_pn.resize(shared_count);
-    sc.mirror_pt.resize(pt_.empty() ? 0 : shared_count);
-    sc.mirror_touching.resize(shared_count);
+    sc.mirror.resize(shared_count);
     total += sc.own.size();
   }
   owner_mode_ = 4 * total <= 5 * np;
@@ -489,9 +483,7 @@ void Solver::refresh_mirrors() {
       if (!r.shared) continue;
       for (std::uint32_t e = r.begin, m = r.mirror; e < r.end; ++e, ++m) {
         const std::uint32_t k = sc.own[e];
-        sc.mirror_pn[m] = pn_[k];
-        if (!pt_.empty()) sc.mirror_pt[m] = pt_[k];
-        sc.mirror_touching[m] = touching_[k];
+        pair_history_.copy_to(sc.mirror, k, m);
       }
     }
 }

@@ -79,7 +79,7 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
   const double dt = sys_.dt;
   // One particle type (most scenes): the law is read once, not looked up per pair.
   const PairLaw* const only_law = sys_.types == 1 ? &sys_.pair_law[0] : nullptr;
-  // Data pointers held in locals: the per-pair byte store to touching_ may alias any object, so
+  // Data pointers held in locals: the per-pair byte store to `touching` may alias any object, so
   // members read through `this` would be reloaded after it on every pair; locals are not.
   const V3* const pos = S.position.data();
   const double* const rad = S.radius.data();
@@ -87,11 +87,11 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
   const V3* const vpred = vpred_.data();
   const V3* const wpred = wpred_.data();
   const double* const sqrt_mstar = pair_sqrt_mstar_.data();
-  std::uint8_t* const touching = touching_.data();
-  NormalState* const pn = pn_.data();
-  TangentialState* const pt = pt_.data();
-  double* const pfn = pfn_.data();
-  double* const pfhys = pfhys_.data();
+  std::uint8_t* const touching = pair_history_.data<history::Touching>();
+  NormalState* const pn = pair_history_.data<history::Normal>();
+  TangentialState* const pt = pair_history_.data<history::Spring>();
+  double* const pfn = pair_history_.data<history::NormalForce>();
+  double* const pfhys = pair_history_.data<history::HysteresisForce>();
   V3* const force = force_.data();
   V3* const torque = torque_.data();
   V3* const pf = pf_.data();
@@ -108,11 +108,7 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
     const double ri = rad[i], rj = rad[j], rs = ri + rj;
     if (dist2 >= rs * rs) {
       if (touching[k]) {  // separation: the contact and its history end
-        touching[k] = 0;
-        pn[k] = NormalState{};
-        if constexpr (Tangential) pt[k] = TangentialState{};
-        pfn[k] = 0;
-        pfhys[k] = 0;
+        pair_history_.reset(k);
         if constexpr (!Fused) {  // slots back to +0 (gather_contacts)
           pf_[k].setZero();
           pti_[k].setZero();

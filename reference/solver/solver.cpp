@@ -75,8 +75,9 @@ Solver::Solver(DemSystem sys, SolverOptions opt) : sys_(std::move(sys)), opt_(op
   nlist_.reserve(ns, 8 * ns);
 
   const std::size_t nw = sys_.walls.size();
-  wt_.assign(ns * nw, TangentialState{});
-  wtouch_.assign(ns * nw, 0);
+  wall_history_.assign(ns * nw);
+  // The pairs' history is sized by the first build; no spring where no law has a tangential force.
+  pair_history_.enable<history::Spring>(feat_.tangential || opt_.generic_kernel);
   wf_.assign(ns * nw, V3::Zero());
   wtq_.assign(ns * nw, V3::Zero());
   wfn_.assign(ns * nw, 0.0);
@@ -133,11 +134,7 @@ void Solver::rebuild_lists(bool neighbours) {
     auto& S = sys_.spheres;
     nlist_.build(S.position, S.radius, S.body);
     hmap_.match(nlist_.previous_keys(), nlist_.keys());
-    hmap_.apply(pn_, pn_scratch_, NormalState{});
-    if (feat_.tangential || opt_.generic_kernel) hmap_.apply(pt_, pt_scratch_, TangentialState{});
-    hmap_.apply(touching_, touching_scratch_, std::uint8_t{0});
-    hmap_.apply(pfn_, pfn_scratch_, 0.0);
-    hmap_.apply(pfhys_, pfn_scratch_, 0.0);
+    pair_history_.carry(hmap_);
     after_neighbor_build();
   }
   build_wall_candidates();
@@ -491,7 +488,7 @@ std::uint64_t Solver::run_team(std::uint64_t steps) {
 
 std::size_t Solver::sphere_contacts() const {
   std::size_t c = 0;
-  for (std::uint8_t t : touching_)
+  for (std::uint8_t t : pair_history_.get<history::Touching>())
     c += t;
   return c;
 }
@@ -502,8 +499,9 @@ std::size_t Solver::body_contacts() const {
   std::vector<std::uint64_t> keys;
   const auto first = nlist_.first(), second = nlist_.second();
   const auto& S = sys_.spheres;
+  const auto& touching = pair_history_.get<history::Touching>();
   for (std::size_t k = 0; k < nlist_.size(); ++k) {
-    if (!touching_[k]) continue;
+    if (!touching[k]) continue;
     keys.push_back(pair_key(S.body[first[k]], S.body[second[k]]));
   }
   std::sort(keys.begin(), keys.end());
@@ -528,7 +526,7 @@ double Solver::potential_energy(double z_datum) const {
 void Solver::tensile_contacts(std::size_t& count, double& mean_magnitude) const {
   count = 0;
   double sum = 0;
-  for (double f : pfn_)
+  for (double f : pair_history_.get<history::NormalForce>())
     if (f < 0) {
       ++count;
       sum -= f;

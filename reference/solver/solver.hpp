@@ -45,6 +45,7 @@
 #include "reference/contact/tangential.hpp"
 #include "reference/neighbor/history.hpp"
 #include "reference/neighbor/neighbor_list.hpp"
+#include "reference/solver/history_record.hpp"
 #include "reference/solver/share.hpp"
 #include "reference/solver/system.hpp"
 #include "reference/solver/team_barrier.hpp"
@@ -263,13 +264,11 @@ private:
       bool shared;
     };
     std::vector<Run> runs;
-    // Shared pairs: this thread's own copy of their state, in run order. The owner of the first
-    // body computes the same new state from the same inputs, so the copies stay equal without
-    // either thread reading memory the other writes in the step (copied from the pair's state
-    // at each neighbour build).
-    std::vector<NormalState> mirror_pn;
-    std::vector<TangentialState> mirror_pt;
-    std::vector<std::uint8_t> mirror_touching;
+    // Shared pairs: this thread's own copy of their history (the mirrored fields of
+    // history_record.hpp), in run order. The owner of the first body computes the same new state
+    // from the same inputs, so the copies stay equal without either thread reading memory the
+    // other writes in the step (copied from the pairs' history when a team starts).
+    PairHistory mirror;
     std::vector<std::uint32_t> mirror_list;  // a shared block: mirror index per touching pair
   };
   std::vector<PairScratch> pair_scratch_;
@@ -284,15 +283,14 @@ private:
 
   NeighborList nlist_;
   HistoryMap hmap_;
-  std::vector<NormalState> pn_, pn_scratch_;
-  std::vector<TangentialState> pt_, pt_scratch_;
+  // Per listed pair, its contact history (history_record.hpp): plastic overlap, spring, f_n,
+  // f_hys, touching; carried at each build, reset at separation.
+  PairHistory pair_history_;
   std::vector<Eigen::Vector3d> pf_, pti_, ptj_;  // per pair: force on first, torques on both bodies
   std::vector<double> pair_sqrt_mstar_;          // per pair: sqrt(m*), cached at each build
   std::vector<double> pair_rs2_;                 // per pair: (ri + rj)^2, cached at each build
-  std::vector<double> pfn_, pfhys_, pfn_scratch_;          // per pair: f_n, f_hys (0 when apart)
-  std::vector<std::uint8_t> touching_, touching_scratch_;  // per pair: in contact
-  std::vector<Eigen::Vector3d> vpred_, wpred_;             // predicted body velocities and spins
-  std::vector<double> roll_stop_;  // per body: rolling no-reversal cap (rolling only)
+  std::vector<Eigen::Vector3d> vpred_, wpred_;   // predicted body velocities and spins
+  std::vector<double> roll_stop_;                // per body: rolling no-reversal cap (rolling only)
   // Per body, its listed pairs in pair order as k << 1 | side (0: first, 1: second); CSR, built
   // at each neighbour build when threads > 1 (the parallel gather).
   std::vector<std::uint32_t> body_pair_start_, body_pair_;
@@ -305,8 +303,7 @@ private:
   std::vector<std::uint8_t> moved_by_thread_;
 
   // sphere-wall contacts: slot s * nwalls + w
-  std::vector<TangentialState> wt_;
-  std::vector<std::uint8_t> wtouch_;
+  WallHistory wall_history_;  // per slot: spring, touching (history_record.hpp)
   std::vector<std::vector<std::uint32_t>> wall_cand_;  // per wall: spheres that may touch it
   std::vector<std::uint8_t> wall_cand_flag_;           // per slot: listed (scratch of the build)
   std::vector<Eigen::Vector3d> wall_cand_pos_;         // wall positions when those were listed

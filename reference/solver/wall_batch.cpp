@@ -151,6 +151,8 @@ void Solver::wall_batch(std::size_t w) {
   const bool cylinder = W.geometry[w].kind == WallKind::cylinder_inside;
   const bool tangential = law.tangential;
   const bool total = law.eepa.friction_limit == FrictionLimit::total_normal;
+  std::uint8_t* const wtouch = wall_history_.data<history::Touching>();
+  TangentialState* const wt = wall_history_.data<history::Spring>();
   for (std::size_t b0 = mine.begin; b0 < mine.end; b0 += kBlock) {
     const std::size_t nb = std::min(kBlock, mine.end - b0);
     // 1. gather
@@ -163,7 +165,7 @@ void Solver::wall_batch(std::size_t w) {
       put_row3(r, kBlock, Vx, t, Vec3(vpred_[b]));
       put_row3(r, kBlock, Wx, t, Vec3(wpred_[b]));
       r[M * kBlock + t] = bodies.mass[b];
-      if (tangential) put_row3(r, kBlock, S0x, t, Vec3(wt_[s * nw + w].f_ts));
+      if (tangential) put_row3(r, kBlock, S0x, t, Vec3(wt[s * nw + w].f_ts));
     }
     // 2. the lanes
     WallIn in = in0;
@@ -185,8 +187,8 @@ void Solver::wall_batch(std::size_t w) {
         end_wall_contact(slot);
         continue;
       }
-      wtouch_[slot] = 1;
-      if (tangential) wt_[slot].f_ts = {o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]};
+      wtouch[slot] = 1;
+      if (tangential) wt[slot].f_ts = {o[Sx * kBlock + t], o[Sy * kBlock + t], o[Sz * kBlock + t]};
       wf_[slot] = {o[Fx * kBlock + t], o[Fy * kBlock + t], o[Fz * kBlock + t]};
       wtq_[slot] = {o[Qx * kBlock + t], o[Qy * kBlock + t], o[Qz * kBlock + t]};
       wfn_[slot] = o[Fn * kBlock + t];

@@ -71,10 +71,7 @@ BodyRange Solver::wall_share(const std::vector<std::uint32_t>& cand, TeamSlot sl
 
 void Solver::end_wall_contact(std::size_t slot) {
   // A sphere that has left its wall: the contact and its history end (SPEC §1).
-  if (wtouch_[slot]) {
-    wtouch_[slot] = 0;
-    wt_[slot] = TangentialState{};
-  }
+  if (wall_history_.get<history::Touching>()[slot]) wall_history_.reset(slot);
 }
 
 void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
@@ -95,7 +92,7 @@ void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
     end_wall_contact(slot);
     return;
   }
-  wtouch_[slot] = 1;
+  wall_history_.get<history::Touching>()[slot] = 1;
   const Vec3 lever = load(S.position[s]) - load(bodies.position[b]);
   const V3 v_centre = point_velocity(load(vpred_[b]), load(wpred_[b]), lever).eigen();
   // Rolling: the arm is the distance from the contact point to the body's centre of mass
@@ -104,8 +101,9 @@ void Solver::wall_contact_scalar(std::size_t w, std::size_t s) {
       law.mu_r > 0 ? wall_rolling_arm(feat_.clumps, lever, S.radius[s], c.delta, Vec3(c.normal))
                    : 0.0;
   const WallForce f =
-      wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b], wt_[slot],
-                         sys_.dt, arm, roll_stop_.empty() ? 0.0 : roll_stop_[b], &bodies.omega[b]);
+      wall_contact_force(law, bodies.mass[b], S.radius[s], c, v_centre, wpred_[b],
+                         wall_history_.get<history::Spring>()[slot], sys_.dt, arm,
+                         roll_stop_.empty() ? 0.0 : roll_stop_[b], &bodies.omega[b]);
   wf_[slot] = f.force;
   wtq_[slot] = (Vec3(f.torque) + cross(lever, Vec3(f.force))).eigen();
   wfn_[slot] = f.f_n;
@@ -139,6 +137,7 @@ void Solver::gather_contacts(bool fused, BodyRange r, bool all_loads) {
   }
   auto& W = sys_.walls;
   const std::size_t nw = W.size();
+  const std::uint8_t* const wtouch = wall_history_.data<history::Touching>();
   if (nw == 0) return;
   if (!feat_.clumps) {
     // Sphere s is body s: the bodies of r are the candidates of each wall between s = r.begin and
@@ -154,7 +153,7 @@ void Solver::gather_contacts(bool fused, BodyRange r, bool all_loads) {
       WallLoad load = all_loads ? W.load[w] : WallLoad{};
       for (auto it = lo; it != hi; ++it) {
         const std::size_t slot = *it * nw + w;
-        if (!wtouch_[slot]) continue;
+        if (!wtouch[slot]) continue;
         force_[*it] += wf_[slot];
         torque_[*it] += wtq_[slot];
         if (all_loads) load.add(-wf_[slot], wfn_[slot]);
@@ -168,7 +167,7 @@ void Solver::gather_contacts(bool fused, BodyRange r, bool all_loads) {
       if (!W.active[w]) continue;
       for (std::uint32_t e = body_sphere_start_[b]; e < body_sphere_start_[b + 1]; ++e) {
         const std::size_t slot = body_sphere_[e] * nw + w;
-        if (!wtouch_[slot]) continue;
+        if (!wtouch[slot]) continue;
         force_[b] += wf_[slot];
         torque_[b] += wtq_[slot];
       }
@@ -182,6 +181,7 @@ void Solver::add_wall_loads(std::size_t from, std::size_t to, std::size_t team) 
   // candidate list, so adding them in thread order is adding in sphere order.
   auto& W = sys_.walls;
   const std::size_t nw = W.size();
+  const std::uint8_t* const wtouch = wall_history_.data<history::Touching>();
   for (std::size_t w = 0; w < nw; ++w) {
     if (!W.active[w]) continue;
     const auto& cand = wall_cand_[w];
@@ -190,7 +190,7 @@ void Solver::add_wall_loads(std::size_t from, std::size_t to, std::size_t team) 
     WallLoad load = W.load[w];  // summed in a register, stored once
     for (std::size_t c = lo; c < hi; ++c) {
       const std::size_t slot = cand[c] * nw + w;
-      if (!wtouch_[slot]) continue;
+      if (!wtouch[slot]) continue;
       load.add(-wf_[slot], wfn_[slot]);
     }
     W.load[w] = load;
