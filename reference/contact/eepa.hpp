@@ -106,19 +106,25 @@ template <bool Linear = false>
   return c.damping_t * sqrt_m;
 }
 
-// limit_force (and a Hertz–Mindlin wall's clamp_tension): f_n = max(f_n, 0), written as
-// "f_n < floor ? 0 : f_n" with floor = 0 when clamped and -inf (never clamps) otherwise.
-[[gnu::always_inline]] inline double tension_floor(bool clamp) {
-  return clamp ? 0.0 : -std::numeric_limits<double>::infinity();
-}
-[[gnu::always_inline]] inline double clamp_tension(double f_n, double floor) {
-  return f_n < floor ? 0.0 : f_n;
+// limit_force (and a Hertz–Mindlin wall's clamp_tension): f_n = max(f_n, 0) when clamped.
+// Lanes: as "f_n < floor ? 0 : f_n" with floor = 0 or -inf (never clamps), which GCC vectorises
+// where the short-circuit form stops the batched wall loop from vectorising; the same values.
+template <bool Lanes = false>
+[[gnu::always_inline]] inline double clamp_tension(bool clamp, double f_n) {
+  if constexpr (Lanes) {
+    const double floor = clamp ? 0.0 : -std::numeric_limits<double>::infinity();
+    return f_n < floor ? 0.0 : f_n;
+  } else {
+    return clamp && f_n < 0.0 ? 0.0 : f_n;
+  }
 }
 
 // One step of the normal force: hysteretic spring (eepa_branches), dashpot beta_n * delta_dot,
 // their sum clamped by c.clamp_tension. dpn: the plastic history delta_p^n before the step;
-// p: eepa_powers(c, delta). delta <= 0 ends the contact: zero forces, history back to 0 (SPEC §1
-// "all its history is lost").
+// p: eepa_powers(c, delta). delta <= 0 ends the contact (`apart`: zero forces, history back to 0,
+// SPEC §1 "all its history is lost"). Lanes = false (one contact at a time): apart returns at
+// once; Lanes = true (the batched passes): every lane computes both and selects. The same values
+// either way.
 struct NormalStep {
   double f_hys;      // hysteretic spring force (0 when apart)
   double f_nd;       // dashpot force (0 when apart)
@@ -126,16 +132,21 @@ struct NormalStep {
   double delta_p_n;  // the new history
   Branch branch;
 };
+template <bool Lanes = false>
 [[gnu::always_inline]] inline NormalStep eepa_normal_step(const EepaCoeffs& c, double beta_n,
                                                           double dpn, double delta, const Powers& p,
                                                           double delta_dot) {
+  const NormalStep apart{0.0, 0.0, 0.0, 0.0, Branch::free};
   const bool inside = delta > 0.0;
+  if constexpr (!Lanes) {
+    if (!inside) return apart;
+  }
   const Hysteresis h = eepa_branches(c, dpn, p.dn, p.dc);
-  const double f_hys = inside ? h.f_hys : 0.0;
-  const double f_nd = inside ? beta_n * delta_dot : 0.0;
-  const double f_sum = f_hys + f_nd;
-  const double f_n = clamp_tension(f_sum, tension_floor(c.clamp_tension));
-  return {f_hys, f_nd, f_n, inside ? h.delta_p_n : 0.0, inside ? h.branch : Branch::free};
+  const double f_hys = inside ? h.f_hys : apart.f_hys;
+  const double f_nd = inside ? beta_n * delta_dot : apart.f_nd;
+  const double f_n = clamp_tension<Lanes>(c.clamp_tension, f_hys + f_nd);
+  return {f_hys, f_nd, f_n, inside ? h.delta_p_n : apart.delta_p_n,
+          inside ? h.branch : apart.branch};
 }
 
 // Coulomb limit of the tangential force (SPEC §2): eq13 = mu |f_hys + kadh delta^chi - f0|,
@@ -151,8 +162,9 @@ struct NormalStep {
 // history is reset.
 inline NormalForce eepa_normal(const EepaCoeffs& c, double beta_n, NormalState& s, double delta,
                                double delta_dot) {
-  const NormalStep r =
-      eepa_normal_step(c, beta_n, s.delta_p_n, delta, eepa_powers(c, delta), delta_dot);
+  // The powers of a positive overlap only (the step does not read them when apart).
+  const Powers p = delta > 0.0 ? eepa_powers(c, delta) : Powers{0.0, 0.0};
+  const NormalStep r = eepa_normal_step(c, beta_n, s.delta_p_n, delta, p, delta_dot);
   s.delta_p_n = r.delta_p_n;
   return {r.f_hys, r.f_nd, r.f_n, r.branch};
 }

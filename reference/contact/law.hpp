@@ -101,8 +101,9 @@ template <bool Lanes, bool Tangential, bool Linear = false>
 eepa_contact(const EepaCoeffs& c, bool total_normal, const Vec3& n, const Vec3& v_rel, double delta,
              double sqrt_m, double dpn, Vec3& spring, double dt) {
   const double vn = dot(v_rel, n);
-  const Powers p = eepa_powers<Linear>(c, delta);
-  const NormalStep s = eepa_normal_step(c, eepa_beta_n(c, sqrt_m), dpn, delta, p, -vn);
+  // One contact at a time: the powers of a positive overlap only (not read when apart).
+  const Powers p = Lanes || delta > 0.0 ? eepa_powers<Linear>(c, delta) : Powers{0.0, 0.0};
+  const NormalStep s = eepa_normal_step<Lanes>(c, eepa_beta_n(c, sqrt_m), dpn, delta, p, -vn);
   const Vec3 f_normal = s.f_n * n;
   if constexpr (!Tangential) {
     return {f_normal.x, f_normal.y, f_normal.z, 0, 0, 0, s, false};
@@ -132,7 +133,7 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
     const double vn = k.v_rel.dot(n);
     const HertzNormal hn = hertz_normal(law.hm, k.R_star, k.m_star, k.delta, -vn);
     r.f_hys = hn.f_elastic;
-    r.f_n = clamp_tension(hn.f_n, tension_floor(law.clamp_tension));
+    r.f_n = clamp_tension(law.clamp_tension, hn.f_n);
     r.force = r.f_n * n;
     if constexpr (Tangential) {
       if (law.tangential) {
