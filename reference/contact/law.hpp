@@ -33,6 +33,7 @@
 #include "reference/contact/params.hpp"
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/tangential.hpp"
+#include "reference/contact/vec3.hpp"
 
 namespace demkit::ref {
 
@@ -80,6 +81,43 @@ struct ContactForce {
   bool sliding = false;
 };
 
+// The EEPA force of one contact: eepa_normal_step() (normal spring, dashpot, clamp),
+// coulomb_limit() and tangential_step() in the one order every path uses (Lanes = true: across
+// SIMD lanes, the batched passes; false: one contact at a time, contact_force()). n: unit normal
+// towards body i; v_rel: velocity of body i relative to the other at the contact point; sqrt_m:
+// sqrt(m*); dpn: the plastic history delta_p^n; spring: the tangential spring, replaced by the new
+// one (not read or written unless Tangential). Linear: n = chi = 1 known at compile time. The
+// result holds plain doubles (see PairContact, kinematics.hpp).
+struct EepaContact {
+  double fx, fy, fz;  // force on body i
+  double tx, ty, tz;  // its tangential part (0 unless Tangential)
+  NormalStep normal;
+  bool sliding;
+  Vec3 force() const { return {fx, fy, fz}; }
+  Vec3 f_t() const { return {tx, ty, tz}; }
+};
+template <bool Lanes, bool Tangential, bool Linear = false>
+[[gnu::always_inline]] inline EepaContact
+eepa_contact(const EepaCoeffs& c, bool total_normal, const Vec3& n, const Vec3& v_rel, double delta,
+             double sqrt_m, double dpn, Vec3& spring, double dt) {
+  const double vn = dot(v_rel, n);
+  // One contact at a time: the powers of a positive overlap only (not read when apart).
+  const Powers p = Lanes || delta > 0.0 ? eepa_powers<Linear>(c, delta) : Powers{0.0, 0.0};
+  const NormalStep s = eepa_normal_step<Lanes>(c, eepa_beta_n(c, sqrt_m), dpn, delta, p, -vn);
+  const Vec3 f_normal = s.f_n * n;
+  if constexpr (!Tangential) {
+    return {f_normal.x, f_normal.y, f_normal.z, 0, 0, 0, s, false};
+  } else {
+    const double fct = coulomb_limit(c, total_normal, s.f_n, s.f_hys, p.dc);
+    const Vec3 v_t = v_rel - vn * n;
+    Vec3 f_t;
+    const bool slide =
+        tangential_step<Lanes>(c.kt, eepa_beta_t(c, sqrt_m), fct, spring, n, v_t, dt, f_t);
+    const Vec3 f = f_normal + f_t;
+    return {f.x, f.y, f.z, f_t.x, f_t.y, f_t.z, s, slide};
+  }
+}
+
 // Normal + tangential force of one touching contact (delta > 0). `normal` holds the plastic
 // history (EEPA), `tangential` the spring; both are updated. Tangential = false: the scene has no
 // tangential force anywhere and `tangential` is not touched.
@@ -90,12 +128,12 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
   static_assert(Eepa || Hertz, "contact_force: no law kind compiled");
   ContactForce r;
   const Eigen::Vector3d& n = k.normal;
-  const double vn = k.v_rel.dot(n);
   const bool hertz = Hertz && (!Eepa || law.kind == LawKind::hertz_mindlin);
   if (hertz) {
+    const double vn = k.v_rel.dot(n);
     const HertzNormal hn = hertz_normal(law.hm, k.R_star, k.m_star, k.delta, -vn);
     r.f_hys = hn.f_elastic;
-    r.f_n = law.clamp_tension ? std::max(hn.f_n, 0.0) : hn.f_n;
+    r.f_n = clamp_tension(law.clamp_tension, hn.f_n);
     r.force = r.f_n * n;
     if constexpr (Tangential) {
       if (law.tangential) {
@@ -110,20 +148,26 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
   }
   if constexpr (Eepa) {
     const EepaCoeffs& c = law.eepa;
-    const NormalForce nf = eepa_normal(c, c.damping_n * k.sqrt_m_star, normal, k.delta, -vn);
-    r.f_n = nf.f_n;
-    r.f_hys = nf.f_hys;
-    r.branch = nf.branch;
-    r.force = nf.f_n * n;
-    if constexpr (Tangential) {
-      if (law.tangential) {
-        const double fct = friction_limit(c, nf, k.delta);
-        const TangentialForce tf = tangential_force(c.kt, c.damping_t * k.sqrt_m_star, fct,
-                                                    tangential, n, k.v_rel - vn * n, k.dt);
-        r.f_t = tf.f_t;
-        r.sliding = tf.sliding;
-        r.force += tf.f_t;
-      }
+    const bool total = c.friction_limit == FrictionLimit::total_normal;
+    const auto assign = [&](const EepaContact& e) {
+      r.force = e.force().eigen();
+      r.f_t = e.f_t().eigen();
+      r.f_n = e.normal.f_n;
+      r.f_hys = e.normal.f_hys;
+      r.branch = e.normal.branch;
+      r.sliding = e.sliding;
+      normal.delta_p_n = e.normal.delta_p_n;
+    };
+    const Vec3 n3(n), v3(k.v_rel);
+    if (Tangential && law.tangential) {
+      Vec3 spring(tangential.f_ts);
+      assign(eepa_contact<false, true>(c, total, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
+                                       spring, k.dt));
+      tangential.f_ts = spring.eigen();
+    } else {
+      Vec3 unused;
+      assign(eepa_contact<false, false>(c, total, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
+                                        unused, k.dt));
     }
   }
   return r;
