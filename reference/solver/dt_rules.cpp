@@ -105,7 +105,10 @@ std::vector<LawStiffness> law_stiffnesses(const DemSystem& s, const DtRuleOption
         const double kn = l.n == 1.0 ? l.k2 : l.n * l.k2 * std::pow(d, l.n - 1);
         const double ka =
             l.kadh > 0 ? (l.chi == 1.0 ? l.kadh : l.chi * l.kadh * std::pow(d, l.chi - 1)) : 0.0;
-        out.push_back({kn, std::max({kn, ka, l.kt}), mstar_pair, m_min, pair_name(o, T, a, b)});
+        // [choice] the dt_factor rule takes the stiffest normal branch, max(k2, kadh), as the
+        // uniaxial reader does (cases/uniaxial/README.md): SPEC's sqrt(m/k2) where kadh <= k2
+        out.push_back(
+            {std::max(kn, ka), std::max({kn, ka, l.kt}), mstar_pair, m_min, pair_name(o, T, a, b)});
       }
   const auto& W = s.walls;
   const auto& S = s.spheres;

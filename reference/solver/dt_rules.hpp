@@ -10,7 +10,8 @@
 //   unstable  dt > sqrt(2 m*_min / k_max),
 //   warn      dt > 0.3 sqrt(m_min / k_max),
 // and a dt_factor means dt = dt_factor sqrt(m_min / k_ref), k_ref the largest effective normal
-// (unloading) stiffness (k2 for n = 1: SPEC's sqrt(m/k2)). Fixed bodies (infinite mass) count
+// stiffness of the loaded branches, unloading and adhesive (max(k2, kadh) for n = chi = 1: SPEC's
+// sqrt(m/k2) where kadh <= k2). Fixed bodies (infinite mass) count
 // only through their speed.
 #pragma once
 

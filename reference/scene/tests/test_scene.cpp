@@ -117,6 +117,23 @@ TEST(SceneLoader, DtFactorIsRelativeToSqrtMOverK2) {
   EXPECT_EQ(load_scene(j, "s", o).steps, (s.steps + 1) / 2);
 }
 
+// kadh > k2: the adhesive branch is the stiffer one, so dt_factor scales sqrt(m/kadh) (the
+// uniaxial reader's rule too); kadh <= k2 leaves SPEC's sqrt(m/k2).
+TEST(SceneLoader, DtFactorTakesTheStiffestBranchWhereKadhExceedsK2) {
+  json j = two_spheres();
+  j.erase("dt");
+  j["dt_factor"] = 0.1;
+  json l = law(1000, 10000);
+  l["kadh"] = 100000;
+  j["materials"]["default"] = l;
+  const Scene s = load_scene(j, "t.json: scene");
+  EXPECT_DOUBLE_EQ(s.system.dt, 0.1 * std::sqrt(s.system.bodies.mass[0] / 100000));
+  l["kadh"] = 5000;
+  j["materials"]["default"] = l;
+  EXPECT_DOUBLE_EQ(load_scene(j, "t.json: scene").system.dt,
+                   0.1 * std::sqrt(s.system.bodies.mass[0] / 10000));
+}
+
 TEST(SceneLoader, OtherErrors) {
   json j = two_spheres();
   j["materials"] = {{"types", 2}, {"pairs", {{{"types", {0, 0}}, {"law", law()}}}}};
