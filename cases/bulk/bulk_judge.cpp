@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cases/bulk/bulk_variants.hpp"
 #include "input/input_error.hpp"
 #include "input/json_reader.hpp"
 #include "input/law_block.hpp"
@@ -12,19 +13,6 @@ using input::InputError;
 using nlohmann::json;
 
 namespace {
-
-json law_json(const input::LawBlock& b) {
-  return {{"k1", b.k1},
-          {"k2", b.k2},
-          {"f0", b.f0},
-          {"kadh", b.kadh},
-          {"e", b.e},
-          {"kt", b.kt},
-          {"mu", b.mu},
-          {"mu_r", b.mu_r},
-          {"friction_limit", b.total_normal_limit ? "total-normal" : "eq13"},
-          {"limit_force", b.limit_force}};
-}
 
 std::string g(double x, int digits = 4) {
   char b[40];
@@ -112,7 +100,7 @@ Side side_from_run(const BulkRun& run, const MeasureSettings& m) {
   for (std::size_t i = 0; i < run.seeds.size(); ++i)
     for (std::size_t l = 0; l < run.sigma1.size(); ++l)
       s.rates.push_back(measure_rates(run.curves[i][l]));
-  s.declared = {{"law", law_json(run.law)},
+  s.declared = {{"law", law_values(run.law)},
                 {"particles", run.particles},
                 {"solid_volume", run.solid_volume},
                 {"geometry", {{"mould_radius", run.mould_radius}}},
@@ -151,7 +139,7 @@ Side side_from_result(const json& r, const std::string& file) {
     input::ObjectReader mat(need(params, "material", file + ".parameters"),
                             file + ".parameters.material");
     const auto law = input::read_law(mat);
-    s.declared["law"] = law_json(law);
+    s.declared["law"] = law_values(law);
   }
   s.declared["particles"] = params.value("particles", json());
   if (r.contains("geometry")) s.declared["solid_volume"] = r["geometry"].value("solid_volume", 0.0);

@@ -14,28 +14,14 @@
 
 #include "reference/solver/builder.hpp"
 #include "reference/solver/solver.hpp"
+#include "reference/solver/tests/bit_checksum.hpp"
 
 using namespace demkit::ref;
 using V3 = Eigen::Vector3d;
 
 namespace {
 
-// Bit-pattern checksum (FNV-1a over the bytes of every double).
-struct Fnv {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  void add(double x) {
-    std::uint64_t u;
-    std::memcpy(&u, &x, sizeof u);
-    for (int b = 0; b < 8; ++b) {
-      h ^= (u >> (8 * b)) & 0xffu;
-      h *= 0x100000001b3ull;
-    }
-  }
-  void add(const V3& v) {
-    for (int c = 0; c < 3; ++c)
-      add(v[c]);
-  }
-};
+using demkit::ref::test::Fnv;
 
 EepaParams hooke() {
   EepaParams p;

@@ -25,6 +25,7 @@
 #include "reference/body/clump.hpp"
 #include "reference/solver/builder.hpp"
 #include "reference/solver/solver.hpp"
+#include "reference/solver/tests/bit_checksum.hpp"
 #include "reference/solver/tests/test_laws.hpp"
 
 using namespace demkit::ref;
@@ -32,21 +33,7 @@ using V3 = Eigen::Vector3d;
 
 namespace {
 
-struct Fnv {  // FNV-1a over the bytes of every double
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  void add(double x) {
-    std::uint64_t u;
-    std::memcpy(&u, &x, sizeof u);
-    for (int b = 0; b < 8; ++b) {
-      h ^= (u >> (8 * b)) & 0xffu;
-      h *= 0x100000001b3ull;
-    }
-  }
-  void add(const V3& v) {
-    for (int c = 0; c < 3; ++c)
-      add(v[c]);
-  }
-};
+using demkit::ref::test::Fnv;
 
 // Every body's state (orientation and body-frame momentum too: the clump path integrates them)
 // and every wall's load.
