@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 
+#include "cases/bulk/bulk_format.hpp"
 #include "cases/lib/case_file.hpp"
 #include "cases/lib/runner.hpp"
 #include "cases/lib/uniaxial_case.hpp"
@@ -19,12 +20,6 @@ using input::InputError;
 using nlohmann::json;
 
 namespace {
-
-std::string g(double x, int digits = 4) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
 
 std::string kpa(double sigma1) {
   return g(sigma1 / 1000, 6) + "kPa";

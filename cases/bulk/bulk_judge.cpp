@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "cases/bulk/bulk_format.hpp"
 #include "cases/bulk/bulk_variants.hpp"
 #include "input/input_error.hpp"
 #include "input/json_reader.hpp"
@@ -13,12 +14,6 @@ using input::InputError;
 using nlohmann::json;
 
 namespace {
-
-std::string g(double x, int digits = 4) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", digits, x);
-  return b;
-}
 
 std::string show(const json& v) {
   return v.is_number() ? g(v.get<double>(), 6) : v.is_string() ? v.get<std::string>() : v.dump();
