@@ -42,9 +42,10 @@ LawBlock read_law(ObjectReader& r) {
   b.mu_r = r.number_or("mu_r", 0.0);
   if (!(b.mu_r >= 0)) r.fail("mu_r", "must be >= 0 (got " + num(b.mu_r) + ")");
   const std::string fl = r.string_or("friction_limit", "eq13");
-  if (fl != "eq13" && fl != "total-normal")
-    r.fail("friction_limit", "must be \"eq13\" or \"total-normal\" (got \"" + fl + "\")");
-  b.total_normal_limit = fl == "total-normal";
+  if (fl != "eq13" && fl != "total-normal" && fl != "positive-normal")
+    r.fail("friction_limit",
+           "must be \"eq13\", \"total-normal\" or \"positive-normal\" (got \"" + fl + "\")");
+  b.friction_limit = fl;
   b.limit_force = r.boolean_or("limit_force", false);
   return b;
 }

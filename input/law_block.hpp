@@ -14,7 +14,9 @@ namespace demkit::input {
 struct LawBlock {
   double k1 = 0, k2 = 0, f0 = 0, kadh = 0, n = 1, chi = 1, e = 1;
   double kt = 0, mu = 0, mu_r = 0;
-  bool total_normal_limit = false;  // friction_limit: "eq13" (false) | "total-normal" (true)
+  // friction_limit: "eq13" | "total-normal" (SPEC §2) | "positive-normal" (mu max(f_n, 0), the
+  // paper's Fig. 22 "fct <= mu Fn" read literally; a kit variant beyond SPEC)
+  std::string friction_limit = "eq13";
   bool limit_force = false;
 };
 

@@ -16,4 +16,10 @@ oracles::Law to_oracle_law(const LawBlock& b, double mass_star) {
   return l;
 }
 
+oracles::FrictionLimit to_oracle_friction_limit(const LawBlock& b) {
+  if (b.friction_limit == "total-normal") return oracles::FrictionLimit::total_normal;
+  if (b.friction_limit == "positive-normal") return oracles::FrictionLimit::positive_normal;
+  return oracles::FrictionLimit::eq13;
+}
+
 }  // namespace demkit::input

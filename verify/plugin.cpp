@@ -18,7 +18,12 @@ demkit_law_params to_plugin_params(const input::TwoBodyBlock& b) {
   p.kt = b.law.kt;
   p.mu = b.law.mu;
   p.mu_r = b.law.mu_r;
-  p.friction_limit = b.law.total_normal_limit ? DEMKIT_FRICTION_TOTAL_NORMAL : DEMKIT_FRICTION_EQ13;
+  if (b.law.friction_limit == "positive-normal")
+    throw input::InputError(
+        "friction_limit: \"positive-normal\" is a kit variant the plug-in ABI "
+        "does not carry (a plug-in is judged with \"eq13\" or \"total-normal\")");
+  p.friction_limit =
+      b.law.friction_limit == "total-normal" ? DEMKIT_FRICTION_TOTAL_NORMAL : DEMKIT_FRICTION_EQ13;
   p.limit_force = b.law.limit_force ? 1 : 0;
   p.mass_star = b.mass_star;
   return p;

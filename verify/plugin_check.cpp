@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "demkit/oracles/closed_forms.hpp"
+#include "input/oracle_law.hpp"
 
 namespace demkit::verify {
 namespace {
@@ -29,8 +30,7 @@ PathOracle oracle_along(const LawInput& in, const DrivePath& p, bool ramp) {
   if (!ramp) return o;
   const double d = p.steps.empty() ? 0.0 : p.steps.back().delta;
   const auto& b = in.block.law;
-  const auto which =
-      b.total_normal_limit ? oracles::FrictionLimit::total_normal : oracles::FrictionLimit::eq13;
+  const auto which = input::to_oracle_friction_limit(b);
   std::optional<oracles::StickSlip> ss;
   const double beta_t = oracles::tangential_damping_coefficient(in.law, b.kt);
   double max_f_t = 0;

@@ -57,7 +57,7 @@ json law_values(const input::LawBlock& b) {
           {"kt", b.kt},
           {"mu", b.mu},
           {"mu_r", b.mu_r},
-          {"friction_limit", b.total_normal_limit ? "total-normal" : "eq13"},
+          {"friction_limit", b.friction_limit},
           {"limit_force", b.limit_force}};
 }
 
@@ -178,7 +178,8 @@ ContactVariants contact_variants(const json& v, const std::string& file, const i
   else if (v.contains("tangential_ramp") && v["tangential_ramp"].is_object())
     m = &v["tangential_ramp"];
   if (m && m->is_object() && m->value("force", std::string()) == "f_t")
-    add("a tangential failure", "friction_limit", run.total_normal_limit ? "eq13" : "total-normal");
+    add("a tangential failure", "friction_limit",
+        run.friction_limit == "eq13" ? "total-normal" : "eq13");
   if (out.differences.empty() && out.notes.empty())
     out.notes.push_back(src + ": the failure names no cause a law variant reproduces");
   return out;

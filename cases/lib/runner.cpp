@@ -152,10 +152,8 @@ CaseResult run(const Case&, const TangentialSpec& s, const RunOptions& opt) {
   std::vector<double> hold_path = load;
   hold_path.push_back(s.hold);
   const auto np = oracles::path_oracle(law, hold_path).back();
-  const auto ss =
-      oracles::stick_slip(law, s.body.law.kt, s.body.law.mu, np.f_hys, s.hold,
-                          s.body.law.total_normal_limit ? oracles::FrictionLimit::total_normal
-                                                        : oracles::FrictionLimit::eq13);
+  const auto ss = oracles::stick_slip(law, s.body.law.kt, s.body.law.mu, np.f_hys, s.hold,
+                                      input::to_oracle_friction_limit(s.body.law));
   r.quantities.push_back({"slip_onset_displacement", out.slip_onset_displacement, ss.slip_onset});
   r.quantities.push_back({"sliding_force", out.sliding_force, ss.sliding_force});
   if (opt.want_loops)

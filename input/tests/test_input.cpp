@@ -38,7 +38,7 @@ TEST(LawBlock, DefaultsFromSpec) {
   EXPECT_EQ(t.law.n, 1.0);
   EXPECT_EQ(t.law.chi, 1.0);
   EXPECT_DOUBLE_EQ(t.law.kt, 2.0 / 7.0 * 1000);
-  EXPECT_FALSE(t.law.total_normal_limit);
+  EXPECT_EQ(t.law.friction_limit, "eq13");
   EXPECT_FALSE(t.law.limit_force);
   EXPECT_EQ(t.mass_star, 2.618e-6);
 }
@@ -79,7 +79,8 @@ TEST(LawBlock, RejectsEachRule) {
       {"mass_star", 0, "P.json.mass_star: must be > 0"},
       {"k1", "1000", "P.json.k1: must be a number"},
       {"limit_force", 1, "P.json.limit_force: must be true or false"},
-      {"friction_limit", "coulomb", "P.json.friction_limit: must be \"eq13\" or \"total-normal\""},
+      {"friction_limit", "coulomb",
+       "P.json.friction_limit: must be \"eq13\", \"total-normal\" or \"positive-normal\""},
       {"k_1", 5, "P.json.k_1: unknown key"},
   };
   for (const auto& b : cases) {

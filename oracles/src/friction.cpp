@@ -4,11 +4,12 @@
 // -----------
 // Stick–slip under a constant normal overlap: delta' = 0, so f_n = f_hys and the Coulomb limit is
 // constant, eq13: f_ct = mu |f_hys + kadh delta^chi - f0| (on the virgin branch
-// mu (k1 delta^n + kadh delta^chi), on the adhesive branch exactly 0), total-normal: mu |f_n|.
-// The incremental spring f_ts <- f_ts - kt ds integrates, for a monotonic displacement s from a
-// relaxed spring, to f_ts = -kt s; it sticks while kt |s| <= f_ct (slip onset s* = f_ct/kt) and
-// slides with |f_t| = f_ct afterwards (SPEC §2: no dashpot while sliding). While sticking at a
-// constant tangential velocity v_t the dashpot adds -beta_t v_t, beta_t from eq. 11, 12.
+// mu (k1 delta^n + kadh delta^chi), on the adhesive branch exactly 0), total-normal: mu |f_n|,
+// positive-normal: mu f_n where f_n > 0, else 0. The incremental spring f_ts <- f_ts - kt ds
+// integrates, for a monotonic displacement s from a relaxed spring, to f_ts = -kt s; it sticks
+// while kt |s| <= f_ct (slip onset s* = f_ct/kt) and slides with |f_t| = f_ct afterwards (SPEC §2:
+// no dashpot while sliding). While sticking at a constant tangential velocity v_t the dashpot adds
+// -beta_t v_t, beta_t from eq. 11, 12.
 //
 // Rolling spin-down (eq. 14): I w' = -mu_r |f_hys| R sign(w) with the torque constant while the
 // body spins, so w(t) = w0 - sign(w0) tau t / I until t_rest = I |w0|/tau, after which the torque
@@ -23,12 +24,21 @@
 namespace demkit::oracles {
 
 const char* friction_limit_name(FrictionLimit f) noexcept {
-  return f == FrictionLimit::eq13 ? "eq13" : "total-normal";
+  switch (f) {
+  case FrictionLimit::eq13:
+    return "eq13";
+  case FrictionLimit::total_normal:
+    return "total-normal";
+  case FrictionLimit::positive_normal:
+    return "positive-normal";
+  }
+  return "?";
 }
 
 double friction_limit(const Law& law, double mu, double f_hys, double delta, double f_n,
                       FrictionLimit which) {
   if (which == FrictionLimit::total_normal) return mu * std::abs(f_n);
+  if (which == FrictionLimit::positive_normal) return f_n > 0 ? mu * f_n : 0.0;
   const double dc = delta > 0 ? std::pow(delta, chi_of(law)) : 0.0;
   return mu * std::abs(f_hys + law.kadh * dc - law.f0);
 }

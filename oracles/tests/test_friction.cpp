@@ -20,6 +20,7 @@ Law law() {  // the ESKAL set with kadh = 500 N/m
 TEST(Friction, LimitNames) {
   EXPECT_STREQ(friction_limit_name(FrictionLimit::eq13), "eq13");
   EXPECT_STREQ(friction_limit_name(FrictionLimit::total_normal), "total-normal");
+  EXPECT_STREQ(friction_limit_name(FrictionLimit::positive_normal), "positive-normal");
 }
 
 TEST(Friction, StickSlipOnVirginBranch) {
@@ -61,6 +62,31 @@ TEST(Friction, Eq13LimitVanishesOnAdhesiveBranch) {
   const auto b = stick_slip(l, 285.7, 0.5, p.f_hys, 1e-6, FrictionLimit::total_normal);
   EXPECT_NEAR(b.limit, 0.5 * std::abs(p.f_hys), 1e-18);
   EXPECT_GT(b.limit, 0);
+  // positive-normal: a contact in net tension (f_n = f_hys < 0 at rest) has no friction
+  const auto c = stick_slip(l, 285.7, 0.5, p.f_hys, 1e-6, FrictionLimit::positive_normal);
+  EXPECT_EQ(c.limit, 0.0);
+  EXPECT_EQ(c.slip_onset, 0.0);
+}
+
+// positive-normal on a compressive contact is the total-normal limit mu f_n; on the unloading
+// line in tension (SPEC §1: f_n = f0 + k2 (delta - delta_p) < 0, delta_p = (1 - k1/k2) delta_max)
+// it is 0 where eq13 keeps mu (k2 (delta - delta_p) + kadh delta) > 0.
+TEST(Friction, PositiveNormalLimit) {
+  const Law l = law();
+  const double mu = 0.5, kt = 285.7;
+  const double fh = -0.003 + 1000 * 1e-5;  // virgin loading to 10 um: 7 mN
+  EXPECT_NEAR(stick_slip(l, kt, mu, fh, 1e-5, FrictionLimit::positive_normal).limit, mu * fh,
+              1e-16);
+  PathState s;
+  path_step(l, s, 1e-5);
+  const auto p = path_step(l, s, 7.5e-6);
+  ASSERT_EQ(p.branch, Branch::unload);
+  const double dp = (1 - 1000.0 / 3500.0) * 1e-5;
+  EXPECT_NEAR(p.f_hys, -0.003 + 3500 * (7.5e-6 - dp), 1e-15);
+  ASSERT_LT(p.f_hys, 0);
+  EXPECT_EQ(stick_slip(l, kt, mu, p.f_hys, 7.5e-6, FrictionLimit::positive_normal).limit, 0.0);
+  EXPECT_NEAR(stick_slip(l, kt, mu, p.f_hys, 7.5e-6, FrictionLimit::eq13).limit,
+              mu * (3500 * (7.5e-6 - dp) + 500 * 7.5e-6), 1e-15);
 }
 
 TEST(Friction, RollingSpinDown) {

@@ -3,6 +3,7 @@
 // hot path never takes a root; delta_p itself is delta_p_of(state, n).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -150,10 +151,12 @@ template <bool Lanes = false>
 }
 
 // Coulomb limit of the tangential force (SPEC §2): eq13 = mu |f_hys + kadh delta^chi - f0|,
-// total-normal = mu |f_n|. dc = delta^chi (eepa_powers).
-[[gnu::always_inline]] inline double coulomb_limit(const EepaCoeffs& c, bool total_normal,
+// total-normal = mu |f_n|, positive-normal = mu max(f_n, 0) (params.hpp). dc = delta^chi
+// (eepa_powers; read by eq13 only). The batched passes pass a constant `limit`.
+[[gnu::always_inline]] inline double coulomb_limit(const EepaCoeffs& c, FrictionLimit limit,
                                                    double f_n, double f_hys, double dc) {
-  if (total_normal) return c.mu * std::abs(f_n);
+  if (limit == FrictionLimit::total_normal) return c.mu * std::abs(f_n);
+  if (limit == FrictionLimit::positive_normal) return c.mu * std::max(f_n, 0.0);
   return c.mu * std::abs(f_hys + c.kadh * dc - c.f0);
 }
 
@@ -171,8 +174,8 @@ inline NormalForce eepa_normal(const EepaCoeffs& c, double beta_n, NormalState& 
 
 // coulomb_limit() of a NormalForce at overlap delta (the law's own friction_limit choice).
 inline double friction_limit(const EepaCoeffs& c, const NormalForce& f, double delta) {
-  const bool total = c.friction_limit == FrictionLimit::total_normal;
-  return coulomb_limit(c, total, f.f_n, f.f_hys, total ? 0.0 : eepa_powers(c, delta).dc);
+  const bool eq13 = c.friction_limit == FrictionLimit::eq13;
+  return coulomb_limit(c, c.friction_limit, f.f_n, f.f_hys, eq13 ? eepa_powers(c, delta).dc : 0.0);
 }
 
 }  // namespace demkit::ref

@@ -11,8 +11,9 @@
 //
 // Kinds:
 //   eepa           SPEC §1–3: EEPA normal force (plastic history in NormalState), incremental
-//                  tangential spring with dashpot and Coulomb limit (eq13 or total-normal).
-//                  A linear wall is this law with k1 = k2 and f0 = kadh = 0 (no history).
+//                  tangential spring with dashpot and Coulomb limit (eq13, total-normal or
+//                  positive-normal). A linear wall is this law with k1 = k2 and f0 = kadh = 0 (no
+//                  history).
 //   hertz_mindlin  SPEC §4: Hertz normal force with its damping, Mindlin's no-slip tangential
 //                  spring capped at mu * F_elastic; no history in NormalState.
 //
@@ -98,8 +99,8 @@ struct EepaContact {
 };
 template <bool Lanes, bool Tangential, bool Linear = false>
 [[gnu::always_inline]] inline EepaContact
-eepa_contact(const EepaCoeffs& c, bool total_normal, const Vec3& n, const Vec3& v_rel, double delta,
-             double sqrt_m, double dpn, Vec3& spring, double dt) {
+eepa_contact(const EepaCoeffs& c, FrictionLimit limit, const Vec3& n, const Vec3& v_rel,
+             double delta, double sqrt_m, double dpn, Vec3& spring, double dt) {
   const double vn = dot(v_rel, n);
   // One contact at a time: the powers of a positive overlap only (not read when apart).
   const Powers p = Lanes || delta > 0.0 ? eepa_powers<Linear>(c, delta) : Powers{0.0, 0.0};
@@ -108,7 +109,7 @@ eepa_contact(const EepaCoeffs& c, bool total_normal, const Vec3& n, const Vec3& 
   if constexpr (!Tangential) {
     return {f_normal.x, f_normal.y, f_normal.z, 0, 0, 0, s, false};
   } else {
-    const double fct = coulomb_limit(c, total_normal, s.f_n, s.f_hys, p.dc);
+    const double fct = coulomb_limit(c, limit, s.f_n, s.f_hys, p.dc);
     const Vec3 v_t = v_rel - vn * n;
     Vec3 f_t;
     const bool slide =
@@ -148,7 +149,7 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
   }
   if constexpr (Eepa) {
     const EepaCoeffs& c = law.eepa;
-    const bool total = c.friction_limit == FrictionLimit::total_normal;
+    const FrictionLimit limit = c.friction_limit;
     const auto assign = [&](const EepaContact& e) {
       r.force = e.force().eigen();
       r.f_t = e.f_t().eigen();
@@ -161,12 +162,12 @@ contact_force(const ContactLaw& law, const ContactKinematics& k, NormalState& no
     const Vec3 n3(n), v3(k.v_rel);
     if (Tangential && law.tangential) {
       Vec3 spring(tangential.f_ts);
-      assign(eepa_contact<false, true>(c, total, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
+      assign(eepa_contact<false, true>(c, limit, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
                                        spring, k.dt));
       tangential.f_ts = spring.eigen();
     } else {
       Vec3 unused;
-      assign(eepa_contact<false, false>(c, total, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
+      assign(eepa_contact<false, false>(c, limit, n3, v3, k.delta, k.sqrt_m_star, normal.delta_p_n,
                                         unused, k.dt));
     }
   }

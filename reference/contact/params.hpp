@@ -5,7 +5,10 @@
 
 namespace demkit::ref {
 
-enum class FrictionLimit { eq13, total_normal };
+// eq13 (the paper's eq. 13, SPEC default), total-normal (SPEC's variant: mu |f_n|), and
+// positive-normal (mu max(f_n, 0): the paper's Fig. 22 text "fct <= mu Fn" read literally, a
+// contact in net tension has no friction; not in SPEC, see cases/uniaxial/README.md).
+enum class FrictionLimit { eq13, total_normal, positive_normal };
 
 // SPEC §1–3 contact-law block between two particles.
 struct EepaParams {

@@ -14,7 +14,9 @@ EepaParams eepa_params(const input::LawBlock& b) {
   p.kt = b.kt;
   p.mu = b.mu;
   p.mu_r = b.mu_r;
-  p.friction_limit = b.total_normal_limit ? FrictionLimit::total_normal : FrictionLimit::eq13;
+  p.friction_limit = b.friction_limit == "total-normal"      ? FrictionLimit::total_normal
+                     : b.friction_limit == "positive-normal" ? FrictionLimit::positive_normal
+                                                             : FrictionLimit::eq13;
   p.limit_force = b.limit_force;
   return p;
 }

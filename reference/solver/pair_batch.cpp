@@ -142,7 +142,8 @@ template <bool Clumps, bool Tangential, bool TotalNormal>
     // The law (law.hpp: eepa_contact, n = chi = 1); delta <= 0 (a rounding case) ends the contact.
     Vec3 spring = Tangential ? row3(r, cap, S0x, t) : Vec3{};
     const EepaContact e = eepa_contact<true, Tangential, true>(
-        c, TotalNormal, pc.n(), pc.v_rel(), pc.delta, sqrt_m, r[Dp0 * cap + t], spring, dt);
+        c, TotalNormal ? FrictionLimit::total_normal : FrictionLimit::eq13, pc.n(), pc.v_rel(),
+        pc.delta, sqrt_m, r[Dp0 * cap + t], spring, dt);
     const Vec3 F = e.force();
     const PairTorques tq = pair_torques<Clumps>(pc, F);
     const Vec3 ti = tq.ti(), tj = tq.tj();
@@ -493,6 +494,8 @@ bool Solver::select_batch_kernels() {
   if (opt_.generic_kernel || feat_.hertz_mindlin || sys_.pair_law.size() != 1) return false;
   const EepaCoeffs& c = sys_.pair_law[0].eepa;
   if (!c.n_is_one || !c.chi_is_n) return false;
+  // The positive-normal friction limit (a probe variant, params.hpp) runs the scalar kernel.
+  if (c.friction_limit == FrictionLimit::positive_normal) return false;
   simd_ = simd_width_available(opt_.simd);
   if (simd_ == SimdWidth::scalar) return false;
   pair_scratch_.resize(static_cast<std::size_t>(opt_.threads));

@@ -100,8 +100,9 @@ template <bool Cylinder, bool Tangential, bool TotalNormal>
     const Vec3 vrel = wall_relative_velocity(v_centre, wb, arm, vw);
     const double sqrt_m = std::sqrt(r[M * kBlock + t]);
     Vec3 spring = Tangential ? row3(r, kBlock, S0x, t) : Vec3{};
-    const EepaContact e = eepa_contact<true, Tangential, true>(c, TotalNormal, n, vrel, delta,
-                                                               sqrt_m, 0.0, spring, dt);
+    const EepaContact e = eepa_contact<true, Tangential, true>(
+        c, TotalNormal ? FrictionLimit::total_normal : FrictionLimit::eq13, n, vrel, delta, sqrt_m,
+        0.0, spring, dt);
     const Vec3 F = e.force();
     const double f_n = e.normal.f_n;
     const Vec3 q = cross(arm, F) + cross(lever, F);
@@ -132,6 +133,7 @@ bool Solver::wall_batch_takes(std::size_t w) const {
   const WallLaw& law = sys_.walls.law[w];
   const WallKind kind = sys_.walls.geometry[w].kind;
   return law.kind == LawKind::eepa && law.eepa.n_is_one && law.eepa.chi_is_n && !(law.mu_r > 0) &&
+         law.eepa.friction_limit != FrictionLimit::positive_normal &&
          (kind == WallKind::plane || kind == WallKind::cylinder_inside);
 }
 

@@ -48,7 +48,7 @@ input::TwoBodyBlock block(Set s) {
   if (s == Set::rich || s == Set::rich_total_normal || s == Set::rich_elastic_mu03) {
     // the set: n = 1.5, chi = 1.25, f0 = -3 mN, kadh > 0, mu = 0.5
     b = test::rich_block();
-    b.law.total_normal_limit = s == Set::rich_total_normal;
+    b.law.friction_limit = s == Set::rich_total_normal ? "total-normal" : "eq13";
     if (s == Set::rich_elastic_mu03) {
       b.law.e = 1;
       b.law.mu = 0.3;

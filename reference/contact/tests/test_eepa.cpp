@@ -251,3 +251,42 @@ TEST(Eepa, FrictionLimitVariants) {
   c = make_eepa_coeffs(p);
   EXPECT_NEAR(friction_limit(c, r, 2e-6), 0.5 * std::abs(-0.003 - 500 * 2e-6), 1e-15);
 }
+
+// positive-normal: mu max(f_n, 0). Closed forms (SPEC §1) on four states of one path (k1 1 kN/m,
+// k2 3.5 kN/m, f0 -3 mN, kadh 500 N/m, mu 0.5, no dashpot): virgin loading to 10 um (f_n = f0 +
+// k1 delta = 7 mN: the limit mu f_n, as total-normal), then on the unloading line f_n = f0 + k2
+// (delta - delta_p), delta_p = (1 - k1/k2) 10 um: at 9 um f_n = 3.5 mN > 0 (mu f_n), at 7.5 um
+// f_n = -1.75 mN < 0 (0, where eq13 gives mu (f_n - f0 + kadh delta) > 0), and at 2 um the adhesive
+// branch f_n = f0 - kadh delta = -4 mN (0, where total-normal gives mu |f_n|).
+TEST(Eepa, PositiveNormalFrictionLimitIsZeroInTension) {
+  auto p = base();
+  p.f0 = -0.003;
+  p.kadh = 500;
+  p.friction_limit = FrictionLimit::positive_normal;
+  const auto c = make_eepa_coeffs(p);
+  const double dp = (1 - 1000.0 / 3500.0) * 1e-5;
+  NormalState s;
+  auto r = eepa_normal(c, 0, s, 1e-5, 0);
+  EXPECT_EQ(r.branch, Branch::load);
+  EXPECT_NEAR(r.f_n, -0.003 + 1000 * 1e-5, 1e-15);
+  EXPECT_NEAR(friction_limit(c, r, 1e-5), 0.5 * (-0.003 + 1000 * 1e-5), 1e-15);
+  r = eepa_normal(c, 0, s, 9e-6, 0);
+  EXPECT_EQ(r.branch, Branch::unload);
+  EXPECT_NEAR(r.f_n, -0.003 + 3500 * (9e-6 - dp), 1e-15);
+  EXPECT_NEAR(friction_limit(c, r, 9e-6), 0.5 * (-0.003 + 3500 * (9e-6 - dp)), 1e-15);
+  r = eepa_normal(c, 0, s, 7.5e-6, 0);
+  EXPECT_EQ(r.branch, Branch::unload);
+  EXPECT_NEAR(r.f_n, -0.003 + 3500 * (7.5e-6 - dp), 1e-15);
+  EXPECT_LT(r.f_n, 0.0);
+  EXPECT_EQ(friction_limit(c, r, 7.5e-6), 0.0);
+  auto q = p;
+  q.friction_limit = FrictionLimit::eq13;
+  EXPECT_NEAR(friction_limit(make_eepa_coeffs(q), r, 7.5e-6),
+              0.5 * (3500 * (7.5e-6 - dp) + 500 * 7.5e-6), 1e-15);
+  r = eepa_normal(c, 0, s, 2e-6, 0);
+  EXPECT_EQ(r.branch, Branch::adhesive);
+  EXPECT_NEAR(r.f_n, -0.003 - 500 * 2e-6, 1e-15);
+  EXPECT_EQ(friction_limit(c, r, 2e-6), 0.0);
+  q.friction_limit = FrictionLimit::total_normal;
+  EXPECT_NEAR(friction_limit(make_eepa_coeffs(q), r, 2e-6), 0.5 * (0.003 + 500 * 2e-6), 1e-15);
+}

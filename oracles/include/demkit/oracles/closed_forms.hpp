@@ -47,10 +47,13 @@ CollisionResult hertz_mindlin_collision(double E_star, double R_star, double mas
                                         double v0, const CollisionOptions& opt = {});
 
 // ---- tangential stick–slip under a constant normal overlap (SPEC §2) ----------------------
-enum class FrictionLimit { eq13, total_normal };
-const char* friction_limit_name(FrictionLimit) noexcept;  ///< "eq13", "total-normal"
+enum class FrictionLimit { eq13, total_normal, positive_normal };
+/// "eq13", "total-normal", "positive-normal"
+const char* friction_limit_name(FrictionLimit) noexcept;
 
-/// eq13: mu |f_hys + kadh delta^chi - f0|;  total_normal: mu |f_n|.
+/// eq13: mu |f_hys + kadh delta^chi - f0|;  total_normal: mu |f_n|;  positive_normal:
+/// mu max(f_n, 0) (no friction in net tension: the paper's "fct <= mu Fn" of Fig. 22 read
+/// literally; a kit variant beyond SPEC).
 double friction_limit(const Law& law, double mu, double f_hys, double delta, double f_n,
                       FrictionLimit which);
 
