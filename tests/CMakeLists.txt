@@ -80,10 +80,22 @@ add_test(NAME unit:dependency-direction-catches-a-relative-include
 add_test(NAME unit:dependency-direction-catches-a-test-header
          COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_FILE=${CMAKE_CURRENT_BINARY_DIR}/planted_root_form.cpp
                  -DPLANT_AS=verify/planted.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+# The solver's boundary: the step reaches the engine only through its interface headers, and the
+# contact laws include nothing of the solver.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/planted_engine.cpp "#include \"reference/solver/engine/simd_dispatch.hpp\"\n")
+add_test(NAME unit:dependency-direction-catches-an-engine-internal
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_FILE=${CMAKE_CURRENT_BINARY_DIR}/planted_engine.cpp
+                 -DPLANT_AS=reference/solver/planted.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/planted_law.hpp "#include \"reference/solver/solver.hpp\"\n")
+add_test(NAME unit:dependency-direction-catches-a-law-reaching-the-solver
+         COMMAND ${CMAKE_COMMAND} ${demkit_graph_args} -DPLANT_FILE=${CMAKE_CURRENT_BINARY_DIR}/planted_law.hpp
+                 -DPLANT_AS=reference/contact/planted.hpp -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_direction.cmake)
 set_tests_properties(unit:dependency-direction unit:dependency-direction-catches-an-include
                      unit:dependency-direction-catches-a-link unit:dependency-direction-catches-a-root-form-include
                      unit:dependency-direction-catches-a-relative-include
-                     unit:dependency-direction-catches-a-test-header PROPERTIES LABELS "unit")
+                     unit:dependency-direction-catches-a-test-header
+                     unit:dependency-direction-catches-an-engine-internal
+                     unit:dependency-direction-catches-a-law-reaching-the-solver PROPERTIES LABELS "unit")
 # Each self-test passes only on the message of its own planted violation (exit code ignored).
 set_tests_properties(unit:dependency-direction-catches-an-include PROPERTIES PASS_REGULAR_EXPRESSION
                      "reference/solver/planted.cpp \\(core\\) includes reference/scene/scene.hpp \\(scene\\)")
@@ -95,6 +107,10 @@ set_tests_properties(unit:dependency-direction-catches-a-relative-include PROPER
                      "reference/solver/planted.cpp \\(core\\) includes ../../oracles/include/demkit/oracles/law.hpp \\(oracles\\)")
 set_tests_properties(unit:dependency-direction-catches-a-test-header PROPERTIES PASS_REGULAR_EXPRESSION
                      "verify/planted.cpp \\(verify\\) includes the test header oracles/tests/test_laws.hpp")
+set_tests_properties(unit:dependency-direction-catches-an-engine-internal PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reference/solver/planted.cpp \\(core\\) includes reference/solver/engine/simd_dispatch.hpp \\(engine\\)")
+set_tests_properties(unit:dependency-direction-catches-a-law-reaching-the-solver PROPERTIES PASS_REGULAR_EXPRESSION
+                     "reference/contact/planted.hpp \\(contact\\) includes reference/solver/solver.hpp \\(core\\)")
 
 # The bad-input catalogue (tests/bad_input/catalogue.txt): exit 2, one stderr line, no stdout,
 # no file left behind, for every parser and flag; fuzz crashes become entries once fixed.

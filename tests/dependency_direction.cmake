@@ -8,19 +8,29 @@
 # Nodes. A source file belongs to the node of its directory; an include "x/..." names the node of
 # the header. Everything a node may include (itself always):
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
-set(ALLOW_core "")                                        # reference/ core: Eigen, OpenMP, GSL
-set(ALLOW_scene "core;input;json")                        # reference/scene
+# reference/ is four nodes: contact/ (the laws and contact kinematics: a leaf), the core (the rest,
+# with the step, reference/solver/solver.*), and the solver's engine (reference/solver/engine/:
+# the passes, their kernels and the threads), which the rest of the tree reaches only through the
+# engine's interface headers (node engine_api, listed here). Test code may reach into the engine
+# wherever it may include engine_api (tests check the engine's internals).
+set(ENGINE_API reference/solver/engine/team.hpp reference/solver/engine/pair_pass.hpp
+               reference/solver/engine/wall_pass.hpp reference/solver/engine/body_pass.hpp)
+set(ALLOW_contact "")                                     # Eigen only: never the solver
+set(ALLOW_core "contact;engine_api")                      # reference/ core: Eigen, OpenMP, GSL
+set(ALLOW_engine_api "core;contact;engine")               # the engine's interface headers
+set(ALLOW_engine "core;contact;engine_api")               # the engine's internals
+set(ALLOW_scene "core;contact;input;json")                # reference/scene
 set(ALLOW_input "json")                                   # strict input, nlohmann-json
 set(ALLOW_input_oracles "input;oracles;json")             # input/oracle_law: LawBlock -> oracles
 set(ALLOW_oracles "")                                     # GSL, Boost.Odeint, Eigen
 set(ALLOW_include "")                                     # the C plug-in ABI
 set(ALLOW_plugins "include")                              # plain C plug-ins
 set(ALLOW_verify "oracles;input;input_oracles;include;json")
-set(ALLOW_cases "scene;core;oracles;input;input_oracles;json")
-set(ALLOW_bench "core;scene;oracles;input;json")
+set(ALLOW_cases "scene;core;contact;oracles;input;input_oracles;json")
+set(ALLOW_bench "core;contact;scene;oracles;input;json")
 set(ALLOW_examples "oracles;include")                     # the installed package's consumer
-set(ALLOW_fuzz "core;scene;cases;input;input_oracles;oracles;verify;json")  # a leaf, like cli
-set(ALLOW_cli "core;scene;oracles;input;input_oracles;include;verify;cases;bench;json")
+set(ALLOW_fuzz "core;contact;scene;cases;input;input_oracles;oracles;verify;json")  # a leaf, like cli
+set(ALLOW_cli "core;contact;scene;oracles;input;input_oracles;include;verify;cases;bench;json")
 # Library targets and the project libraries each may link (external ones are not restricted,
 # except nlohmann_json, which is the json node):
 set(LINK_demkit_input "json")
@@ -32,11 +42,20 @@ set(LINK_demkit_verify "demkit_oracles;demkit_input;demkit_input_oracles")
 set(LINK_demkit_cases "demkit_scene;demkit_reference;demkit_oracles;demkit_input;demkit_input_oracles")
 set(LINK_demkit "demkit_cases;demkit_verify;demkit_scene;demkit_reference;demkit_oracles;demkit_input;demkit_input_oracles")
 
-# reference/scene/, the rest of reference/ and input/oracle_law.* name the same node whether the
-# path is a file's (relative to ROOT) or an include's.
+# reference/scene/, reference/contact/, reference/solver/engine/, the rest of reference/ and
+# input/oracle_law.* name the same node whether the path is a file's (relative to ROOT) or an
+# include's.
 function(node_of_shared path out)
   if(path MATCHES "^reference/scene/")
     set(n scene)
+  elseif(path MATCHES "^reference/contact/")
+    set(n contact)
+  elseif(path MATCHES "^reference/solver/engine/")
+    if(path IN_LIST ENGINE_API)
+      set(n engine_api)
+    else()
+      set(n engine)
+    endif()
   elseif(path MATCHES "^reference/")
     set(n core)
   elseif(path MATCHES "^input/oracle_law\\.")
@@ -156,6 +175,12 @@ foreach(p IN LISTS pairs)
     endif()
     if(to STREQUAL "" OR to STREQUAL from)
       continue()
+    endif()
+    if(to STREQUAL "engine" AND "engine_api" IN_LIST ALLOW_${from})
+      is_test_code("${rel}" rel_is_test)
+      if(rel_is_test)
+        continue()  # a test of the engine's internals
+      endif()
     endif()
     require_in(to ALLOW_${from} "${rel} (${from}) includes ${inc} (${to})")
   endforeach()

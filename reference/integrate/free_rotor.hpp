@@ -1,6 +1,6 @@
 // The NO_SQUISH free rotor on plain doubles, written once for the scalar integrator
-// (rigid_body.cpp) and the solver's vectorised body pass (solver/rigid_pass.cpp), so that both
-// perform the same IEEE operations in the same order.
+// (rigid_body.cpp) and the solver's vectorised body pass (solver/engine/rigid_pass.cpp), so that
+// both perform the same IEEE operations in the same order.
 //
 // Sub-step of the free rotor about body axis k by the angle θ = h L_k / I_k (L_k is constant
 // during it). With (i, j) = (k+1, k+2) cyclic and c = cos θ, s = sin θ:

@@ -1,8 +1,14 @@
-target_sources(demkit_reference PRIVATE solver.cpp pair_kernel.cpp pair_batch.cpp sphere_pass.cpp rigid_pass.cpp wall_pass.cpp wall_batch.cpp checkpoint.cpp finite_check.cpp builder.cpp dt_rules.cpp balance.cpp)
+# The step (solver.cpp) and what it shares with the passes; below it, engine/: the passes, their
+# kernels and the threads (docs/architecture.md).
+target_sources(demkit_reference PRIVATE solver.cpp checkpoint.cpp finite_check.cpp builder.cpp dt_rules.cpp
+                                        engine/team.cpp engine/balance.cpp engine/body_pass.cpp
+                                        engine/sphere_pass.cpp engine/rigid_pass.cpp engine/pair_pass.cpp
+                                        engine/pair_kernel.cpp engine/pair_batch.cpp engine/wall_pass.cpp
+                                        engine/wall_batch.cpp)
 # The batched kernel must give the scalar kernel's bits at every vector width: no contracted
 # multiply-add (its AVX-512 clone could otherwise use FMA) and sqrt without errno (so that it
 # vectorises; the result is the same).
-set_source_files_properties(pair_batch.cpp sphere_pass.cpp rigid_pass.cpp wall_batch.cpp TARGET_DIRECTORY demkit_reference PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+set_source_files_properties(engine/pair_batch.cpp engine/sphere_pass.cpp engine/rigid_pass.cpp engine/wall_batch.cpp TARGET_DIRECTORY demkit_reference PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
 
 add_executable(test_solver tests/test_solver.cpp tests/test_bed_checksum.cpp tests/test_wall_rolling.cpp
                            tests/test_solver_faults.cpp tests/test_finite_check.cpp

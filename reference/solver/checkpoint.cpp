@@ -196,22 +196,23 @@ std::uint64_t scene_fingerprint(const DemSystem& s) {
 }
 
 void Solver::save_checkpoint(std::ostream& out) const {
-  const auto& b = sys_.bodies;
-  const auto list_ref = nlist_.reference_positions();
+  const DemSystem& sys = s_.sys;
+  const auto& b = sys.bodies;
+  const auto list_ref = s_.nlist.reference_positions();
   const std::vector<V3> ref(list_ref.begin(), list_ref.end());
   std::vector<V3> points;
-  for (const auto& g : sys_.walls.geometry)
+  for (const auto& g : sys.walls.geometry)
     points.push_back(g.point);
   const State<true> s{.time = time_,
                       .steps = steps_,
                       .bodies = b,
-                      .force = force_,
-                      .torque = torque_,
+                      .force = s_.force,
+                      .torque = s_.torque,
                       .ref = ref,
-                      .pairs = pair_history_,
-                      .wall_contacts = wall_history_,
+                      .pairs = s_.pair_history,
+                      .wall_contacts = s_.wall_history,
                       .points = points,
-                      .walls = sys_.walls};
+                      .walls = sys.walls};
   std::ostringstream o;
   Writer w{o};
   visit_payload(w, s, Lengths{});  // the writer takes every length as it is
@@ -220,9 +221,9 @@ void Solver::save_checkpoint(std::ostream& out) const {
   sum.bytes(bytes.data(), bytes.size());
   put(out, kMagic);
   put(out, static_cast<std::uint64_t>(b.size()));
-  put(out, static_cast<std::uint64_t>(sys_.spheres.size()));
-  put(out, static_cast<std::uint64_t>(sys_.walls.size()));
-  put(out, scene_fingerprint(sys_));
+  put(out, static_cast<std::uint64_t>(sys.spheres.size()));
+  put(out, static_cast<std::uint64_t>(sys.walls.size()));
+  put(out, scene_fingerprint(sys));
   put(out, static_cast<std::uint64_t>(bytes.size()));
   put(out, sum.h);
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
@@ -230,7 +231,8 @@ void Solver::save_checkpoint(std::ostream& out) const {
 }
 
 void Solver::load_checkpoint(std::istream& in) {
-  auto& b = sys_.bodies;
+  DemSystem& sys = s_.sys;
+  auto& b = sys.bodies;
   std::uint64_t magic = 0, nb = 0, ns = 0, nw = 0, fp = 0, bytes = 0, checksum = 0;
   in.read(reinterpret_cast<char*>(&magic), sizeof magic);
   if (!in) throw fail(in.gcount() == 0 ? "empty (no header)" : "truncated (in the header)");
@@ -259,26 +261,25 @@ void Solver::load_checkpoint(std::istream& in) {
   sum.bytes(payload.data(), payload.size());
   if (sum.h != checksum)
     throw fail("corrupt (payload checksum differs: partly overwritten or damaged)");
-  if (nb != b.size() || ns != sys_.spheres.size() || nw != sys_.walls.size())
+  if (nb != b.size() || ns != sys.spheres.size() || nw != sys.walls.size())
     throw fail("scene does not match (bodies, spheres or walls differ: the checkpoint has " +
                std::to_string(nb) + ", " + std::to_string(ns) + ", " + std::to_string(nw) +
                "; this scene " + std::to_string(b.size()) + ", " +
-               std::to_string(sys_.spheres.size()) + ", " + std::to_string(sys_.walls.size()) +
-               ")");
-  if (fp != scene_fingerprint(sys_))
+               std::to_string(sys.spheres.size()) + ", " + std::to_string(sys.walls.size()) + ")");
+  if (fp != scene_fingerprint(sys))
     throw fail("written for another scene (same counts, but the sphere sizes, masses, walls, "
                "gravity or dt differ: scene fingerprint of the checkpoint " +
-               std::to_string(fp) + ", of this scene " + std::to_string(scene_fingerprint(sys_)) +
+               std::to_string(fp) + ", of this scene " + std::to_string(scene_fingerprint(sys)) +
                ")");
   std::istringstream p(std::move(payload));
-  const std::size_t nbody = b.size(), nwall = sys_.walls.size();
+  const std::size_t nbody = b.size(), nwall = sys.walls.size();
   double time = 0;
   std::uint64_t steps = 0;
   BodyArrays B = b;
   std::vector<V3> force, torque, ref, points;
-  PairHistory pairs = pair_history_;  // which fields are on
-  WallHistory wall_contacts = wall_history_;
-  WallSet W = sys_.walls;
+  PairHistory pairs = s_.pair_history;  // which fields are on
+  WallHistory wall_contacts = s_.wall_history;
+  WallSet W = sys.walls;
   Reader r{p};
   visit_payload(r,
                 State<false>{.time = time,
@@ -292,10 +293,10 @@ void Solver::load_checkpoint(std::istream& in) {
                              .points = points,
                              .walls = W},
                 Lengths{.bodies = nbody,
-                        .force = force_.size(),
-                        .torque = torque_.size(),
-                        .spheres = sys_.spheres.size(),
-                        .wall_slots = sys_.spheres.size() * nwall,
+                        .force = s_.force.size(),
+                        .torque = s_.torque.size(),
+                        .spheres = sys.spheres.size(),
+                        .wall_slots = sys.spheres.size() * nwall,
                         .walls = nwall});
   if (p.peek() != std::char_traits<char>::eof()) throw fail("corrupt (bytes after the state)");
   for (std::size_t i = 0; i < nbody; ++i)
@@ -312,8 +313,8 @@ void Solver::load_checkpoint(std::istream& in) {
   }
   // The neighbour list is rebuilt from the positions of its last build, so it lists exactly the
   // same pairs in the same order as when it was saved; the saved history must fit it.
-  auto& S = sys_.spheres;
-  NeighborList list = nlist_;
+  auto& S = sys.spheres;
+  NeighborList list = s_.nlist;
   list.build(ref, S.radius, S.body);
   const std::size_t np = list.size();
   if (!pairs.sized(np)) throw fail("corrupt (contact history does not match the rebuilt list)");
@@ -321,15 +322,15 @@ void Solver::load_checkpoint(std::istream& in) {
   time_ = time;
   steps_ = steps;
   b = std::move(B);
-  force_ = std::move(force);
-  torque_ = std::move(torque);
-  sys_.walls = std::move(W);
-  wall_history_ = std::move(wall_contacts);
-  nlist_ = std::move(list);
-  pair_history_ = std::move(pairs);
-  after_neighbor_build();
-  refresh_positions(0, S.size());
-  build_wall_candidates();
+  s_.force = std::move(force);
+  s_.torque = std::move(torque);
+  sys.walls = std::move(W);
+  s_.wall_history = std::move(wall_contacts);
+  s_.nlist = std::move(list);
+  s_.pair_history = std::move(pairs);
+  pairs_.after_build(s_, team_);
+  bodies_.refresh_positions(s_, 0, S.size());
+  walls_.build_candidates(s_);
 }
 
 }  // namespace demkit::ref

@@ -8,7 +8,8 @@
 namespace demkit::ref {
 
 void Solver::check_finite() {
-  const auto& B = sys_.bodies;
+  const DemSystem& sys = s_.sys;
+  const auto& B = sys.bodies;
   std::size_t bad = B.size();
   for (std::size_t b = 0; b < B.size(); ++b)
     if (!B.position[b].allFinite() || !B.velocity[b].allFinite() || !B.omega[b].allFinite()) {
@@ -19,7 +20,7 @@ void Solver::check_finite() {
   // not: name that sphere's body.
   if (bad == B.size() && diverged_) {
     const std::size_t s = first_nonfinite_sphere();
-    if (s < sys_.spheres.size()) bad = sys_.spheres.body[s];
+    if (s < sys.spheres.size()) bad = sys.spheres.body[s];
   }
   if (bad == B.size()) {
     last_finite_step_ = steps_;
@@ -32,26 +33,27 @@ void Solver::check_finite() {
     << ") velocity (" << B.velocity[bad].transpose() << ") spin (" << B.omega[bad].transpose()
     << ")";
   // A contact of that body: a non-finite one first, else any touching one.
-  const auto& S = sys_.spheres;
-  const auto first = nlist_.first(), second = nlist_.second();
-  const auto& touching = pair_history_.get<history::Touching>();
-  const auto& pfn = pair_history_.get<history::NormalForce>();
-  std::size_t pick = nlist_.size();
-  for (std::size_t k = 0; k < nlist_.size(); ++k) {
+  const auto& S = sys.spheres;
+  const auto& nlist = s_.nlist;
+  const auto first = nlist.first(), second = nlist.second();
+  const auto& touching = s_.pair_history.get<history::Touching>();
+  const auto& pfn = s_.pair_history.get<history::NormalForce>();
+  std::size_t pick = nlist.size();
+  for (std::size_t k = 0; k < nlist.size(); ++k) {
     if (!touching[k] || (S.body[first[k]] != bad && S.body[second[k]] != bad)) continue;
-    if (pick == nlist_.size() || !std::isfinite(pfn[k])) pick = k;
+    if (pick == nlist.size() || !std::isfinite(pfn[k])) pick = k;
     if (!std::isfinite(pfn[k])) break;
   }
-  if (pick < nlist_.size()) {
+  if (pick < nlist.size()) {
     m << "; contact: spheres " << first[pick] << " and " << second[pick] << " (bodies "
       << S.body[first[pick]] << ", " << S.body[second[pick]] << "), f_n = " << pfn[pick] << " N";
   } else {
-    const std::size_t nw = sys_.walls.size();
-    const auto& wtouch = wall_history_.get<history::Touching>();
+    const std::size_t nw = sys.walls.size();
+    const auto& wtouch = s_.wall_history.get<history::Touching>();
     for (std::size_t slot = 0; slot < wtouch.size(); ++slot)
       if (wtouch[slot] && S.body[slot / nw] == bad) {
         m << "; contact: sphere " << slot / nw << " with wall " << slot % nw << " ("
-          << sys_.walls.name[slot % nw] << "), f_n = " << wfn_[slot] << " N";
+          << sys.walls.name[slot % nw] << "), f_n = " << walls_.normal_force(slot) << " N";
         pick = 0;
         break;
       }
@@ -63,7 +65,7 @@ void Solver::check_finite() {
 }
 
 std::size_t Solver::first_nonfinite_sphere() const {
-  const auto& P = sys_.spheres.position;
+  const auto& P = s_.sys.spheres.position;
   std::size_t s = 0;
   while (s < P.size() && P[s].allFinite())
     ++s;

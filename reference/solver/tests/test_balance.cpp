@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "reference/solver/balance.hpp"
+#include "reference/solver/engine/balance.hpp"
 
 using demkit::ref::recut;
 using Cut = std::vector<std::size_t>;

@@ -1,4 +1,4 @@
-// The batched wall pass of the Solver: the contacts of one plane or inside-cylinder wall with
+// The batched wall pass (wall_pass.hpp): the contacts of one plane or inside-cylinder wall with
 // its candidate spheres, across SIMD lanes, for the linear (EEPA n = chi = 1) wall law without
 // rolling friction — the walls of the shared bed and of most packing scenes. By blocks of
 // kBlock candidates:
@@ -21,9 +21,8 @@
 #include "reference/contact/kinematics.hpp"
 #include "reference/contact/law.hpp"
 #include "reference/contact/vec3.hpp"
-#include "reference/solver/share.hpp"
-#include "reference/solver/simd_dispatch.hpp"
-#include "reference/solver/solver.hpp"
+#include "reference/solver/engine/simd_dispatch.hpp"
+#include "reference/solver/engine/wall_pass.hpp"
 
 namespace demkit::ref {
 
@@ -127,32 +126,32 @@ template <bool C> void wall_law_at(SimdWidth w, bool tangential, bool total, con
 
 }  // namespace
 
-bool Solver::wall_batch_takes(std::size_t w) const {
-  if (wall_simd_ == SimdWidth::scalar) return false;
-  const WallLaw& law = sys_.walls.law[w];
-  const WallKind kind = sys_.walls.geometry[w].kind;
+bool WallPass::batch_takes(const SolverState& s, std::size_t w) const {
+  if (simd_ == SimdWidth::scalar) return false;
+  const WallLaw& law = s.sys.walls.law[w];
+  const WallKind kind = s.sys.walls.geometry[w].kind;
   return law.kind == LawKind::eepa && law.eepa.n_is_one && law.eepa.chi_is_n && !(law.mu_r > 0) &&
          (kind == WallKind::plane || kind == WallKind::cylinder_inside);
 }
 
-void Solver::wall_batch(std::size_t w) {
-  const auto& W = sys_.walls;
+void WallPass::batch(SolverState& st, const Team& team, std::size_t w) {
+  const auto& W = st.sys.walls;
   const std::size_t nw = W.size();
-  const auto& S = sys_.spheres;
-  const auto& bodies = sys_.bodies;
+  const auto& S = st.sys.spheres;
+  const auto& bodies = st.sys.bodies;
   const WallLaw& law = W.law[w];
-  const auto& cand = wall_cand_[w];
-  const BodyRange mine = wall_share(cand);
-  std::vector<double>& rows = wall_scratch_[team_slot().me];
+  const auto& cand = cand_[w];
+  const BodyRange mine = share(st, team, cand, Team::slot());
+  std::vector<double>& rows = scratch_[Team::slot().me];
   if (rows.size() < kScratch) rows.resize(kScratch);
   double* const r = rows.data();
   double* const o = r + kInRows * kBlock;
-  const WallIn in0{0, r, &law.eepa, &W.geometry[w], Vec3(W.velocity[w]), sys_.dt, o};
+  const WallIn in0{0, r, &law.eepa, &W.geometry[w], Vec3(W.velocity[w]), st.sys.dt, o};
   const bool cylinder = W.geometry[w].kind == WallKind::cylinder_inside;
   const bool tangential = law.tangential;
   const bool total = law.eepa.friction_limit == FrictionLimit::total_normal;
-  std::uint8_t* const wtouch = wall_history_.data<history::Touching>();
-  TangentialState* const wt = wall_history_.data<history::Spring>();
+  std::uint8_t* const wtouch = st.wall_history.data<history::Touching>();
+  TangentialState* const wt = st.wall_history.data<history::Spring>();
   for (std::size_t b0 = mine.begin; b0 < mine.end; b0 += kBlock) {
     const std::size_t nb = std::min(kBlock, mine.end - b0);
     // 1. gather
@@ -162,8 +161,8 @@ void Solver::wall_batch(std::size_t w) {
       put_row3(r, kBlock, Px, t, Vec3(S.position[s]));
       r[R * kBlock + t] = S.radius[s];
       put_row3(r, kBlock, Bx, t, Vec3(bodies.position[b]));
-      put_row3(r, kBlock, Vx, t, Vec3(vpred_[b]));
-      put_row3(r, kBlock, Wx, t, Vec3(wpred_[b]));
+      put_row3(r, kBlock, Vx, t, Vec3(st.vpred[b]));
+      put_row3(r, kBlock, Wx, t, Vec3(st.wpred[b]));
       r[M * kBlock + t] = bodies.mass[b];
       if (tangential) put_row3(r, kBlock, S0x, t, Vec3(wt[s * nw + w].f_ts));
     }
@@ -171,20 +170,20 @@ void Solver::wall_batch(std::size_t w) {
     WallIn in = in0;
     in.count = nb;
     if (cylinder)
-      wall_law_at<true>(wall_simd_, tangential, total, in);
+      wall_law_at<true>(simd_, tangential, total, in);
     else
-      wall_law_at<false>(wall_simd_, tangential, total, in);
+      wall_law_at<false>(simd_, tangential, total, in);
     // 3. into the slots, in candidate order
     for (std::size_t t = 0; t < nb; ++t) {
       const std::size_t s = cand[b0 + t];
       const std::size_t slot = s * nw + w;
       const double mode = o[Mode * kBlock + t];
       if (mode == kScalar) {
-        wall_contact_scalar(w, s);
+        contact_scalar(st, w, s);
         continue;
       }
       if (mode == kApart) {
-        end_wall_contact(slot);
+        end_contact(st, slot);
         continue;
       }
       wtouch[slot] = 1;

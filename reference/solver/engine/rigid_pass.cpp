@@ -23,9 +23,9 @@
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
 #include "reference/integrate/free_rotor.hpp"
-#include "reference/solver/body_rows.hpp"
-#include "reference/solver/simd_dispatch.hpp"
-#include "reference/solver/solver.hpp"
+#include "reference/solver/engine/body_pass.hpp"
+#include "reference/solver/engine/body_rows.hpp"
+#include "reference/solver/engine/simd_dispatch.hpp"
 
 namespace demkit::ref {
 
@@ -202,29 +202,29 @@ static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
 
 }  // namespace
 
-void Solver::advance_rigid(BodyRange r) {
-  const RigidIn in = rigid_in(body_rows(r), sys_.bodies);
+void BodyPass::advance_rigid(SolverState& s, BodyRange r) {
+  const RigidIn in = rigid_in(body_rows(s, r), s.sys.bodies);
   if (!simd::run_at<Safe>(rigid_simd_, in)) {  // rare: a body may turn half a radian in a step
-    verlet_first_half(sys_.bodies, force_, torque_, sys_.dt, sys_.rotation, 1, r);
-    predict(r);
+    verlet_first_half(s.sys.bodies, s.force, s.torque, s.sys.dt, s.sys.rotation, 1, r);
+    predict(s, r);
     return;
   }
-  if (roll_stop_.empty())
+  if (s.roll_stop.empty())
     simd::run_at<Rigid<false>>(rigid_simd_, in);
   else
     simd::run_at<Rigid<true>>(rigid_simd_, in);
 }
 
-void Solver::kick_rigid(BodyRange r) {
-  simd::run_at<Kick>(rigid_simd_, rigid_in(body_rows(r), sys_.bodies));
+void BodyPass::kick_rigid(SolverState& s, BodyRange r) {
+  simd::run_at<Kick>(rigid_simd_, rigid_in(body_rows(s, r), s.sys.bodies));
 }
 
-bool Solver::place_clump_spheres(std::size_t lo, std::size_t hi) {
-  const auto& B = sys_.bodies;
-  auto& S = sys_.spheres;
+bool BodyPass::place_clump_spheres(SolverState& s, std::size_t lo, std::size_t hi) {
+  const auto& B = s.sys.bodies;
+  auto& S = s.sys.spheres;
   const std::size_t ns = S.size();
-  if (!nlist_.built_for(ns)) {  // no list yet: the positions, and a build
-    refresh_positions(lo, hi);
+  if (!s.nlist.built_for(ns)) {  // no list yet: the positions, and a build
+    refresh_positions(s, lo, hi);
     return true;
   }
   const PlaceIn in{B.position.data()->data(),
@@ -232,8 +232,8 @@ bool Solver::place_clump_spheres(std::size_t lo, std::size_t hi) {
                    S.body.data(),
                    S.offset.data()->data(),
                    S.position.data()->data(),
-                   nlist_.reference_positions().data()->data(),
-                   nlist_.move_limit2(),
+                   s.nlist.reference_positions().data()->data(),
+                   s.nlist.move_limit2(),
                    lo,
                    hi};
   return simd::run_at<Place>(rigid_simd_, in);

@@ -1,4 +1,4 @@
-// The scalar pair kernel of the Solver (one pair at a time, through contact_force(); scenes the
+// The scalar pair kernel of the pair pass (one pair at a time, through contact_force(); scenes the
 // batched kernel of pair_batch.cpp does not take, and its bitwise reference in the tests): one
 // specialisation per scene feature set (clumps, tangential, rolling, Hertz–Mindlin), chosen once
 // at construction; sqrt(m*) cached per listed pair.
@@ -10,8 +10,7 @@
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
-#include "reference/solver/share.hpp"
-#include "reference/solver/solver.hpp"
+#include "reference/solver/engine/pair_pass.hpp"
 
 namespace demkit::ref {
 
@@ -19,14 +18,14 @@ namespace {
 using V3 = Eigen::Vector3d;
 }  // namespace
 
-template <bool C, bool T, bool R, bool H> void Solver::pick() {
-  pair_fused_ = &Solver::pair_forces<C, T, R, H, true>;
-  pair_stored_ = &Solver::pair_forces<C, T, R, H, false>;
+template <bool C, bool T, bool R, bool H> void PairPass::pick() {
+  fused_ = &PairPass::pair_forces<C, T, R, H, true>;
+  stored_ = &PairPass::pair_forces<C, T, R, H, false>;
 }
 
 // Every code 0..7 is instantiated; the one equal to `code` is picked (any other code: 7, the
 // most general kernel).
-template <bool H> void Solver::pick_for(int code) {
+template <bool H> void PairPass::pick_for(int code) {
   const int c = code >= 0 && code < 7 ? code : 7;
   const auto pick_code = [&]<int... K>(std::integer_sequence<int, K...>) {
     ((c == K ? pick<(K & 4) != 0, (K & 2) != 0, (K & 1) != 0, H>() : void()), ...);
@@ -34,73 +33,68 @@ template <bool H> void Solver::pick_for(int code) {
   pick_code(std::make_integer_sequence<int, 8>{});
 }
 
-void Solver::select_kernels() {
-  // The batched wall pass and the clump bodies' pass: the widest width allowed (scalar: the
-  // general paths).
-  const SimdWidth lanes = opt_.generic_kernel ? SimdWidth::scalar : simd_width_available(opt_.simd);
-  wall_simd_ = lanes;
-  rigid_simd_ = sys_.rotation == RotationMode::rigid ? lanes : SimdWidth::scalar;
-  wall_scratch_.resize(static_cast<std::size_t>(std::max(opt_.threads, 1)));
-  if (select_batch_kernels()) return;
+void PairPass::select(const SolverState& s) {
+  if (select_batch(s)) return;
   simd_ = SimdWidth::scalar;
   // generic_kernel: the most general EEPA kernel; a scene with Hertz–Mindlin pairs always gets
   // a Hertz–Mindlin instantiation (the EEPA ones do not know the law).
-  const int code = opt_.generic_kernel ? 7
-                                       : (feat_.clumps ? 4 : 0) + (feat_.tangential ? 2 : 0) +
-                                             (feat_.rolling ? 1 : 0);
-  if (feat_.hertz_mindlin)
+  const Features& feat = s.feat;
+  const int code = s.opt.generic_kernel
+                       ? 7
+                       : (feat.clumps ? 4 : 0) + (feat.tangential ? 2 : 0) + (feat.rolling ? 1 : 0);
+  if (feat.hertz_mindlin)
     pick_for<true>(code);
   else
     pick_for<false>(code);
 }
 
-void Solver::cache_pair_masses() {
+void PairPass::cache_pair_masses(const SolverState& s) {
   // sqrt(m*) of every listed pair (the dashpots scale with it; body masses never change) and
   // (ri + rj)^2 (the batched kernel's touching test, no radius load per pair).
-  const auto first = nlist_.first(), second = nlist_.second();
-  const auto& B = sys_.spheres.body;
-  const auto& rad = sys_.spheres.radius;
-  const auto& inv = sys_.bodies.inv_mass;
-  pair_sqrt_mstar_.resize(nlist_.size());
-  pair_rs2_.resize(nlist_.size());
-  for (std::size_t k = 0; k < nlist_.size(); ++k) {
+  const auto first = s.nlist.first(), second = s.nlist.second();
+  const auto& B = s.sys.spheres.body;
+  const auto& rad = s.sys.spheres.radius;
+  const auto& inv = s.sys.bodies.inv_mass;
+  sqrt_mstar_.resize(s.nlist.size());
+  rs2_.resize(s.nlist.size());
+  for (std::size_t k = 0; k < s.nlist.size(); ++k) {
     const double inv_sum = inv[B[first[k]]] + inv[B[second[k]]];
-    pair_sqrt_mstar_[k] = inv_sum > 0 ? std::sqrt(1.0 / inv_sum) : 0.0;
+    sqrt_mstar_[k] = inv_sum > 0 ? std::sqrt(1.0 / inv_sum) : 0.0;
     const double rs = rad[first[k]] + rad[second[k]];
-    pair_rs2_[k] = rs * rs;
+    rs2_[k] = rs * rs;
   }
 }
 
 template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fused>
-[[gnu::flatten]] void Solver::pair_forces() {
-  const auto first = nlist_.first(), second = nlist_.second();
-  const auto& S = sys_.spheres;
-  const auto& bodies = sys_.bodies;
-  const double dt = sys_.dt;
+[[gnu::flatten]] void PairPass::pair_forces(SolverState& s, const Team& team) {
+  const auto first = s.nlist.first(), second = s.nlist.second();
+  const auto& S = s.sys.spheres;
+  const auto& bodies = s.sys.bodies;
+  const double dt = s.sys.dt;
   // One particle type (most scenes): the law is read once, not looked up per pair.
-  const PairLaw* const only_law = sys_.types == 1 ? &sys_.pair_law[0] : nullptr;
+  const PairLaw* const only_law = s.sys.types == 1 ? &s.sys.pair_law[0] : nullptr;
   // Data pointers held in locals: the per-pair byte store to `touching` may alias any object, so
   // members read through `this` would be reloaded after it on every pair; locals are not.
   const V3* const pos = S.position.data();
   const double* const rad = S.radius.data();
   const std::uint32_t* const body = S.body.data();
-  const V3* const vpred = vpred_.data();
-  const V3* const wpred = wpred_.data();
-  const double* const sqrt_mstar = pair_sqrt_mstar_.data();
-  std::uint8_t* const touching = pair_history_.data<history::Touching>();
-  NormalState* const pn = pair_history_.data<history::Normal>();
-  TangentialState* const pt = pair_history_.data<history::Spring>();
-  double* const pfn = pair_history_.data<history::NormalForce>();
-  double* const pfhys = pair_history_.data<history::HysteresisForce>();
-  V3* const force = force_.data();
-  V3* const torque = torque_.data();
+  const V3* const vpred = s.vpred.data();
+  const V3* const wpred = s.wpred.data();
+  const double* const sqrt_mstar = sqrt_mstar_.data();
+  std::uint8_t* const touching = s.pair_history.data<history::Touching>();
+  NormalState* const pn = s.pair_history.data<history::Normal>();
+  TangentialState* const pt = s.pair_history.data<history::Spring>();
+  double* const pfn = s.pair_history.data<history::NormalForce>();
+  double* const pfhys = s.pair_history.data<history::HysteresisForce>();
+  V3* const force = s.force.data();
+  V3* const torque = s.torque.data();
   V3* const pf = pf_.data();
   V3* const pti = pti_.data();
   V3* const ptj = ptj_.data();
   // Fused: one thread computes and accumulates in pair order. Otherwise each thread stores the
   // results of its share of the pairs in their slots and gather_contacts() adds them to every
   // body in the same pair order, so both give the same bits.
-  const BodyRange mine = share(nlist_.size());
+  const BodyRange mine = team.share(s.nlist.size());
   for (std::size_t k = mine.begin; k < mine.end; ++k) {
     const std::uint32_t i = first[k], j = second[k];
     const V3 d = pos[i] - pos[j];
@@ -108,7 +102,7 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
     const double ri = rad[i], rj = rad[j], rs = ri + rj;
     if (dist2 >= rs * rs) {
       if (touching[k]) {  // separation: the contact and its history end
-        pair_history_.reset(k);
+        s.pair_history.reset(k);
         if constexpr (!Fused) {  // slots back to +0 (gather_contacts)
           pf_[k].setZero();
           pti_[k].setZero();
@@ -127,7 +121,7 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
                                  load(pos[j]), load(bodies.position[bi]), load(bodies.position[bj]))
             : pair_contact<false>(Vec3(d), ri, rj, vi - vj, Vec3{}, load(wpred[bi]),
                                   load(wpred[bj]), Vec3{}, Vec3{}, Vec3{});
-    const PairLaw& law = only_law ? *only_law : sys_.law(S.type[i], S.type[j]);
+    const PairLaw& law = only_law ? *only_law : s.sys.law(S.type[i], S.type[j]);
     ContactKinematics kin;
     kin.normal = pc.n().eigen();
     kin.v_rel = pc.v_rel().eigen();
@@ -147,9 +141,9 @@ template <bool Clumps, bool Tangential, bool Rolling, bool HertzMindlin, bool Fu
     if constexpr (Rolling) {
       if (law.mu_r > 0) {
         ti = ti + rolling_torque(law.mu_r, cf.f_hys, rolling_arm_i<Clumps>(pc),
-                                 load(bodies.omega[bi]), roll_stop_[bi]);
+                                 load(bodies.omega[bi]), s.roll_stop[bi]);
         tj = tj + rolling_torque(law.mu_r, cf.f_hys, rolling_arm_j<Clumps>(pc),
-                                 load(bodies.omega[bj]), roll_stop_[bj]);
+                                 load(bodies.omega[bj]), s.roll_stop[bj]);
       }
     }
     pfn[k] = cf.f_n;

@@ -1,4 +1,4 @@
-// The batched pair kernel of the Solver (one particle type, EEPA with n = chi = 1: the bed and
+// The batched pair kernel of the pair pass (one particle type, EEPA with n = chi = 1: the bed and
 // the paper's cases). Three passes over the calling thread's share of the listed pairs:
 //
 //   A. touching test on every listed pair (one compare, no root): the touching ones are written
@@ -31,9 +31,8 @@
 #include "reference/contact/law.hpp"
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
-#include "reference/solver/share.hpp"
-#include "reference/solver/simd_dispatch.hpp"
-#include "reference/solver/solver.hpp"
+#include "reference/solver/engine/pair_pass.hpp"
+#include "reference/solver/engine/simd_dispatch.hpp"
 
 namespace demkit::ref {
 
@@ -248,14 +247,14 @@ SimdWidth simd_width_from_name(const std::string& name) {
                               ")");
 }
 
-template <bool Clumps, bool Tangential, bool Rolling, Solver::PairSum Sum>
-void Solver::pair_batch() {
+template <bool Clumps, bool Tangential, bool Rolling, PairPass::PairSum Sum>
+void PairPass::pair_batch(SolverState& s, const Team& team) {
   constexpr bool Fused = Sum == PairSum::fused, Owner = Sum == PairSum::owner;
-  const auto first = nlist_.first(), second = nlist_.second();
-  const auto& S = sys_.spheres;
-  const auto& bodies = sys_.bodies;
-  const PairLaw& law = sys_.pair_law[0];
-  PairScratch& scratch = pair_scratch_[team_slot().me];
+  const auto first = s.nlist.first(), second = s.nlist.second();
+  const auto& S = s.sys.spheres;
+  const auto& bodies = s.sys.bodies;
+  const PairLaw& law = s.sys.pair_law[0];
+  PairScratch& scratch = scratch_[Team::slot().me];
   if (scratch.list.size() < kBlock) scratch.list.resize(kBlock);
   if (scratch.mirror_list.size() < kBlock) scratch.mirror_list.resize(kBlock);
   if (scratch.out.size() < kRows * kBlock) scratch.out.resize(kRows * kBlock);
@@ -266,15 +265,15 @@ void Solver::pair_batch() {
   const std::uint32_t* const own = scratch.own.data();
   const Eigen::Vector3d* const pos = S.position.data();
   const double* const rad = S.radius.data();
-  const double* const rs2 = pair_rs2_.data();  // (ri + rj)^2 per pair
-  double* const pfn = pair_history_.data<history::NormalForce>();
-  double* const pfhys = pair_history_.data<history::HysteresisForce>();
+  const double* const rs2 = rs2_.data();  // (ri + rj)^2 per pair
+  double* const pfn = s.pair_history.data<history::NormalForce>();
+  double* const pfhys = s.pair_history.data<history::HysteresisForce>();
   const double* const o = scratch.out.data();
-  Eigen::Vector3d* const force = force_.data();
-  Eigen::Vector3d* const torque = torque_.data();
+  Eigen::Vector3d* const force = s.force.data();
+  Eigen::Vector3d* const torque = s.torque.data();
   const std::uint32_t* const body = S.body.data();
   // Owner: the thread's bodies (as build_owner_lists cut them): whether it sums a second body.
-  const BodyRange own_bodies = body_share();
+  const BodyRange own_bodies = team.bodies(bodies.size());
 
   // Entries [begin, end) of one run: the listed pairs mine.begin + e (fused, stored) or own[e]
   // (owner). Shared (owner mode, a pair whose first body is another thread's): the state is
@@ -282,7 +281,7 @@ void Solver::pair_batch() {
   const auto run = [&]<bool Shared>(std::size_t begin, std::size_t end, std::size_t base,
                                     std::uint32_t m0) {
     // The pairs' history, or this thread's copy of the shared pairs' (its mirrored fields).
-    PairHistory& hist = Shared ? scratch.mirror : pair_history_;
+    PairHistory& hist = Shared ? scratch.mirror : s.pair_history;
     std::uint8_t* const touching = hist.data<history::Touching>();
     NormalState* const pn = hist.data<history::Normal>();
     TangentialState* const pt = hist.data<history::Spring>();
@@ -320,10 +319,10 @@ void Solver::pair_batch() {
       // B. the block's input rows, then the law across lanes.
       pack_block<Clumps, Tangential, Shared>(
           {first.data(), second.data(), list, Shared ? mlist : list, nb, pos->data(), rad,
-           S.body.data(), bodies.position.data()->data(), vpred_.data()->data(),
-           wpred_.data()->data(), pair_sqrt_mstar_.data(), reinterpret_cast<const double*>(pn),
+           S.body.data(), bodies.position.data()->data(), s.vpred.data()->data(),
+           s.wpred.data()->data(), sqrt_mstar_.data(), reinterpret_cast<const double*>(pn),
            reinterpret_cast<const double*>(pt), scratch.in.data(), kBlock});
-      const BatchIn in{nb, scratch.in.data(), &law.eepa, sys_.dt, scratch.out.data(), kBlock};
+      const BatchIn in{nb, scratch.in.data(), &law.eepa, s.sys.dt, scratch.out.data(), kBlock};
       if (law.eepa.friction_limit == FrictionLimit::total_normal)
         simd::run_at<Law<Clumps, Tangential, true>>(simd_, in);
       else
@@ -364,10 +363,10 @@ void Solver::pair_batch() {
             const double f_hys = o[Fhys * kBlock + t];
             if (own_i)
               ti = ti + rolling_torque(law.mu_r, f_hys, o[ArmI * kBlock + t],
-                                       load(bodies.omega[bi]), roll_stop_[bi]);
+                                       load(bodies.omega[bi]), s.roll_stop[bi]);
             if (own_j)
               tj = tj + rolling_torque(law.mu_r, f_hys, o[ArmJ * kBlock + t],
-                                       load(bodies.omega[bj]), roll_stop_[bj]);
+                                       load(bodies.omega[bj]), s.roll_stop[bj]);
           }
         }
         if constexpr (Fused || Owner) {  // owner: each body's pairs in pair order, as fused
@@ -406,18 +405,18 @@ void Solver::pair_batch() {
         run.template operator()<false>(r.begin, r.end, 0, 0);
     }
   } else {
-    const BodyRange mine = share(nlist_.size());
+    const BodyRange mine = team.share(s.nlist.size());
     run.template operator()<false>(0, mine.end - mine.begin, mine.begin, 0);
   }
 }
 
-template <bool C, bool T, bool R> void Solver::pick_batch() {
-  pair_fused_ = &Solver::pair_batch<C, T, R, PairSum::fused>;
-  pair_stored_ = &Solver::pair_batch<C, T, R, PairSum::stored>;
-  pair_owner_ = &Solver::pair_batch<C, T, R, PairSum::owner>;
+template <bool C, bool T, bool R> void PairPass::pick_batch() {
+  fused_ = &PairPass::pair_batch<C, T, R, PairSum::fused>;
+  stored_ = &PairPass::pair_batch<C, T, R, PairSum::stored>;
+  owner_ = &PairPass::pair_batch<C, T, R, PairSum::owner>;
 }
 
-void Solver::build_owner_lists() {
+void PairPass::build_owner_lists(const SolverState& s, Team& team) {
   // Per thread, the listed pairs that touch one of its bodies (in pair order), cut into runs of
   // pairs whose first body is its own or another thread's (shared), and its copy of the shared
   // pairs' state. Taken when at most a quarter of the pairs are computed twice (the shares are
@@ -425,28 +424,28 @@ void Solver::build_owner_lists() {
   // sorted scene is); otherwise the stored slots, the gather and the even split. Also after
   // run_team has moved the cut (recut_bodies), between steps.
   owner_mode_ = false;
-  if (!pair_owner_ || opt_.threads < 2) {
-    body_cut_.clear();
+  if (!owner_ || s.opt.threads < 2) {
+    team.set_cut({});
     return;
   }
-  const auto first = nlist_.first(), second = nlist_.second();
-  const auto& B = sys_.spheres.body;
-  const std::size_t nt = static_cast<std::size_t>(opt_.threads), np = nlist_.size();
-  const std::size_t nb = sys_.bodies.size();
+  const auto first = s.nlist.first(), second = s.nlist.second();
+  const auto& B = s.sys.spheres.body;
+  const std::size_t nt = static_cast<std::size_t>(s.opt.threads), np = s.nlist.size();
+  const std::size_t nb = s.sys.bodies.size();
   // The cut of the last build when it is one for these bodies and threads (run_team moves it by
   // measured time, balance.hpp), otherwise the even split.
   std::vector<std::size_t> even(nt + 1);
   for (std::size_t t = 0; t <= nt; ++t)
     even[t] = nb * t / nt;
-  if (body_cut_.size() != nt + 1 || body_cut_.back() != nb) body_cut_ = even;
+  if (team.cut().size() != nt + 1 || team.cut().back() != nb) team.set_cut(even);
   std::size_t total = 0;
   for (std::size_t t = 0; t < nt; ++t) {
-    PairScratch& sc = pair_scratch_[t];
+    PairScratch& sc = scratch_[t];
     sc.own.clear();
     sc.runs.clear();
-    sc.mirror.enable_mirrored_of(pair_history_);
+    sc.mirror.enable_mirrored_of(s.pair_history);
     sc.mirror.clear();
-    const auto [lo, hi] = body_share({t, nt});  // the thread's bodies, as in every phase
+    const auto [lo, hi] = team.bodies(nb, {t, nt});  // the thread's bodies, as in every phase
     std::uint32_t shared_count = 0;
     for (std::size_t k = 0; k < np; ++k) {
       const std::uint32_t bi = B[first[k]], bj = B[second[k]];
@@ -464,39 +463,40 @@ void Solver::build_owner_lists() {
     total += sc.own.size();
   }
   owner_mode_ = 4 * total <= 5 * np;
-  if (!owner_mode_ && body_cut_ != even) {  // a moved cut shares too many pairs: the even one
-    body_cut_ = even;
-    build_owner_lists();
+  if (!owner_mode_ && team.cut() != even) {  // a moved cut shares too many pairs: the even one
+    team.set_cut(even);
+    build_owner_lists(s, team);
     return;
   }
-  if (!owner_mode_) body_cut_.clear();  // the stored slots and the gather: the even split
-  refresh_mirrors();
+  if (!owner_mode_) team.set_cut({});  // the stored slots and the gather: the even split
+  refresh_mirrors(s);
 }
 
-void Solver::refresh_mirrors() {
+void PairPass::refresh_mirrors(const SolverState& s) {
   // The shared pairs' copies from the pairs' state, which is whole between steps (the owner of a
   // pair's first body writes it at once) and which one-thread passes (construction, a step of a
   // scene too small for threads) update alone: taken again whenever a team starts.
   if (!owner_mode_) return;
-  for (PairScratch& sc : pair_scratch_)
+  for (PairScratch& sc : scratch_)
     for (const PairScratch::Run& r : sc.runs) {
       if (!r.shared) continue;
       for (std::uint32_t e = r.begin, m = r.mirror; e < r.end; ++e, ++m) {
         const std::uint32_t k = sc.own[e];
-        pair_history_.copy_to(sc.mirror, k, m);
+        s.pair_history.copy_to(sc.mirror, k, m);
       }
     }
 }
 
-bool Solver::select_batch_kernels() {
+bool PairPass::select_batch(const SolverState& s) {
   // One particle type, EEPA with n = chi = 1, and a width the CPU has.
-  if (opt_.generic_kernel || feat_.hertz_mindlin || sys_.pair_law.size() != 1) return false;
-  const EepaCoeffs& c = sys_.pair_law[0].eepa;
+  const Features& feat = s.feat;
+  if (s.opt.generic_kernel || feat.hertz_mindlin || s.sys.pair_law.size() != 1) return false;
+  const EepaCoeffs& c = s.sys.pair_law[0].eepa;
   if (!c.n_is_one || !c.chi_is_n) return false;
-  simd_ = simd_width_available(opt_.simd);
+  simd_ = simd_width_available(s.opt.simd);
   if (simd_ == SimdWidth::scalar) return false;
-  pair_scratch_.resize(static_cast<std::size_t>(opt_.threads));
-  const int code = (feat_.clumps ? 4 : 0) + (feat_.tangential ? 2 : 0) + (feat_.rolling ? 1 : 0);
+  scratch_.resize(static_cast<std::size_t>(s.opt.threads));
+  const int code = (feat.clumps ? 4 : 0) + (feat.tangential ? 2 : 0) + (feat.rolling ? 1 : 0);
   const auto pick_code = [&]<int... K>(std::integer_sequence<int, K...>) {
     ((code == K ? pick_batch<(K & 4) != 0, (K & 2) != 0, (K & 1) != 0>() : void()), ...);
   };

@@ -6,7 +6,7 @@
 // compiled without contraction (CMakeLists.txt), so every width gives the same bits.
 #pragma once
 
-#include "reference/solver/solver.hpp"
+#include "reference/solver/options.hpp"
 
 namespace demkit::ref::simd {
 

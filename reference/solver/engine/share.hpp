@@ -1,4 +1,4 @@
-// The calling thread's static share of n items (solver-internal: the phases of Solver::step).
+// The calling thread's static share of n items (engine-internal: the phases of a step, Team).
 #pragma once
 
 #include <cstddef>

@@ -11,9 +11,9 @@
 
 #include "reference/contact/rolling.hpp"
 #include "reference/contact/vec3.hpp"
-#include "reference/solver/body_rows.hpp"
-#include "reference/solver/simd_dispatch.hpp"
-#include "reference/solver/solver.hpp"
+#include "reference/solver/engine/body_pass.hpp"
+#include "reference/solver/engine/body_rows.hpp"
+#include "reference/solver/engine/simd_dispatch.hpp"
 
 namespace demkit::ref {
 
@@ -111,43 +111,43 @@ struct Kick {
 
 }  // namespace
 
-BodyRows Solver::body_rows(BodyRange r) {
-  auto& B = sys_.bodies;
+BodyRows BodyPass::body_rows(SolverState& s, BodyRange r) {
+  auto& B = s.sys.bodies;
   BodyRows in{};
   in.x = B.position.data()->data();
   in.v = B.velocity.data()->data();
   in.w = B.omega.data()->data();
-  in.F = force_.data()->data();
-  in.T = torque_.data()->data();
-  in.vp = vpred_.data()->data();
-  in.wp = wpred_.data()->data();
-  in.roll_stop = roll_stop_.data();
+  in.F = s.force.data()->data();
+  in.T = s.torque.data()->data();
+  in.vp = s.vpred.data()->data();
+  in.wp = s.wpred.data()->data();
+  in.roll_stop = s.roll_stop.data();
   in.inv_mass = B.inv_mass.data();
   in.mass = B.mass.data();
   in.inv_inertia = B.inv_inertia.data()->data();
   in.inertia = B.inertia.data()->data();
-  in.g[0] = sys_.gravity.x();
-  in.g[1] = sys_.gravity.y();
-  in.g[2] = sys_.gravity.z();
-  in.dt = sys_.dt;
+  in.g[0] = s.sys.gravity.x();
+  in.g[1] = s.sys.gravity.y();
+  in.g[2] = s.sys.gravity.z();
+  in.dt = s.sys.dt;
   in.begin = r.begin;
   in.end = r.end;
   return in;
 }
 
-void Solver::kick_spheres(BodyRange r) {
-  simd::run_at<Kick>(simd_, body_rows(r));
+void BodyPass::kick_spheres(SolverState& s, BodyRange r) {
+  simd::run_at<Kick>(simd_, body_rows(s, r));
 }
 
-bool Solver::advance_spheres(BodyRange r, bool kick_first) {
-  const std::size_t ns = sys_.spheres.size();
-  const bool built = nlist_.built_for(ns);
-  const SphereIn in{body_rows(r), sys_.spheres.position.data()->data(),
-                    built ? nlist_.reference_positions().data()->data() : nullptr,
-                    nlist_.move_limit2()};
+bool BodyPass::advance_spheres(SolverState& s, BodyRange r, bool kick_first) {
+  const std::size_t ns = s.sys.spheres.size();
+  const bool built = s.nlist.built_for(ns);
+  const SphereIn in{body_rows(s, r), s.sys.spheres.position.data()->data(),
+                    built ? s.nlist.reference_positions().data()->data() : nullptr,
+                    s.nlist.move_limit2()};
   // The scalar kernel's scenes take the SSE2 loop (the width only decides speed, not bits).
   const SimdWidth w = simd_ == SimdWidth::scalar ? SimdWidth::sse2 : simd_;
-  const int code = (roll_stop_.empty() ? 0 : 4) + (built ? 2 : 0) + (kick_first ? 1 : 0);
+  const int code = (s.roll_stop.empty() ? 0 : 4) + (built ? 2 : 0) + (kick_first ? 1 : 0);
   bool moved = false;
   const auto pick = [&]<int... K>(std::integer_sequence<int, K...>) {
     ((code == K

@@ -1,6 +1,6 @@
 // The body arrays of a vectorised per-body pass (sphere_pass.cpp, rigid_pass.cpp): flat views
 // of the BodyArrays' and the solver's Eigen storage (xyz per body), the calling thread's range
-// and the step's constants. Filled by Solver::body_rows().
+// and the step's constants. Filled by BodyPass::body_rows().
 #pragma once
 
 #include <cstddef>

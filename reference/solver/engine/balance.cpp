@@ -1,4 +1,4 @@
-#include "reference/solver/balance.hpp"
+#include "reference/solver/engine/balance.hpp"
 
 #include <algorithm>
 #include <chrono>

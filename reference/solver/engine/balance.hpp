@@ -1,5 +1,5 @@
-// The cut of the bodies between the threads of a team by measured time (owner mode; solver-
-// internal, Solver::run_team). Results do not depend on the cut: every body sums its contacts in
+// The cut of the bodies between the threads of a team by measured time (owner mode; engine-
+// internal: PairPass::rebalance). Results do not depend on the cut: every body sums its contacts in
 // pair order whichever thread sums them, and a pair of two threads' bodies is computed by both
 // from the same inputs. Only the time does, and the time of a body is not the same on every
 // thread (shared pairs, the wall loads' thread, and on a VM two vCPUs that are not equally fast),

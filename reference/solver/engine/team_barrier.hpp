@@ -1,4 +1,4 @@
-// The barrier between the phases of a step (solver-internal, Solver::step_team).
+// The barrier between the phases of a step (engine-internal: Team).
 //
 // An OpenMP barrier costs a system call at every use (libgomp's last thread to arrive wakes the
 // others with futex(), whether or not any of them sleeps), and so does the start of a parallel
