@@ -185,6 +185,7 @@ UniaxialSpec read_uniaxial_spec(ObjectReader& top, const std::string& file) {
         {"stages", "balance_rel_tol", &st.balance_rel_tol, positive},
         {"stages", "balance_window", &st.balance_window, positive},
         {"stages", "relax_balance_window", &st.relax_balance_window, positive},
+        {"stages", "fill_balance_wait", &st.fill_balance_wait, non_negative},
     };
     for (const std::string section : {"particle", "geometry", "stages"}) {
       Fields f{sub(top, section.c_str())};

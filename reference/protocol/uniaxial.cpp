@@ -139,6 +139,12 @@ void UniaxialTest::record_balance() {
   }
 }
 
+bool UniaxialTest::balance_holds() const {
+  // check_balance()'s residual of the ring: (num / n) / (scale / n), once the ring is full.
+  return bal_count_ == bal_ring_.size() &&
+         std::abs(bal_num_ / bal_scale_) <= p_.stages.balance_rel_tol;
+}
+
 void UniaxialTest::check_balance(const std::string& moment, double num, double scale, std::size_t n,
                                  double t_end, bool moving_allowed) {
   if (n == 0) return;
@@ -177,6 +183,7 @@ FillResult UniaxialTest::fill() {
   const std::uint64_t check =
       std::max<std::uint64_t>(1, std::llround(st.settle_check_interval / dt));
   std::deque<std::array<double, 3>> window;  // (t, Z, KE/PE)
+  double settled_since = kNaN;               // fill time of the first settled check in a row
   rows_.clear();
   FillResult f;
   std::uint64_t n = 0;
@@ -202,9 +209,15 @@ FillResult UniaxialTest::fill() {
     // cohesive fill lands as one plug that bounces on the bottom for several periods with its
     // contacts (Z) frozen, and KE passes near zero at every turning point (seen: KE/PE = 1e-5 at
     // t = 0.18 s while the floor load still swung between 0.9 and 1.4 W).
-    if (t >= st.settle_window && r.Z > 0 && ke_pe_max < st.settle_ke_pe &&
-        f.z_change < st.settle_z_change)
-      break;
+    const bool settled = t >= st.settle_window && r.Z > 0 && ke_pe_max < st.settle_ke_pe &&
+                         f.z_change < st.settle_z_change;
+    if (!settled) {
+      settled_since = kNaN;
+    } else {
+      if (std::isnan(settled_since)) settled_since = t;
+      // The force balance too (fill_balance_wait, uniaxial_params.hpp), at most that long.
+      if (balance_holds() || t - settled_since >= st.fill_balance_wait - 0.5 * dt) break;
+    }
     if (t >= st.fill_max_time)
       throw RunFailure("uniaxial fill (seed " + std::to_string(seed_) + "): not settled within " +
                        fmt(st.fill_max_time) + " s (KE/PE = " + fmt(f.ke_pe) + ", Z change over " +

@@ -127,6 +127,7 @@ private:
   double highest_sphere_top() const;  // z of the highest sphere's top, m
   CurveRow sample(Stage s, double eps_a, double inertial) const;
   void emit(const CurveRow& r);
+  bool balance_holds() const;  // the ring's mean residual is within balance_rel_tol (ring full)
   void check_balance(const std::string& moment, double num_sum, double scale_sum, std::size_t n,
                      double t, bool moving_allowed = false);
   void check_balance(const std::string& moment, bool moving_allowed = false) {

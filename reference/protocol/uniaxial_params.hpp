@@ -56,6 +56,14 @@ struct UniaxialStages {
   // phase; 10 ms spans more than one period (a sinusoid's mean over T is at most P / (pi T) of
   // its amplitude: 0.25 at P = 8 ms against 0.51 over 5 ms).
   double relax_balance_window = 10e-3;
+  // [choice] The fill is settled when the force balance holds too: once KE/PE and Z have settled,
+  // the fill goes on (at most this long) until the mean residual over balance_window is within
+  // balance_rel_tol; then the "fill" check runs as before (and fails the run if it still misses).
+  // An elastic, soft fill (lambda_p = 0, k2 = 1 kN/m: rings at about 70 Hz, 14 ms, scaled from
+  // the calibrated set's 7-8 ms by sqrt(k2)) can meet the KE rule while a 5 ms mean is still at
+  // the ring's phase: the paper study's lambda-p-0 seed 2 stopped at 5.012 % against 5 %. A fill
+  // whose balance holds at its first settled check ends at the same step as before (same bits).
+  double fill_balance_wait = 0.1;
 };
 
 struct UniaxialParams {

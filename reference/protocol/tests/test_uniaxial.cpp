@@ -354,3 +354,44 @@ TEST(Uniaxial, EveryStepIsWrittenOnce) {
   EXPECT_EQ(rows[relax].step - rows[unloading].step,
             static_cast<std::uint64_t>(std::llround(p.stages.relax_time / t.layout().dt.dt)));
 }
+
+// The fill is settled when the force balance holds too (stages.fill_balance_wait). Truth from the
+// same sample filled three ways: (a) a tolerance the balance meets at the first settled check ends
+// the fill at that check, bit for bit the fill of the rule without the wait; (b) a tolerance half
+// the residual measured there makes the fill go on, and it ends later with the residual within
+// it, or fails the run after waiting at most fill_balance_wait; (c) no wait: the old rule (the run
+// fails at once).
+TEST(Uniaxial, FillWaitsForTheForceBalance) {
+  UniaxialParams p = small_params();
+  UniaxialTest a(p, 5);  // balance_rel_tol 1e9: the balance holds at every check
+  const FillResult fa = a.fill();
+  ASSERT_EQ(a.balance_checks().size(), 1u);
+  const double r0 = std::abs(a.balance_checks()[0].residual);
+  ASSERT_GT(r0, 0.0);
+
+  UniaxialParams q = p;
+  q.stages.balance_rel_tol = r0 * 1.01;
+  UniaxialTest same(q, 5);
+  const FillResult fs = same.fill();
+  EXPECT_EQ(fs.steps, fa.steps);
+  EXPECT_TRUE(same_bits(same.balance_checks()[0].residual, a.balance_checks()[0].residual));
+
+  q.stages.balance_rel_tol = r0 * 0.5;
+  q.stages.fill_balance_wait = 0.05;
+  UniaxialTest later(q, 5);
+  try {
+    const FillResult fl = later.fill();
+    EXPECT_GT(fl.steps, fa.steps);
+    EXPECT_LE(fl.time, fa.time + q.stages.fill_balance_wait + 1e-12);
+    EXPECT_TRUE(later.balance_checks()[0].pass);
+    EXPECT_LE(std::abs(later.balance_checks()[0].residual), r0 * 0.5);
+  } catch (const RunFailure&) {
+    // the wait ran out: at least fill_balance_wait past the first settled check
+    EXPECT_GE(later.solver().time(), fa.time + q.stages.fill_balance_wait - 1e-3);
+  }
+
+  q.stages.fill_balance_wait = 0;
+  UniaxialTest at_once(q, 5);
+  EXPECT_THROW(at_once.fill(), RunFailure);
+  EXPECT_EQ(at_once.solver().steps(), fa.steps);
+}
