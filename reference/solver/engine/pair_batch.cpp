@@ -494,7 +494,8 @@ bool PairPass::select_batch(const SolverState& s) {
   if (s.opt.generic_kernel || feat.hertz_mindlin || s.sys.pair_law.size() != 1) return false;
   const EepaCoeffs& c = s.sys.pair_law[0].eepa;
   if (!c.n_is_one || !c.chi_is_n) return false;
-  // The positive-normal friction limit (a kit variant beyond SPEC, params.hpp) runs the scalar kernel.
+  // The positive-normal friction limit (a kit variant beyond SPEC, params.hpp) runs the scalar
+  // kernel.
   if (c.friction_limit == FrictionLimit::positive_normal) return false;
   simd_ = simd_width_available(s.opt.simd);
   if (simd_ == SimdWidth::scalar) return false;
