@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "reference/solver/solver.hpp"
+
 namespace demkit::ref::test {
 
 struct Fnv {
@@ -24,5 +26,24 @@ struct Fnv {
       add(v[c]);
   }
 };
+
+// Every wall's load (total force, sum of f_n, contact count): the wall loads are summed partly on
+// each thread (the wall pass's relay), in the one-thread order.
+inline void add_wall_loads(Fnv& f, const Solver& solver) {
+  for (const WallLoad& l : solver.system().walls.load) {
+    f.add(l.force);
+    f.add(l.normal_sum);
+    f.add(static_cast<double>(l.contacts));
+  }
+}
+
+// A run at width w on `threads` threads that really splits even a small scene between them.
+inline SolverOptions split(SimdWidth w, int threads) {
+  SolverOptions opt;
+  opt.simd = w;
+  opt.threads = threads;
+  opt.min_parallel = 0;
+  return opt;
+}
 
 }  // namespace demkit::ref::test

@@ -21,7 +21,9 @@ using V3 = Eigen::Vector3d;
 
 namespace {
 
+using demkit::ref::test::add_wall_loads;
 using demkit::ref::test::Fnv;
+using demkit::ref::test::split;
 
 EepaParams hooke() {
   EepaParams p;
@@ -66,8 +68,6 @@ std::uint64_t checksum(const Solver& solver) {
   return f.h;
 }
 
-// The same over every wall's load (total force, sum of f_n, contact count): the wall loads are
-// summed partly on each thread (Solver::add_wall_loads), in the one-thread order.
 // The bed with rolling friction (mu_r = 0.01) and every `every`-th body spinning at omega.
 bool rolling_bed(DemSystem& s, std::size_t every, const V3& omega) {
   if (!bed(s)) return false;
@@ -79,23 +79,11 @@ bool rolling_bed(DemSystem& s, std::size_t every, const V3& omega) {
   return true;
 }
 
+// The bits of every wall's load (bit_checksum.hpp).
 std::uint64_t load_checksum(const Solver& solver) {
   Fnv f;
-  for (const WallLoad& l : solver.system().walls.load) {
-    f.add(l.force);
-    f.add(l.normal_sum);
-    f.add(static_cast<double>(l.contacts));
-  }
+  add_wall_loads(f, solver);
   return f.h;
-}
-
-// A run at width w on `threads` threads that really splits even a small scene between them.
-SolverOptions split(SimdWidth w, int threads) {
-  SolverOptions opt;
-  opt.simd = w;
-  opt.threads = threads;
-  opt.min_parallel = 0;
-  return opt;
 }
 
 // Value of the trajectory at commit "bed checksum test" (before the contact-law refactor).

@@ -33,7 +33,9 @@ using V3 = Eigen::Vector3d;
 
 namespace {
 
+using demkit::ref::test::add_wall_loads;
 using demkit::ref::test::Fnv;
+using demkit::ref::test::split;
 
 // Every body's state (orientation and body-frame momentum too: the clump path integrates them)
 // and every wall's load.
@@ -48,20 +50,8 @@ std::uint64_t checksum(const Solver& solver) {
     for (int c = 0; c < 4; ++c)
       f.add(b.orientation[i].coeffs()[c]);
   }
-  for (const WallLoad& l : solver.system().walls.load) {
-    f.add(l.force);
-    f.add(l.normal_sum);
-    f.add(static_cast<double>(l.contacts));
-  }
+  add_wall_loads(f, solver);
   return f.h;
-}
-
-SolverOptions split(SimdWidth w, int threads) {
-  SolverOptions opt;
-  opt.simd = w;
-  opt.threads = threads;
-  opt.min_parallel = 0;  // really split even a small scene
-  return opt;
 }
 
 // The scene at simd = scalar on one thread, then at every width the CPU has on one and two
